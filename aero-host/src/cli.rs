@@ -1,0 +1,1 @@
+//! Command-line definitions; each subcommand delegates to a library module.

@@ -1,0 +1,1 @@
+//! forces (in progress).

@@ -1,0 +1,23 @@
+//! # aero-host
+//!
+//! The host half of the toolkit: it produces the coefficient tables that
+//! `stab-core` consumes by running the chain of Annega's thesis (geometry and
+//! mesh, Euler solver, boundary layer, forces, finite-difference derivatives,
+//! Monte Carlo) and hosts the command line.
+//!
+//! Data flows as plain structs from stage to stage:
+//! geometry -> mesh -> euler -> boundary_layer -> forces -> derivatives -> tables.
+//! The CLI (`main.rs`, `cli`) is a thin layer over these modules.
+
+pub mod cli;
+pub mod geometry;
+pub mod mesh;
+pub mod euler;
+pub mod boundary_layer;
+pub mod forces;
+pub mod plan;
+pub mod sweep;
+pub mod derivatives;
+pub mod tables;
+pub mod report;
+pub mod point;

@@ -1,0 +1,1 @@
+//! earth (in progress).
