@@ -21,3 +21,4 @@ pub mod derivatives;
 pub mod tables;
 pub mod report;
 pub mod point;
+pub mod surface;
