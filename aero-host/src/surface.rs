@@ -19,7 +19,7 @@ impl Default for GasModel {
 }
 
 /// Free-stream state, dimensional, in the mesh frame (x aft, z up).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct FreestreamState {
     /// Density, kg/m^3.
     pub density: f64,
