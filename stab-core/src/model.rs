@@ -1,1 +1,567 @@
-//! model (in progress).
+//! The linearised 9-state re-entry model of Annega's thesis, equations
+//! (3.3)-(3.16) and Appendix A, on a spherical non-rotating Earth.
+//!
+//! State order (V, gamma, R, p, q, r, alpha, beta, sigma) and control order
+//! (delta_e, delta_a, delta_r, M_x, M_y, M_z), see [`state`] and [`control`].
+//!
+//! Every entry was derived again from (3.3)-(3.11) with the force variations
+//! dD = D_M dM + D_alpha dalpha, dL = L_M dM + L_alpha dalpha,
+//! dS = S_beta dbeta, and the moment variations of (3.6)-(3.8), then compared with
+//! Appendix A. Differences from the printed appendix (horus-2b.md errata):
+//! - the second entry printed as a_gammaR is a_gamma-alpha;
+//! - a_gamma-sigma = -L0 sin(sigma0) / (m V0) follows from (3.4) and is missing
+//!   from the appendix's list; it is included (without it the periodic
+//!   pitch/roll mode of thesis Table 6.8 does not appear);
+//! - a_sigma-p is printed twice; there is no a_sigma-R or a_sigma-q term.
+//!
+//! Like the thesis, the reference is assumed trimmed (C_m0 = 0, so no
+//! 2 M_y0 / V0 term in a_qV) and atmospheric density is frozen along a
+//! perturbation (no dD/dR).
+
+use crate::earth::Planet;
+use crate::Scalar;
+use nalgebra::SMatrix;
+
+/// Indices of the state vector.
+pub mod state {
+    /// Airspeed V, m/s.
+    pub const V: usize = 0;
+    /// Flight-path angle gamma, rad.
+    pub const GAMMA: usize = 1;
+    /// Radial distance R, m.
+    pub const R: usize = 2;
+    /// Roll rate p, rad/s.
+    pub const P: usize = 3;
+    /// Pitch rate q, rad/s.
+    pub const Q: usize = 4;
+    /// Yaw rate r, rad/s.
+    pub const YAW_RATE: usize = 5;
+    /// Angle of attack alpha, rad.
+    pub const ALPHA: usize = 6;
+    /// Sideslip beta, rad.
+    pub const BETA: usize = 7;
+    /// Bank angle sigma, rad.
+    pub const SIGMA: usize = 8;
+    /// Number of states.
+    pub const COUNT: usize = 9;
+    /// State names in order, as used in reports.
+    pub const NAMES: [&str; COUNT] = ["V", "gamma", "R", "p", "q", "r", "alpha", "beta", "sigma"];
+}
+
+/// Indices of the control vector.
+pub mod control {
+    /// Symmetric elevon deflection delta_e, rad.
+    pub const ELEVATOR: usize = 0;
+    /// Differential elevon (aileron) deflection delta_a, rad.
+    pub const AILERON: usize = 1;
+    /// Rudder deflection delta_r, rad.
+    pub const RUDDER: usize = 2;
+    /// Roll control moment M_x (thrusters), N m.
+    pub const MOMENT_X: usize = 3;
+    /// Pitch control moment M_y, N m.
+    pub const MOMENT_Y: usize = 4;
+    /// Yaw control moment M_z, N m.
+    pub const MOMENT_Z: usize = 5;
+    /// Number of controls.
+    pub const COUNT: usize = 6;
+    /// Control names in order.
+    pub const NAMES: [&str; COUNT] = ["delta_e", "delta_a", "delta_r", "M_x", "M_y", "M_z"];
+}
+
+/// Mass and principal inertias (I_xy = I_yz = I_xz = 0, thesis 3.2.2).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct MassProperties<T> {
+    /// Mass, kg.
+    pub mass: T,
+    /// Roll inertia, kg m^2.
+    pub ixx: T,
+    /// Pitch inertia, kg m^2.
+    pub iyy: T,
+    /// Yaw inertia, kg m^2.
+    pub izz: T,
+}
+
+/// Aerodynamic reference quantities.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct ReferenceGeometry<T> {
+    /// Reference area, m^2.
+    pub s_ref: T,
+    /// Lateral reference length (span), m; C_l and C_n.
+    pub b_ref: T,
+    /// Longitudinal reference length, m; C_m.
+    pub c_ref: T,
+}
+
+/// Vehicle data needed by the model.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct Vehicle<T> {
+    /// Mass properties.
+    pub mass: MassProperties<T>,
+    /// Reference quantities.
+    pub reference: ReferenceGeometry<T>,
+}
+
+impl Vehicle<f64> {
+    /// HORUS-2B entry configuration (horus-2b.md).
+    pub const HORUS_2B: Self = Self {
+        mass: MassProperties { mass: 26_029.2, ixx: 119_180.0, iyy: 769_210.0, izz: 805_450.0 },
+        reference: ReferenceGeometry { s_ref: 110.0, b_ref: 13.0, c_ref: 23.0 },
+    };
+}
+
+impl<T: Scalar> Vehicle<T> {
+    /// Converts the vehicle data of an f64 description.
+    pub fn from_f64(v: &Vehicle<f64>) -> Self {
+        Self {
+            mass: MassProperties {
+                mass: T::lit(v.mass.mass),
+                ixx: T::lit(v.mass.ixx),
+                iyy: T::lit(v.mass.iyy),
+                izz: T::lit(v.mass.izz),
+            },
+            reference: ReferenceGeometry {
+                s_ref: T::lit(v.reference.s_ref),
+                b_ref: T::lit(v.reference.b_ref),
+                c_ref: T::lit(v.reference.c_ref),
+            },
+        }
+    }
+}
+
+/// How the reference flight-path rate gamma_dot_0 of a_gamma-V is obtained.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub enum FlightPathRate<T> {
+    /// gamma_dot_0 = 0: an equilibrium reference trajectory, as in the thesis.
+    Equilibrium,
+    /// A given value, rad/s.
+    Given(T),
+    /// From the reference state: L cos(sigma)/(m V) - (g/V - V/R) cos(gamma).
+    FromState,
+}
+
+/// The reference (trajectory) state the model is linearised about.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct ReferenceState<T> {
+    /// Airspeed, m/s.
+    pub velocity: T,
+    /// Geometric altitude, m.
+    pub altitude: T,
+    /// Density, kg/m^3.
+    pub density: T,
+    /// Speed of sound, m/s (for Mach and the Mach derivatives).
+    pub speed_of_sound: T,
+    /// Flight-path angle gamma_0, rad.
+    pub flight_path_angle: T,
+    /// Angle of attack alpha_0, rad.
+    pub alpha: T,
+    /// Sideslip beta_0, rad (enters only through the coefficients).
+    pub beta: T,
+    /// Bank angle sigma_0, rad.
+    pub bank_angle: T,
+    /// Reference flight-path rate choice.
+    pub flight_path_rate: FlightPathRate<T>,
+}
+
+/// Aerodynamic coefficients at the reference and their derivatives.
+/// Angle derivatives per radian, Mach derivatives per unit Mach.
+/// C_l is the rolling moment (b_ref), C_L the lift: fields are spelled out.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct AeroDerivatives<T> {
+    /// C_D.
+    pub drag: T,
+    /// C_L.
+    pub lift: T,
+    /// dC_D/dalpha.
+    pub drag_alpha: T,
+    /// dC_L/dalpha.
+    pub lift_alpha: T,
+    /// dC_S/dbeta.
+    pub side_beta: T,
+    /// dC_m/dalpha.
+    pub pitch_alpha: T,
+    /// dC_l/dbeta.
+    pub roll_beta: T,
+    /// dC_n/dbeta.
+    pub yaw_beta: T,
+    /// dC_D/dM.
+    pub drag_mach: T,
+    /// dC_L/dM.
+    pub lift_mach: T,
+    /// dC_m/dM.
+    pub pitch_mach: T,
+    /// dC_m/ddelta_e (symmetric elevon).
+    pub pitch_elevator: T,
+    /// dC_l/ddelta_a (differential elevon).
+    pub roll_aileron: T,
+    /// dC_n/ddelta_a.
+    pub yaw_aileron: T,
+    /// dC_n/ddelta_r.
+    pub yaw_rudder: T,
+}
+
+/// Reference body rates (3.12)-(3.16), rad/s.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct ReferenceRates<T> {
+    /// p_0.
+    pub p: T,
+    /// q_0.
+    pub q: T,
+    /// r_0.
+    pub r: T,
+}
+
+/// The linear model x' = A x + B u and the reference quantities behind it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LinearModel<T: Scalar> {
+    /// 9 x 9 system matrix.
+    pub a: SMatrix<T, 9, 9>,
+    /// 9 x 6 control matrix.
+    pub b: SMatrix<T, 9, 6>,
+    /// Reference body rates.
+    pub reference_rates: ReferenceRates<T>,
+    /// Dynamic pressure, Pa.
+    pub dynamic_pressure: T,
+    /// Mach number.
+    pub mach: T,
+    /// Gravity at the reference altitude, m/s^2.
+    pub gravity: T,
+    /// Radial distance, m.
+    pub radial_distance: T,
+    /// Lift, N.
+    pub lift: T,
+    /// Drag, N.
+    pub drag: T,
+    /// gamma_dot_0 used in a_gamma-V, rad/s.
+    pub flight_path_rate: T,
+}
+
+/// Why a model could not be built. Each variant names the offending input.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub enum ModelError {
+    /// An input was NaN or infinite.
+    NonFinite(&'static str),
+    /// An input that must be strictly positive was not.
+    NotPositive(&'static str),
+    /// |gamma_0| too close to 90 deg: tan(gamma_0) in (3.11) is unbounded.
+    VerticalFlightPath,
+}
+
+impl core::fmt::Display for ModelError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match self {
+            Self::NonFinite(field) => write!(f, "{field} is not a finite number"),
+            Self::NotPositive(field) => write!(f, "{field} must be positive"),
+            Self::VerticalFlightPath => {
+                write!(f, "flight-path angle within 0.1 deg of vertical: tan(gamma) unbounded")
+            }
+        }
+    }
+}
+
+fn check_finite<T: Scalar>(value: T, field: &'static str) -> Result<(), ModelError> {
+    if value.is_finite_value() {
+        Ok(())
+    } else {
+        Err(ModelError::NonFinite(field))
+    }
+}
+
+fn check_positive<T: Scalar>(value: T, field: &'static str) -> Result<(), ModelError> {
+    check_finite(value, field)?;
+    if value > T::zero() {
+        Ok(())
+    } else {
+        Err(ModelError::NotPositive(field))
+    }
+}
+
+fn validate<T: Scalar>(
+    vehicle: &Vehicle<T>,
+    reference: &ReferenceState<T>,
+    aero: &AeroDerivatives<T>,
+) -> Result<(), ModelError> {
+    check_positive(vehicle.mass.mass, "vehicle.mass")?;
+    check_positive(vehicle.mass.ixx, "vehicle.ixx")?;
+    check_positive(vehicle.mass.iyy, "vehicle.iyy")?;
+    check_positive(vehicle.mass.izz, "vehicle.izz")?;
+    check_positive(vehicle.reference.s_ref, "vehicle.s_ref")?;
+    check_positive(vehicle.reference.b_ref, "vehicle.b_ref")?;
+    check_positive(vehicle.reference.c_ref, "vehicle.c_ref")?;
+    check_positive(reference.velocity, "condition.velocity")?;
+    check_positive(reference.density, "condition.density")?;
+    check_positive(reference.speed_of_sound, "condition.speed_of_sound")?;
+    check_finite(reference.altitude, "condition.altitude")?;
+    check_finite(reference.flight_path_angle, "condition.gamma")?;
+    check_finite(reference.alpha, "condition.alpha")?;
+    check_finite(reference.beta, "condition.beta")?;
+    check_finite(reference.bank_angle, "condition.sigma")?;
+    if let FlightPathRate::Given(rate) = reference.flight_path_rate {
+        check_finite(rate, "condition.gamma_dot")?;
+    }
+    let fields = [
+        (aero.drag, "coefficients.cd"),
+        (aero.lift, "coefficients.cl"),
+        (aero.drag_alpha, "coefficients.cd_alpha"),
+        (aero.lift_alpha, "coefficients.cl_alpha"),
+        (aero.side_beta, "coefficients.cs_beta"),
+        (aero.pitch_alpha, "coefficients.cm_alpha"),
+        (aero.roll_beta, "coefficients.cl_beta"),
+        (aero.yaw_beta, "coefficients.cn_beta"),
+        (aero.drag_mach, "coefficients.cd_mach"),
+        (aero.lift_mach, "coefficients.cl_mach"),
+        (aero.pitch_mach, "coefficients.cm_mach"),
+        (aero.pitch_elevator, "coefficients.cm_delta_e"),
+        (aero.roll_aileron, "coefficients.cl_delta_a"),
+        (aero.yaw_aileron, "coefficients.cn_delta_a"),
+        (aero.yaw_rudder, "coefficients.cn_delta_r"),
+    ];
+    for (value, field) in fields {
+        check_finite(value, field)?;
+    }
+    let near_vertical = T::lit(89.9_f64.to_radians());
+    if reference.flight_path_angle.abs() > near_vertical {
+        return Err(ModelError::VerticalFlightPath);
+    }
+    Ok(())
+}
+
+/// Builds A, B and the reference rates.
+pub fn linearise<T: Scalar>(
+    vehicle: &Vehicle<T>,
+    reference: &ReferenceState<T>,
+    aero: &AeroDerivatives<T>,
+    planet: &Planet<T>,
+) -> Result<LinearModel<T>, ModelError> {
+    use state::*;
+    validate(vehicle, reference, aero)?;
+    let two = T::lit(2.0);
+    let m = vehicle.mass.mass;
+    let (s_ref, b_ref, c_ref) =
+        (vehicle.reference.s_ref, vehicle.reference.b_ref, vehicle.reference.c_ref);
+    let v0 = reference.velocity;
+    let r0 = planet.radial_distance(reference.altitude);
+    check_positive(r0, "condition.altitude (radial distance)")?;
+    let g0 = planet.gravity(reference.altitude);
+    let mach = v0 / reference.speed_of_sound;
+    let qbar = T::lit(0.5) * reference.density * v0 * v0;
+    let qs = qbar * s_ref;
+    let drag = qs * aero.drag;
+    let lift = qs * aero.lift;
+    let (sin_g, cos_g) = (reference.flight_path_angle.sin(), reference.flight_path_angle.cos());
+    let tan_g = sin_g / cos_g;
+    let (sin_s, cos_s) = (reference.bank_angle.sin(), reference.bank_angle.cos());
+    let (sin_a, cos_a) = (reference.alpha.sin(), reference.alpha.cos());
+    let mv = m * v0;
+    let mv2 = mv * v0;
+    let lift_over_mv = lift / mv;
+    let flight_path_rate = match reference.flight_path_rate {
+        FlightPathRate::Equilibrium => T::zero(),
+        FlightPathRate::Given(rate) => rate,
+        FlightPathRate::FromState => lift_over_mv * cos_s - (g0 / v0 - v0 / r0) * cos_g,
+    };
+    // dL/dV (at constant density) = (2 L0 + M0 C_L_M qbar S) / V0; likewise D.
+    let lift_v_numerator = mach * aero.lift_mach * qs + two * lift;
+    let drag_v_numerator = mach * aero.drag_mach * qs + two * drag;
+    // (L0 + M0 C_L_M qbar S): dL/dV minus the L0/V0 that the 1/V0 factor removes.
+    let lift_mach_plus_lift = (mach * aero.lift_mach + aero.lift) * qs;
+
+    let mut a = [[T::zero(); 9]; 9];
+    a[V][V] = -drag_v_numerator / mv;
+    a[V][GAMMA] = -g0 * cos_g;
+    a[V][R] = two * g0 / r0 * sin_g;
+    a[V][ALPHA] = -aero.drag_alpha * qs / m;
+
+    a[GAMMA][V] = (-flight_path_rate + two * v0 / r0 * cos_g) / v0 + cos_s / mv2 * lift_v_numerator;
+    a[GAMMA][GAMMA] = -(v0 / r0 - g0 / v0) * sin_g;
+    a[GAMMA][R] = (two * g0 / v0 - v0 / r0) * cos_g / r0;
+    a[GAMMA][ALPHA] = cos_s / mv * aero.lift_alpha * qs;
+    a[GAMMA][BETA] = -sin_s / mv * aero.side_beta * qs;
+    a[GAMMA][SIGMA] = -lift_over_mv * sin_s;
+
+    a[R][V] = sin_g;
+    a[R][GAMMA] = v0 * cos_g;
+
+    a[P][BETA] = aero.roll_beta * qs * b_ref / vehicle.mass.ixx;
+    a[Q][V] = mach / (vehicle.mass.iyy * v0) * aero.pitch_mach * qs * c_ref;
+    a[Q][ALPHA] = aero.pitch_alpha * qs * c_ref / vehicle.mass.iyy;
+    a[YAW_RATE][BETA] = aero.yaw_beta * qs * b_ref / vehicle.mass.izz;
+
+    a[ALPHA][V] = -g0 / (v0 * v0) * cos_g * cos_s - lift_mach_plus_lift / mv2;
+    a[ALPHA][GAMMA] = -g0 / v0 * sin_g * cos_s;
+    a[ALPHA][R] = -two * g0 / (r0 * v0) * cos_g * cos_s;
+    a[ALPHA][Q] = T::one();
+    a[ALPHA][ALPHA] = -aero.lift_alpha * qs / mv;
+    a[ALPHA][SIGMA] = -g0 / v0 * cos_g * sin_s;
+
+    a[BETA][V] = g0 / (v0 * v0) * cos_g * sin_s;
+    a[BETA][GAMMA] = g0 / v0 * sin_g * sin_s;
+    a[BETA][R] = two * g0 / (r0 * v0) * cos_g * sin_s;
+    a[BETA][P] = sin_a;
+    a[BETA][YAW_RATE] = -cos_a;
+    a[BETA][BETA] = -aero.side_beta * qs / mv;
+    a[BETA][SIGMA] = -g0 / v0 * cos_g * cos_s;
+
+    a[SIGMA][V] = tan_g * sin_s / mv2 * lift_mach_plus_lift;
+    a[SIGMA][GAMMA] = lift_over_mv * sin_s;
+    a[SIGMA][P] = -cos_a;
+    a[SIGMA][YAW_RATE] = -sin_a;
+    a[SIGMA][ALPHA] = tan_g * sin_s / mv * aero.lift_alpha * qs;
+    a[SIGMA][BETA] =
+        tan_g * cos_s / mv * aero.side_beta * qs - lift_over_mv + g0 / v0 * cos_g * cos_s;
+    a[SIGMA][SIGMA] = tan_g * cos_s * lift_over_mv;
+
+    let mut b = [[T::zero(); 6]; 9];
+    let (ixx, iyy, izz) = (vehicle.mass.ixx, vehicle.mass.iyy, vehicle.mass.izz);
+    b[P][control::AILERON] = aero.roll_aileron * qs * b_ref / ixx;
+    b[P][control::MOMENT_X] = T::one() / ixx;
+    b[Q][control::ELEVATOR] = aero.pitch_elevator * qs * c_ref / iyy;
+    b[Q][control::MOMENT_Y] = T::one() / iyy;
+    b[YAW_RATE][control::AILERON] = aero.yaw_aileron * qs * b_ref / izz;
+    b[YAW_RATE][control::RUDDER] = aero.yaw_rudder * qs * b_ref / izz;
+    b[YAW_RATE][control::MOMENT_Z] = T::one() / izz;
+
+    let c1 = g0 / v0 * cos_g * sin_s;
+    let c2 = lift_over_mv * tan_g * sin_s;
+    let reference_rates = ReferenceRates {
+        p: c1 * sin_a + c2 * cos_a,
+        q: lift_over_mv - g0 / v0 * cos_g * cos_s,
+        r: -c1 * cos_a + c2 * sin_a,
+    };
+
+    Ok(LinearModel {
+        a: rows_to_matrix(&a),
+        b: rows_to_matrix(&b),
+        reference_rates,
+        dynamic_pressure: qbar,
+        mach,
+        gravity: g0,
+        radial_distance: r0,
+        lift,
+        drag,
+        flight_path_rate,
+    })
+}
+
+fn rows_to_matrix<T: Scalar, const R: usize, const C: usize>(
+    rows: &[[T; C]; R],
+) -> SMatrix<T, R, C> {
+    SMatrix::from_fn(|i, j| rows.get(i).and_then(|row| row.get(j)).copied().unwrap_or_else(T::zero))
+}
+
+#[cfg(test)]
+pub(crate) mod tests {
+    use super::*;
+
+    /// Thesis Table 6.7: Mach 2.5, h 26.7 km, derivatives per degree there.
+    pub(crate) fn thesis_table_6_7() -> (Vehicle<f64>, ReferenceState<f64>, AeroDerivatives<f64>) {
+        let per_deg = 180.0 / core::f64::consts::PI;
+        let temperature = 223.35;
+        let a = (1.4 * 287.052_87 * temperature as f64).sqrt();
+        let reference = ReferenceState {
+            velocity: 2.5 * a,
+            altitude: 26_700.0,
+            density: 0.030_167_7,
+            speed_of_sound: a,
+            flight_path_angle: (-8.4f64).to_radians(),
+            alpha: 16.6f64.to_radians(),
+            beta: 0.0,
+            bank_angle: 55f64.to_radians(),
+            flight_path_rate: FlightPathRate::Equilibrium,
+        };
+        let aero = AeroDerivatives {
+            drag: 0.1954,
+            lift: 0.4014,
+            drag_alpha: 0.019 * per_deg,
+            lift_alpha: 0.033 * per_deg,
+            side_beta: -0.017_556 * per_deg,
+            pitch_alpha: 0.000_72 * per_deg,
+            roll_beta: -0.001_359_4 * per_deg,
+            yaw_beta: -0.000_484 * per_deg,
+            drag_mach: -0.04,
+            lift_mach: -0.1,
+            pitch_mach: 0.012,
+            ..AeroDerivatives::default()
+        };
+        (Vehicle::HORUS_2B, reference, aero)
+    }
+
+    /// Independent check of selected entries against Appendix A written out
+    /// by hand from the printed formulas (not from the code above).
+    #[test]
+    fn entries_match_appendix_a_formulas() {
+        let (vehicle, reference, aero) = thesis_table_6_7();
+        let model = linearise(&vehicle, &reference, &aero, &Planet::earth()).unwrap();
+        let m = vehicle.mass.mass;
+        let v = reference.velocity;
+        let qs = 0.5 * reference.density * v * v * 110.0;
+        let g = 3.986_004_418e14 / (6_378_137.0f64 + 26_700.0).powi(2);
+        let mach = 2.5;
+        let sg = reference.bank_angle;
+        let expect = [
+            ((state::V, state::V), -(mach * aero.drag_mach * qs + 2.0 * qs * aero.drag) / (m * v)),
+            ((state::ALPHA, state::ALPHA), -aero.lift_alpha * qs / (m * v)),
+            ((state::GAMMA, state::ALPHA), sg.cos() / (m * v) * aero.lift_alpha * qs),
+            ((state::Q, state::ALPHA), aero.pitch_alpha * qs * 23.0 / 769_210.0),
+            ((state::V, state::GAMMA), -g * reference.flight_path_angle.cos()),
+            ((state::SIGMA, state::P), -reference.alpha.cos()),
+            ((state::BETA, state::P), reference.alpha.sin()),
+        ];
+        for ((i, j), value) in expect {
+            let got = model.a[(i, j)];
+            assert!((got - value).abs() <= 1e-12 * value.abs().max(1e-30), "a[{i}][{j}]");
+        }
+        // Entries the thesis states are zero.
+        for (i, j) in [(state::R, state::R), (state::SIGMA, state::R), (state::SIGMA, state::Q)] {
+            assert_eq!(model.a[(i, j)], 0.0);
+        }
+        assert!((model.mach - 2.5).abs() < 1e-12);
+    }
+
+    #[test]
+    fn reference_rates_follow_3_12_to_3_16() {
+        let (vehicle, mut reference, aero) = thesis_table_6_7();
+        reference.bank_angle = 0.0;
+        let model = linearise(&vehicle, &reference, &aero, &Planet::earth()).unwrap();
+        // Wings level: c1 = c2 = 0, so p0 = r0 = 0 and q0 = L/(mV) - g cos(gamma)/V.
+        assert_eq!(model.reference_rates.p, 0.0);
+        assert_eq!(model.reference_rates.r, 0.0);
+        let expected_q = model.lift / (vehicle.mass.mass * reference.velocity)
+            - model.gravity / reference.velocity * reference.flight_path_angle.cos();
+        assert!((model.reference_rates.q - expected_q).abs() < 1e-15);
+    }
+
+    #[test]
+    fn flight_path_rate_from_state_enters_a_gamma_v() {
+        let (vehicle, mut reference, aero) = thesis_table_6_7();
+        let base = linearise(&vehicle, &reference, &aero, &Planet::earth()).unwrap();
+        reference.flight_path_rate = FlightPathRate::FromState;
+        let model = linearise(&vehicle, &reference, &aero, &Planet::earth()).unwrap();
+        let shift = model.a[(state::GAMMA, state::V)] - base.a[(state::GAMMA, state::V)];
+        assert!((shift + model.flight_path_rate / reference.velocity).abs() < 1e-15);
+        assert!(model.flight_path_rate != 0.0);
+    }
+
+    #[test]
+    fn invalid_inputs_name_the_field() {
+        let (mut vehicle, reference, mut aero) = thesis_table_6_7();
+        aero.lift_alpha = f64::NAN;
+        assert_eq!(
+            linearise(&vehicle, &reference, &aero, &Planet::earth()),
+            Err(ModelError::NonFinite("coefficients.cl_alpha"))
+        );
+        aero.lift_alpha = 1.0;
+        vehicle.mass.iyy = 0.0;
+        assert_eq!(
+            linearise(&vehicle, &reference, &aero, &Planet::earth()),
+            Err(ModelError::NotPositive("vehicle.iyy"))
+        );
+    }
+}
