@@ -189,6 +189,8 @@ pub struct AeroDerivatives<T> {
     pub roll_beta: T,
     /// dC_n/dbeta.
     pub yaw_beta: T,
+    /// dC_m/dbeta (static check only; the thesis model has no a_q-beta).
+    pub pitch_beta: T,
     /// dC_D/dM.
     pub drag_mach: T,
     /// dC_L/dM.
@@ -203,6 +205,51 @@ pub struct AeroDerivatives<T> {
     pub yaw_aileron: T,
     /// dC_n/ddelta_r.
     pub yaw_rudder: T,
+}
+
+impl<T: Copy> AeroDerivatives<T> {
+    /// Converts every field (e.g. f64 table output to f32 flight code).
+    pub fn map<U>(&self, convert: impl Fn(T) -> U) -> AeroDerivatives<U> {
+        AeroDerivatives {
+            drag: convert(self.drag),
+            lift: convert(self.lift),
+            drag_alpha: convert(self.drag_alpha),
+            lift_alpha: convert(self.lift_alpha),
+            side_beta: convert(self.side_beta),
+            pitch_alpha: convert(self.pitch_alpha),
+            roll_beta: convert(self.roll_beta),
+            yaw_beta: convert(self.yaw_beta),
+            pitch_beta: convert(self.pitch_beta),
+            drag_mach: convert(self.drag_mach),
+            lift_mach: convert(self.lift_mach),
+            pitch_mach: convert(self.pitch_mach),
+            pitch_elevator: convert(self.pitch_elevator),
+            roll_aileron: convert(self.roll_aileron),
+            yaw_aileron: convert(self.yaw_aileron),
+            yaw_rudder: convert(self.yaw_rudder),
+        }
+    }
+}
+
+impl<T: Copy> ReferenceState<T> {
+    /// Converts every field.
+    pub fn map<U>(&self, convert: impl Fn(T) -> U) -> ReferenceState<U> {
+        ReferenceState {
+            velocity: convert(self.velocity),
+            altitude: convert(self.altitude),
+            density: convert(self.density),
+            speed_of_sound: convert(self.speed_of_sound),
+            flight_path_angle: convert(self.flight_path_angle),
+            alpha: convert(self.alpha),
+            beta: convert(self.beta),
+            bank_angle: convert(self.bank_angle),
+            flight_path_rate: match self.flight_path_rate {
+                FlightPathRate::Equilibrium => FlightPathRate::Equilibrium,
+                FlightPathRate::Given(rate) => FlightPathRate::Given(convert(rate)),
+                FlightPathRate::FromState => FlightPathRate::FromState,
+            },
+        }
+    }
 }
 
 /// Reference body rates (3.12)-(3.16), rad/s.
@@ -315,6 +362,7 @@ fn validate<T: Scalar>(
         (aero.pitch_alpha, "coefficients.cm_alpha"),
         (aero.roll_beta, "coefficients.cl_beta"),
         (aero.yaw_beta, "coefficients.cn_beta"),
+        (aero.pitch_beta, "coefficients.cm_beta"),
         (aero.drag_mach, "coefficients.cd_mach"),
         (aero.lift_mach, "coefficients.cl_mach"),
         (aero.pitch_mach, "coefficients.cm_mach"),
@@ -463,8 +511,8 @@ pub(crate) mod tests {
     /// Thesis Table 6.7: Mach 2.5, h 26.7 km, derivatives per degree there.
     pub(crate) fn thesis_table_6_7() -> (Vehicle<f64>, ReferenceState<f64>, AeroDerivatives<f64>) {
         let per_deg = 180.0 / core::f64::consts::PI;
-        let temperature = 223.35;
-        let a = (1.4 * 287.052_87 * temperature as f64).sqrt();
+        let temperature: f64 = 223.35;
+        let a = (1.4 * 287.052_87 * temperature).sqrt();
         let reference = ReferenceState {
             velocity: 2.5 * a,
             altitude: 26_700.0,
