@@ -63,7 +63,12 @@ pub fn analyse_point<T: Scalar>(
     let model = model::linearise(vehicle, reference, aero, planet)?;
     let decomposition = eigen::decompose(&model.a, options)?;
     let modes = analyse_modes(&decomposition, reference.velocity);
-    Ok(PointAnalysis { model, decomposition, modes, static_stability: static_stability(aero) })
+    Ok(PointAnalysis {
+        model,
+        decomposition,
+        modes,
+        static_stability: static_stability(aero),
+    })
 }
 
 #[cfg(test)]
@@ -78,8 +83,14 @@ mod tests {
         let vehicle = Vehicle::<T>::from_f64(&v);
         let reference = r.map(T::lit);
         let aero = a.map(T::lit);
-        analyse_point(&vehicle, &reference, &aero, &Planet::earth(), &EigenOptions::default())
-            .unwrap()
+        analyse_point(
+            &vehicle,
+            &reference,
+            &aero,
+            &Planet::earth(),
+            &EigenOptions::default(),
+        )
+        .unwrap()
     }
 
     /// Thesis Table 6.8 (its own output for the Table 6.7 input):
@@ -95,8 +106,13 @@ mod tests {
     ];
 
     /// Mooij 1997 (thesis Table 6.9), a fuller model: 12 % tolerance.
-    const TABLE_6_9: [(f64, f64); 5] =
-        [(-1.0884, 0.0), (0.9518, 0.0), (0.0392, 1.343), (0.0401, 0.0), (-0.0213, 0.0146)];
+    const TABLE_6_9: [(f64, f64); 5] = [
+        (-1.0884, 0.0),
+        (0.9518, 0.0),
+        (0.0392, 1.343),
+        (0.0401, 0.0),
+        (-0.0213, 0.0146),
+    ];
 
     fn closest<T: Scalar>(analysis: &PointAnalysis<T>, re: f64, im: f64) -> (f64, ModeLabel, bool) {
         analysis
@@ -127,11 +143,19 @@ mod tests {
         for (re, im) in TABLE_6_9 {
             let (distance, _, stable) = closest(&analysis, re, im);
             let magnitude = (re * re + im * im).sqrt();
-            assert!(distance / magnitude < 0.12, "Mooij {re}+{im}i: {:.2} %", 100.0 * distance / magnitude);
+            assert!(
+                distance / magnitude < 0.12,
+                "Mooij {re}+{im}i: {:.2} %",
+                100.0 * distance / magnitude
+            );
             assert_eq!(stable, re < 0.0);
         }
         // Periodic/aperiodic character: exactly two complex pairs, five real roots.
-        let periodic: Vec<_> = analysis.modes.iter().filter(|m| m.characteristics.period.is_some()).collect();
+        let periodic: Vec<_> = analysis
+            .modes
+            .iter()
+            .filter(|m| m.characteristics.period.is_some())
+            .collect();
         assert_eq!(periodic.len(), 2);
         assert_eq!(analysis.modes.len(), 7);
     }
@@ -152,11 +176,20 @@ mod tests {
     fn wings_level_modes_are_decoupled() {
         let (vehicle, mut reference, aero) = thesis_table_6_7();
         reference.bank_angle = 0.0;
-        let a = analyse_point(&vehicle, &reference, &aero, &Planet::earth(), &EigenOptions::default())
-            .unwrap();
+        let a = analyse_point(
+            &vehicle,
+            &reference,
+            &aero,
+            &Planet::earth(),
+            &EigenOptions::default(),
+        )
+        .unwrap();
         for m in &a.modes {
             assert!(
-                !matches!(m.label, ModeLabel::PeriodicPitchRoll | ModeLabel::PitchRollDivergence),
+                !matches!(
+                    m.label,
+                    ModeLabel::PeriodicPitchRoll | ModeLabel::PitchRollDivergence
+                ),
                 "{:?} at sigma = 0",
                 m.label
             );

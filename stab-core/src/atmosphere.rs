@@ -140,7 +140,11 @@ mod tests {
             assert!(rel(s.temperature, t) < 2e-5, "T at {h}: {}", s.temperature);
             assert!(rel(s.pressure, p) < 2e-5, "p at {h}: {}", s.pressure);
             assert!(rel(s.density, rho) < 2e-5, "rho at {h}: {}", s.density);
-            assert!(rel(s.speed_of_sound, a) < 2e-5, "a at {h}: {}", s.speed_of_sound);
+            assert!(
+                rel(s.speed_of_sound, a) < 2e-5,
+                "a at {h}: {}",
+                s.speed_of_sound
+            );
         }
     }
 
@@ -168,7 +172,10 @@ mod tests {
     fn rejects_bad_altitudes() {
         assert_eq!(us76(f64::NAN), Err(AtmosphereError::NonFiniteAltitude));
         assert!(matches!(us76(-1.0f64), Err(AtmosphereError::OutOfRange(_))));
-        assert!(matches!(us76(86_001.0f64), Err(AtmosphereError::OutOfRange(_))));
+        assert!(matches!(
+            us76(86_001.0f64),
+            Err(AtmosphereError::OutOfRange(_))
+        ));
         let f = us76(20_000.0f32).unwrap();
         assert!(rel(f64::from(f.density), 0.088_909_9) < 1e-5);
     }

@@ -20,7 +20,10 @@ pub struct Planet<T> {
 impl<T: Scalar> Planet<T> {
     /// The Earth of horus-2b.md.
     pub fn earth() -> Self {
-        Self { radius: T::lit(EARTH_RADIUS), mu: T::lit(EARTH_MU) }
+        Self {
+            radius: T::lit(EARTH_RADIUS),
+            mu: T::lit(EARTH_MU),
+        }
     }
 
     /// Distance from the planet centre at an altitude, m.

@@ -107,8 +107,17 @@ pub struct Vehicle<T> {
 impl Vehicle<f64> {
     /// HORUS-2B entry configuration (horus-2b.md).
     pub const HORUS_2B: Self = Self {
-        mass: MassProperties { mass: 26_029.2, ixx: 119_180.0, iyy: 769_210.0, izz: 805_450.0 },
-        reference: ReferenceGeometry { s_ref: 110.0, b_ref: 13.0, c_ref: 23.0 },
+        mass: MassProperties {
+            mass: 26_029.2,
+            ixx: 119_180.0,
+            iyy: 769_210.0,
+            izz: 805_450.0,
+        },
+        reference: ReferenceGeometry {
+            s_ref: 110.0,
+            b_ref: 13.0,
+            c_ref: 23.0,
+        },
     };
 }
 
@@ -307,7 +316,10 @@ impl core::fmt::Display for ModelError {
             Self::NonFinite(field) => write!(f, "{field} is not a finite number"),
             Self::NotPositive(field) => write!(f, "{field} must be positive"),
             Self::VerticalFlightPath => {
-                write!(f, "flight-path angle within 0.1 deg of vertical: tan(gamma) unbounded")
+                write!(
+                    f,
+                    "flight-path angle within 0.1 deg of vertical: tan(gamma) unbounded"
+                )
             }
         }
     }
@@ -392,8 +404,11 @@ pub fn linearise<T: Scalar>(
     validate(vehicle, reference, aero)?;
     let two = T::lit(2.0);
     let m = vehicle.mass.mass;
-    let (s_ref, b_ref, c_ref) =
-        (vehicle.reference.s_ref, vehicle.reference.b_ref, vehicle.reference.c_ref);
+    let (s_ref, b_ref, c_ref) = (
+        vehicle.reference.s_ref,
+        vehicle.reference.b_ref,
+        vehicle.reference.c_ref,
+    );
     let v0 = reference.velocity;
     let r0 = planet.radial_distance(reference.altitude);
     check_positive(r0, "condition.altitude (radial distance)")?;
@@ -403,7 +418,10 @@ pub fn linearise<T: Scalar>(
     let qs = qbar * s_ref;
     let drag = qs * aero.drag;
     let lift = qs * aero.lift;
-    let (sin_g, cos_g) = (reference.flight_path_angle.sin(), reference.flight_path_angle.cos());
+    let (sin_g, cos_g) = (
+        reference.flight_path_angle.sin(),
+        reference.flight_path_angle.cos(),
+    );
     let tan_g = sin_g / cos_g;
     let (sin_s, cos_s) = (reference.bank_angle.sin(), reference.bank_angle.cos());
     let (sin_a, cos_a) = (reference.alpha.sin(), reference.alpha.cos());
@@ -501,7 +519,12 @@ pub fn linearise<T: Scalar>(
 fn rows_to_matrix<T: Scalar, const R: usize, const C: usize>(
     rows: &[[T; C]; R],
 ) -> SMatrix<T, R, C> {
-    SMatrix::from_fn(|i, j| rows.get(i).and_then(|row| row.get(j)).copied().unwrap_or_else(T::zero))
+    SMatrix::from_fn(|i, j| {
+        rows.get(i)
+            .and_then(|row| row.get(j))
+            .copied()
+            .unwrap_or_else(T::zero)
+    })
 }
 
 #[cfg(test)]
@@ -554,20 +577,42 @@ pub(crate) mod tests {
         let mach = 2.5;
         let sg = reference.bank_angle;
         let expect = [
-            ((state::V, state::V), -(mach * aero.drag_mach * qs + 2.0 * qs * aero.drag) / (m * v)),
-            ((state::ALPHA, state::ALPHA), -aero.lift_alpha * qs / (m * v)),
-            ((state::GAMMA, state::ALPHA), sg.cos() / (m * v) * aero.lift_alpha * qs),
-            ((state::Q, state::ALPHA), aero.pitch_alpha * qs * 23.0 / 769_210.0),
-            ((state::V, state::GAMMA), -g * reference.flight_path_angle.cos()),
+            (
+                (state::V, state::V),
+                -(mach * aero.drag_mach * qs + 2.0 * qs * aero.drag) / (m * v),
+            ),
+            (
+                (state::ALPHA, state::ALPHA),
+                -aero.lift_alpha * qs / (m * v),
+            ),
+            (
+                (state::GAMMA, state::ALPHA),
+                sg.cos() / (m * v) * aero.lift_alpha * qs,
+            ),
+            (
+                (state::Q, state::ALPHA),
+                aero.pitch_alpha * qs * 23.0 / 769_210.0,
+            ),
+            (
+                (state::V, state::GAMMA),
+                -g * reference.flight_path_angle.cos(),
+            ),
             ((state::SIGMA, state::P), -reference.alpha.cos()),
             ((state::BETA, state::P), reference.alpha.sin()),
         ];
         for ((i, j), value) in expect {
             let got = model.a[(i, j)];
-            assert!((got - value).abs() <= 1e-12 * value.abs().max(1e-30), "a[{i}][{j}]");
+            assert!(
+                (got - value).abs() <= 1e-12 * value.abs().max(1e-30),
+                "a[{i}][{j}]"
+            );
         }
         // Entries the thesis states are zero.
-        for (i, j) in [(state::R, state::R), (state::SIGMA, state::R), (state::SIGMA, state::Q)] {
+        for (i, j) in [
+            (state::R, state::R),
+            (state::SIGMA, state::R),
+            (state::SIGMA, state::Q),
+        ] {
             assert_eq!(model.a[(i, j)], 0.0);
         }
         assert!((model.mach - 2.5).abs() < 1e-12);

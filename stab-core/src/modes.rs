@@ -177,7 +177,11 @@ impl<T: Scalar> MotionCharacteristics<T> {
         } else {
             -lambda.re / natural_frequency
         };
-        let period = if is_real { None } else { Some(T::two_pi() / lambda.im.abs()) };
+        let period = if is_real {
+            None
+        } else {
+            Some(T::two_pi() / lambda.im.abs())
+        };
         Self {
             re: lambda.re,
             im: lambda.im.abs(),
@@ -247,7 +251,10 @@ fn divide<T: Scalar>(a: Complex<T>, b: Complex<T>) -> Complex<T> {
     if d == T::zero() {
         return Complex::new(T::zero(), T::zero());
     }
-    Complex::new((a.re * b.re + a.im * b.im) / d, (a.im * b.re - a.re * b.im) / d)
+    Complex::new(
+        (a.re * b.re + a.im * b.im) / d,
+        (a.im * b.re - a.re * b.im) / d,
+    )
 }
 
 /// Dimensionless angle-equivalent scale of each state (see module docs).
@@ -267,12 +274,25 @@ fn shape_of<T: Scalar, const N: usize>(
     index: usize,
     velocity: T,
 ) -> ([ShapeEntry<T>; state::COUNT], T) {
-    let zero = ShapeEntry { modulus: T::zero(), phase: T::zero(), dominance: T::zero() };
+    let zero = ShapeEntry {
+        modulus: T::zero(),
+        phase: T::zero(),
+        dominance: T::zero(),
+    };
     let mut shape = [zero; state::COUNT];
-    let lambda = decomposition.values.get(index).copied().unwrap_or_else(czero);
+    let lambda = decomposition
+        .values
+        .get(index)
+        .copied()
+        .unwrap_or_else(czero);
     let scale = dominance_scale(velocity, modulus(lambda));
-    let component =
-        |k: usize| decomposition.vectors.get((k, index)).copied().unwrap_or_else(czero);
+    let component = |k: usize| {
+        decomposition
+            .vectors
+            .get((k, index))
+            .copied()
+            .unwrap_or_else(czero)
+    };
     let pivot = (0..state::COUNT)
         .max_by(|&i, &j| {
             modulus(component(i))
@@ -295,7 +315,11 @@ fn shape_of<T: Scalar, const N: usize>(
         }
     }
     let pick = |k: usize| shape.get(k).map(|e| e.dominance).unwrap_or_else(T::zero);
-    let norm = |ks: &[usize]| ks.iter().map(|&k| pick(k) * pick(k)).fold(T::zero(), |a, b| a + b);
+    let norm = |ks: &[usize]| {
+        ks.iter()
+            .map(|&k| pick(k) * pick(k))
+            .fold(T::zero(), |a, b| a + b)
+    };
     let lateral = norm(&[state::BETA, state::SIGMA, state::P, state::YAW_RATE]).sqrt();
     let longitudinal = norm(&[state::GAMMA, state::ALPHA, state::Q]).sqrt();
     let ratio = if longitudinal > T::zero() {
@@ -343,7 +367,11 @@ pub fn analyse_modes<T: Scalar>(
     velocity: T,
 ) -> ModeSet<T> {
     let mut modes = ModeSet::new();
-    let largest = decomposition.values.iter().map(|&z| modulus(z)).fold(T::zero(), T::max);
+    let largest = decomposition
+        .values
+        .iter()
+        .map(|&z| modulus(z))
+        .fold(T::zero(), T::max);
     let neutral_limit = largest * T::lit(NEUTRAL_RELATIVE);
     for (index, &lambda) in decomposition.values.iter().enumerate() {
         if lambda.im < T::zero() {

@@ -75,7 +75,11 @@ fn judge<T: Scalar>(value: T, preferred: PreferredSign) -> JudgedDerivative<T> {
             _ => Verdict::Unstable,
         }
     };
-    JudgedDerivative { value, preferred, verdict }
+    JudgedDerivative {
+        value,
+        preferred,
+        verdict,
+    }
 }
 
 /// Judges the static derivatives of thesis 3.3.
@@ -155,10 +159,18 @@ pub fn solve_trim<T: Scalar, E>(
     let at_lower = fa.widen();
     let mut bracket = None;
     for k in 1..=TRIM_SCAN_SAMPLES {
-        let b = if k == TRIM_SCAN_SAMPLES { upper } else { lower + step * T::lit(f64::from(k)) };
+        let b = if k == TRIM_SCAN_SAMPLES {
+            upper
+        } else {
+            lower + step * T::lit(f64::from(k))
+        };
         let fb = eval(b, &mut evaluations)?;
         if fa == T::zero() {
-            return Ok(Trim { value: a, residual: fa, evaluations });
+            return Ok(Trim {
+                value: a,
+                residual: fa,
+                evaluations,
+            });
         }
         if (fa < T::zero()) != (fb < T::zero()) || fb == T::zero() {
             bracket = Some((a, fa, b, fb));
@@ -168,14 +180,21 @@ pub fn solve_trim<T: Scalar, E>(
         fa = fb;
     }
     let Some((mut a, mut fa, mut b, mut fb)) = bracket else {
-        return Err(TrimError::NoTrimWithinLimits { at_lower, at_upper: fa.widen() });
+        return Err(TrimError::NoTrimWithinLimits {
+            at_lower,
+            at_upper: fa.widen(),
+        });
     };
     let mut side = 0i8;
     for _ in 0..TRIM_MAX_REFINEMENTS {
         let x = (a * fb - b * fa) / (fb - fa);
         let fx = eval(x, &mut evaluations)?;
         if fx == T::zero() || (b - a).abs() <= tolerance {
-            return Ok(Trim { value: x, residual: fx, evaluations });
+            return Ok(Trim {
+                value: x,
+                residual: fx,
+                evaluations,
+            });
         }
         if (fx < T::zero()) == (fb < T::zero()) {
             b = x;
@@ -193,8 +212,16 @@ pub fn solve_trim<T: Scalar, E>(
             side = 1;
         }
         if (b - a).abs() <= tolerance {
-            let (value, residual) = if fa.abs() < fb.abs() { (a, fa) } else { (b, fb) };
-            return Ok(Trim { value, residual, evaluations });
+            let (value, residual) = if fa.abs() < fb.abs() {
+                (a, fa)
+            } else {
+                (b, fb)
+            };
+            return Ok(Trim {
+                value,
+                residual,
+                evaluations,
+            });
         }
     }
     Err(TrimError::NoConvergence)
@@ -224,7 +251,10 @@ mod tests {
         assert!(matches!(err, TrimError::NoTrimWithinLimits { .. }));
         let err = solve_trim(|_x: f64| Err::<f64, _>("table"), -0.3, 0.3, 1e-9).unwrap_err();
         assert_eq!(err, TrimError::Evaluation("table"));
-        assert_eq!(solve_trim(|x: f64| Ok::<_, ()>(x), 1.0, -1.0, 1e-9), Err(TrimError::InvalidLimits));
+        assert_eq!(
+            solve_trim(|x: f64| Ok::<_, ()>(x), 1.0, -1.0, 1e-9),
+            Err(TrimError::InvalidLimits)
+        );
     }
 
     /// Thesis 3.3: C_m_alpha < 0, C_l_beta < 0, C_n_beta > 0 are stabilising.
