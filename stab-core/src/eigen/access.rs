@@ -1,0 +1,191 @@
+//! Non-panicking element access, machine constants and small complex helpers
+//! shared by the eigen-decomposition steps.
+//!
+//! Library code may not index with `[]` (it could panic), so every step goes
+//! through [`at`] and [`put`]. An out-of-range access reads zero and drops the
+//! write; in unit-test builds it is also counted, and every eigen unit test
+//! asserts the count stays zero, which proves the fallback never fires.
+
+use crate::Scalar;
+use nalgebra::{Complex, SMatrix};
+
+#[cfg(test)]
+pub(super) static OUT_OF_RANGE: core::sync::atomic::AtomicUsize =
+    core::sync::atomic::AtomicUsize::new(0);
+
+#[inline(always)]
+fn note_out_of_range() {
+    #[cfg(test)]
+    OUT_OF_RANGE.fetch_add(1, core::sync::atomic::Ordering::Relaxed);
+}
+
+/// Reads element (row, col), or zero when out of range.
+#[inline(always)]
+pub(super) fn at<T: Scalar, const N: usize>(m: &SMatrix<T, N, N>, row: usize, col: usize) -> T {
+    match m.get((row, col)) {
+        Some(v) => *v,
+        None => {
+            note_out_of_range();
+            T::zero()
+        }
+    }
+}
+
+/// Writes element (row, col); out-of-range writes are dropped.
+#[inline(always)]
+pub(super) fn put<T: Scalar, const N: usize>(
+    m: &mut SMatrix<T, N, N>,
+    row: usize,
+    col: usize,
+    value: T,
+) {
+    match m.get_mut((row, col)) {
+        Some(v) => *v = value,
+        None => note_out_of_range(),
+    }
+}
+
+/// Reads a slot of a real array, or zero when out of range.
+#[inline(always)]
+pub(super) fn get<T: Scalar>(v: &[T], i: usize) -> T {
+    match v.get(i) {
+        Some(x) => *x,
+        None => {
+            note_out_of_range();
+            T::zero()
+        }
+    }
+}
+
+/// Reads a slot of a complex array, or zero when out of range.
+#[inline(always)]
+pub(super) fn cget<T: Scalar>(v: &[Complex<T>], i: usize) -> Complex<T> {
+    match v.get(i) {
+        Some(x) => *x,
+        None => {
+            note_out_of_range();
+            czero()
+        }
+    }
+}
+
+/// Writes a slot of a fixed array; out-of-range writes are dropped.
+#[inline(always)]
+pub(super) fn set<T>(v: &mut [T], i: usize, value: T) {
+    match v.get_mut(i) {
+        Some(x) => *x = value,
+        None => note_out_of_range(),
+    }
+}
+
+/// Rounding unit as LAPACK's `dlamch('P')` (= eps * base).
+#[inline(always)]
+pub(super) fn ulp<T: Scalar>() -> T {
+    T::EPS
+}
+
+/// Smallest positive normalised number (`dlamch('S')`).
+#[inline(always)]
+pub(super) fn safe_min<T: Scalar>() -> T {
+    // `Scalar` exposes no minimum; the two implementors are told apart by EPS.
+    if T::EPS.widen() > 1e-10 {
+        T::lit(f64::from(f32::MIN_POSITIVE))
+    } else {
+        T::lit(f64::MIN_POSITIVE)
+    }
+}
+
+/// Exact power of two `2^k` (k within the exponent range of `T`).
+#[inline(always)]
+pub(super) fn pow2<T: Scalar>(k: i32) -> T {
+    T::lit(libm::ldexp(1.0, k))
+}
+
+/// Fortran `SIGN(a, b)`: |a| with the sign of b (b = 0 counts as positive).
+#[inline(always)]
+pub(super) fn sign<T: Scalar>(a: T, b: T) -> T {
+    if b >= T::zero() {
+        a.abs()
+    } else {
+        -a.abs()
+    }
+}
+
+/// `sqrt(x^2 + y^2)` without needless overflow or underflow.
+#[inline]
+pub(super) fn hypot<T: Scalar>(x: T, y: T) -> T {
+    let (xa, ya) = (x.abs(), y.abs());
+    let w = xa.max(ya);
+    let z = xa.min(ya);
+    if z == T::zero() || w > safe_max::<T>() {
+        w
+    } else {
+        let r = z / w;
+        w * (T::one() + r * r).sqrt()
+    }
+}
+
+/// Largest finite value.
+#[inline(always)]
+pub(super) fn safe_max<T: Scalar>() -> T {
+    T::max_value().unwrap_or_else(|| T::one() / safe_min::<T>())
+}
+
+/// Euclidean norm of a slice, scaled so it neither overflows nor underflows.
+pub(super) fn norm2<T: Scalar>(x: &[T]) -> T {
+    let scale = x.iter().fold(T::zero(), |m, v| m.max(v.abs()));
+    if scale == T::zero() || !scale.is_finite_value() {
+        return scale;
+    }
+    let sum = x.iter().fold(T::zero(), |s, v| {
+        let r = *v / scale;
+        s + r * r
+    });
+    scale * sum.sqrt()
+}
+
+/// `|re| + |im|`, the cheap complex magnitude LAPACK uses for pivoting and scaling.
+#[inline(always)]
+pub(super) fn abs1<T: Scalar>(z: Complex<T>) -> T {
+    z.re.abs() + z.im.abs()
+}
+
+#[inline(always)]
+pub(super) fn cadd<T: Scalar>(a: Complex<T>, b: Complex<T>) -> Complex<T> {
+    Complex::new(a.re + b.re, a.im + b.im)
+}
+
+#[inline(always)]
+pub(super) fn csub<T: Scalar>(a: Complex<T>, b: Complex<T>) -> Complex<T> {
+    Complex::new(a.re - b.re, a.im - b.im)
+}
+
+#[inline(always)]
+pub(super) fn cmul<T: Scalar>(a: Complex<T>, b: Complex<T>) -> Complex<T> {
+    Complex::new(a.re * b.re - a.im * b.im, a.re * b.im + a.im * b.re)
+}
+
+#[inline(always)]
+pub(super) fn cscale<T: Scalar>(a: Complex<T>, s: T) -> Complex<T> {
+    Complex::new(a.re * s, a.im * s)
+}
+
+/// Complex division by Smith's algorithm (avoids forming |b|^2, which would
+/// overflow or underflow far earlier than the quotient itself).
+#[inline]
+pub(super) fn cdiv<T: Scalar>(a: Complex<T>, b: Complex<T>) -> Complex<T> {
+    if b.im.abs() <= b.re.abs() {
+        let r = b.im / b.re;
+        let d = b.re + b.im * r;
+        Complex::new((a.re + a.im * r) / d, (a.im - a.re * r) / d)
+    } else {
+        let r = b.re / b.im;
+        let d = b.im + b.re * r;
+        Complex::new((a.re * r + a.im) / d, (a.im * r - a.re) / d)
+    }
+}
+
+#[inline(always)]
+pub(super) fn czero<T: Scalar>() -> Complex<T> {
+    Complex::new(T::zero(), T::zero())
+}

@@ -1,0 +1,181 @@
+//! Bounded real non-symmetric eigen-decomposition for small fixed-size
+//! matrices (the 9-state re-entry model), without heap or panics.
+//!
+//! # Algorithm
+//! The `dgeev` pipeline of LAPACK, re-implemented for `SMatrix<T, N, N>`:
+//! 1. input check (NaN/inf -> [`EigenError::NonFiniteInput`]) and exact
+//!    power-of-two scaling of A into `[sqrt(safmin)/eps, eps/sqrt(safmin)]`
+//!    when its largest entry lies outside (as `dgeev`), undone on the values;
+//! 2. optional diagonal balancing, Parlett-Reinsch with powers of two
+//!    ([`balance`](self) module; no permutation step);
+//! 3. Householder reduction to Hessenberg form, Q accumulated;
+//! 4. Francis implicit double-shift QR (`dlahqr`): Ahues-Tisseur deflation,
+//!    exceptional shifts after 10 and 20 stalled sweeps, at most
+//!    `max_iterations_per_eigenvalue` sweeps per deflation, 2x2 blocks
+//!    standardised (`dlanv2`) to real Schur form `A = Q T Q^T`;
+//! 5. right eigenvectors of T by back-substitution (`dtrevc`: tiny pivots
+//!    perturbed to `eps |lambda|`, overflow-safe rescaling), back-transformed
+//!    by Q and the balancing diagonal, normalised to unit 2-norm with the
+//!    largest component real.
+//!
+//! Every loop is bounded; non-convergence is an `Err`, as is any non-finite
+//! result ([`EigenError::NonFiniteResult`], not observed in testing).
+//!
+//! # Accuracy (measured against LAPACK `dgeevx`, see `tests/tests/eigen_vs_lapack.rs`)
+//! f64 agrees with LAPACK to 1e-10 relative for well-conditioned eigenvalues
+//! and within LAPACK's own first-order error bound otherwise; residuals
+//! `||A v - lambda v|| / (||A||_F ||v||)` are a few eps. f32 figures per
+//! matrix class are listed in that test file.
+
+mod access;
+mod balance;
+mod hessenberg;
+mod schur;
+mod standardize;
+mod vectors;
+
+#[cfg(test)]
+mod tests;
+
+use crate::Scalar;
+use access::{pow2, safe_min, ulp};
+use nalgebra::{Complex, SMatrix};
+
+/// Why a decomposition failed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub enum EigenError {
+    /// The input held NaN or infinity.
+    NonFiniteInput,
+    /// QR iteration did not converge within the iteration budget.
+    NoConvergence {
+        /// Index of the eigenvalue that was being deflated.
+        index: usize,
+        /// Iterations spent in total.
+        iterations: u32,
+    },
+    /// A computed eigenvalue or eigenvector component was not finite (only
+    /// possible when eigenvalues exceed the range of the type).
+    NonFiniteResult,
+}
+
+/// Iteration limits and switches.
+#[derive(Debug, Clone, Copy)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct EigenOptions {
+    /// Maximum QR sweeps per deflation of one or two eigenvalues (EISPACK
+    /// and LAPACK use 30).
+    pub max_iterations_per_eigenvalue: u32,
+    /// Apply diagonal balancing first.
+    pub balance: bool,
+}
+
+impl Default for EigenOptions {
+    fn default() -> Self {
+        Self { max_iterations_per_eigenvalue: 30, balance: true }
+    }
+}
+
+/// Eigenvalues and right eigenvectors of a real N x N matrix.
+#[derive(Debug, Clone)]
+pub struct EigenDecomposition<T: Scalar, const N: usize> {
+    /// Eigenvalues; complex pairs are adjacent, positive imaginary part first.
+    pub values: [Complex<T>; N],
+    /// Column k is the right eigenvector of `values[k]`, unit 2-norm, largest
+    /// component real and positive.
+    pub vectors: SMatrix<Complex<T>, N, N>,
+    /// Total QR iterations used.
+    pub iterations: u32,
+}
+
+/// Eigenvalues and right eigenvectors of `a`.
+///
+/// Eigenvalues appear in the order of the real Schur form's diagonal (no
+/// sorting); a complex pair is adjacent with the positive imaginary part first
+/// and its vectors are complex conjugates.
+pub fn decompose<T: Scalar, const N: usize>(
+    a: &SMatrix<T, N, N>,
+    options: &EigenOptions,
+) -> Result<EigenDecomposition<T, N>, EigenError> {
+    let mut prepared = prepare(a, options)?;
+    let mut q = SMatrix::<T, N, N>::identity();
+    hessenberg::reduce(&mut prepared.h, Some(&mut q));
+    let job = schur::SchurJob { want_t: true, budget: options.max_iterations_per_eigenvalue };
+    let (mut values, iterations) = schur::schur(&mut prepared.h, Some(&mut q), job)?;
+    let mut vectors = SMatrix::<Complex<T>, N, N>::from_element(Complex::new(T::zero(), T::zero()));
+    vectors::eigenvectors(&prepared.h, &q, &prepared.balance, &mut vectors);
+    unscale(&mut values, prepared.scale);
+    let finite = |z: &Complex<T>| z.re.is_finite_value() && z.im.is_finite_value();
+    if !values.iter().all(finite) || !vectors.iter().all(finite) {
+        return Err(EigenError::NonFiniteResult);
+    }
+    Ok(EigenDecomposition { values, vectors, iterations })
+}
+
+/// Eigenvalues of `a` only (no Schur vectors, no full T: about half the work
+/// of [`decompose`]). Same order and pairing convention as [`decompose`].
+pub fn eigenvalues<T: Scalar, const N: usize>(
+    a: &SMatrix<T, N, N>,
+    options: &EigenOptions,
+) -> Result<[Complex<T>; N], EigenError> {
+    let mut prepared = prepare(a, options)?;
+    hessenberg::reduce(&mut prepared.h, None);
+    let job = schur::SchurJob { want_t: false, budget: options.max_iterations_per_eigenvalue };
+    let (mut values, _) = schur::schur(&mut prepared.h, None, job)?;
+    unscale(&mut values, prepared.scale);
+    if !values.iter().all(|z| z.re.is_finite_value() && z.im.is_finite_value()) {
+        return Err(EigenError::NonFiniteResult);
+    }
+    Ok(values)
+}
+
+/// The working matrix after range scaling and balancing.
+struct Prepared<T: Scalar, const N: usize> {
+    h: SMatrix<T, N, N>,
+    /// A was multiplied by this power of two.
+    scale: T,
+    /// Balancing diagonal D (`h = D^-1 (scale A) D`).
+    balance: [T; N],
+}
+
+fn prepare<T: Scalar, const N: usize>(
+    a: &SMatrix<T, N, N>,
+    options: &EigenOptions,
+) -> Result<Prepared<T, N>, EigenError> {
+    if !a.iter().all(|v| v.is_finite_value()) {
+        return Err(EigenError::NonFiniteInput);
+    }
+    let mut h = *a;
+    let scale = range_scale(a);
+    if scale != T::one() {
+        h.scale_mut(scale);
+    }
+    let balance = if options.balance { balance::balance(&mut h) } else { [T::one(); N] };
+    Ok(Prepared { h, scale, balance })
+}
+
+/// Power of two bringing max|a_ij| into `[smlnum, bignum]` with
+/// `smlnum = sqrt(safmin)/eps` (`dgeev`'s range), or 1 if already inside.
+fn range_scale<T: Scalar, const N: usize>(a: &SMatrix<T, N, N>) -> T {
+    let anrm = a.iter().fold(T::zero(), |m, v| m.max(v.abs()));
+    let smlnum = safe_min::<T>().sqrt() / ulp::<T>();
+    let bignum = T::one() / smlnum;
+    let target = if anrm > T::zero() && anrm < smlnum {
+        smlnum
+    } else if anrm > bignum {
+        bignum
+    } else {
+        return T::one();
+    };
+    // Exponents of anrm and target; a power of two keeps the scaling exact.
+    let (_, e_a) = libm::frexp(anrm.widen());
+    let (_, e_t) = libm::frexp(target.widen());
+    pow2::<T>(e_t - e_a)
+}
+
+fn unscale<T: Scalar, const N: usize>(values: &mut [Complex<T>; N], scale: T) {
+    if scale != T::one() {
+        let inv = T::one() / scale;
+        values.iter_mut().for_each(|z| *z = Complex::new(z.re * inv, z.im * inv));
+    }
+}
