@@ -1,0 +1,288 @@
+//! Multilinear interpolation of one grid and its partial derivatives.
+//!
+//! Along each axis the query is turned into a one-dimensional *stencil*: up
+//! to three nodes, each with a weight for the value and a weight for the
+//! slope. The three-dimensional result is the tensor product of the three
+//! stencils, so value and derivatives come from one pass over at most
+//! 3 x 3 x 3 nodes.
+//!
+//! * Strictly inside a cell `[x_i, x_i+1]` (width `h`, `t = (x - x_i)/h`):
+//!   value weights `(1 - t, t)`, slope weights `(-1/h, 1/h)`, i.e. the exact
+//!   slope of the multilinear interpolant within the cell.
+//! * Exactly on an interior node `x_i`: value weight 1 on `x_i`; the slope is
+//!   the arithmetic mean of the slopes of the two adjacent cells, weights
+//!   `(-1/(2 h_l), 1/(2 h_l) - 1/(2 h_r), 1/(2 h_r))` on `x_i-1, x_i, x_i+1`.
+//! * Exactly on the first or last node: the one-sided slope of the only
+//!   adjacent cell.
+//! * Outside the axis range: see [`super::DomainPolicy`]. Clamping evaluates
+//!   at the edge node (value and one-sided edge slope); extrapolation uses the
+//!   edge cell's weights with `t < 0` or `t > 1`.
+
+use super::error::TableError;
+use super::grid::{Axis, GridView};
+use super::{AxisId, DomainPolicy, Variable, COEFFICIENT_COUNT};
+use crate::Scalar;
+
+#[derive(Debug, Clone, Copy)]
+struct StencilNode<T> {
+    index: usize,
+    value_weight: T,
+    slope_weight: T,
+}
+
+/// Nodes and weights along one axis.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Stencil<T> {
+    nodes: [StencilNode<T>; 3],
+    len: usize,
+}
+
+impl<T: Scalar> Stencil<T> {
+    fn iter(&self) -> impl Iterator<Item = &StencilNode<T>> {
+        self.nodes.iter().take(self.len)
+    }
+
+    fn new(nodes: &[(usize, T, T)]) -> Self {
+        let mut stencil = Self {
+            nodes: [StencilNode {
+                index: 0,
+                value_weight: T::zero(),
+                slope_weight: T::zero(),
+            }; 3],
+            len: 0,
+        };
+        for (slot, &(index, value_weight, slope_weight)) in stencil.nodes.iter_mut().zip(nodes) {
+            *slot = StencilNode {
+                index,
+                value_weight,
+                slope_weight,
+            };
+            stencil.len += 1;
+        }
+        stencil
+    }
+}
+
+/// Axis value `index` in the evaluation type.
+fn node<T: Scalar>(axis: &Axis<'_>, index: usize) -> Result<T, TableError> {
+    axis.get(index)
+        .map(T::lit)
+        .ok_or(TableError::Malformed("stencil index outside its axis"))
+}
+
+/// `1 / (x_{lo+1} - x_lo)`, rejecting cells that collapse in type `T`.
+fn inverse_width<T: Scalar>(axis: &Axis<'_>, lo: usize, id: AxisId) -> Result<T, TableError> {
+    let width = node::<T>(axis, lo + 1)? - node::<T>(axis, lo)?;
+    if width > T::zero() {
+        Ok(T::one() / width)
+    } else {
+        Err(TableError::AxisNotIncreasing { axis: id })
+    }
+}
+
+fn cell_stencil<T: Scalar>(
+    axis: &Axis<'_>,
+    lo: usize,
+    x: T,
+    id: AxisId,
+) -> Result<Stencil<T>, TableError> {
+    let inv = inverse_width::<T>(axis, lo, id)?;
+    let t = (x - node::<T>(axis, lo)?) * inv;
+    Ok(Stencil::new(&[(lo, T::one() - t, -inv), (lo + 1, t, inv)]))
+}
+
+fn node_stencil<T: Scalar>(
+    axis: &Axis<'_>,
+    at: usize,
+    id: AxisId,
+) -> Result<Stencil<T>, TableError> {
+    let last = axis.len().saturating_sub(1);
+    if at == 0 {
+        let inv = inverse_width::<T>(axis, 0, id)?;
+        Ok(Stencil::new(&[(0, T::one(), -inv), (1, T::zero(), inv)]))
+    } else if at >= last {
+        let inv = inverse_width::<T>(axis, last - 1, id)?;
+        Ok(Stencil::new(&[
+            (last - 1, T::zero(), -inv),
+            (last, T::one(), inv),
+        ]))
+    } else {
+        let half = T::lit(0.5);
+        let left = inverse_width::<T>(axis, at - 1, id)? * half;
+        let right = inverse_width::<T>(axis, at, id)? * half;
+        Ok(Stencil::new(&[
+            (at - 1, T::zero(), -left),
+            (at, T::one(), left - right),
+            (at + 1, T::zero(), right),
+        ]))
+    }
+}
+
+/// Where the query falls on one axis.
+pub(crate) struct Placement<T> {
+    pub stencil: Stencil<T>,
+    pub out_of_domain: bool,
+}
+
+/// Builds the stencil for `x` on `axis` (at least two points) under `policy`.
+pub(crate) fn place<T: Scalar>(
+    axis: &Axis<'_>,
+    x: T,
+    policy: DomainPolicy,
+    id: AxisId,
+) -> Result<Placement<T>, TableError> {
+    let points = axis.len();
+    if points < 2 {
+        return Err(TableError::AxisTooShort { axis: id, points });
+    }
+    let last = points - 1;
+    let below = x < node::<T>(axis, 0)?;
+    let above = x > node::<T>(axis, last)?;
+    if below || above {
+        let stencil = match policy {
+            DomainPolicy::Error => {
+                return Err(TableError::OutOfDomain {
+                    variable: id.variable,
+                    value: x.widen(),
+                    min: axis.min(),
+                    max: axis.max(),
+                })
+            }
+            DomainPolicy::ClampAndFlag => node_stencil(axis, if below { 0 } else { last }, id)?,
+            DomainPolicy::ExtrapolateAndFlag => {
+                cell_stencil(axis, if below { 0 } else { last - 1 }, x, id)?
+            }
+        };
+        return Ok(Placement {
+            stencil,
+            out_of_domain: true,
+        });
+    }
+    let mut stencil = None;
+    for lo in 0..last {
+        if x == node::<T>(axis, lo)? {
+            stencil = Some(node_stencil(axis, lo, id)?);
+            break;
+        }
+        if x < node::<T>(axis, lo + 1)? {
+            stencil = Some(cell_stencil(axis, lo, x, id)?);
+            break;
+        }
+    }
+    let stencil = match stencil {
+        Some(stencil) => stencil,
+        None => node_stencil(axis, last, id)?,
+    };
+    Ok(Placement {
+        stencil,
+        out_of_domain: false,
+    })
+}
+
+/// Interpolated coefficients of one grid and their slopes along its axes.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct GridSample<T> {
+    pub value: [T; COEFFICIENT_COUNT],
+    /// Partial derivatives along Mach, alpha, and beta/deflection.
+    pub slopes: [[T; COEFFICIENT_COUNT]; 3],
+    /// Interpolated sigma, if the grid has a sigma block.
+    pub sigma: Option<[T; COEFFICIENT_COUNT]>,
+}
+
+fn accumulate<T: Scalar>(
+    sum: &mut [T; COEFFICIENT_COUNT],
+    weight: T,
+    node: &[f32; COEFFICIENT_COUNT],
+) {
+    for (acc, &v) in sum.iter_mut().zip(node) {
+        *acc += weight * T::lit(f64::from(v));
+    }
+}
+
+/// Tensor-product evaluation of `grid` over the three axis stencils.
+///
+/// A node takes part when any of its value or slope weights is non-zero;
+/// such a node must be valid, otherwise the evaluation fails with
+/// [`TableError::InvalidCell`] naming it. Sigma is interpolated with the
+/// absolute value weights, which inside the domain is ordinary multilinear
+/// interpolation and under extrapolation grows instead of turning negative.
+pub(crate) fn sample<T: Scalar>(
+    grid: &GridView<'_>,
+    stencils: &[Stencil<T>; 3],
+) -> Result<GridSample<T>, TableError> {
+    let zero = [T::zero(); COEFFICIENT_COUNT];
+    let mut out = GridSample {
+        value: zero,
+        slopes: [zero; 3],
+        sigma: grid.has_sigma().then_some(zero),
+    };
+    let [s_mach, s_alpha, s_third] = stencils;
+    for a in s_mach.iter() {
+        for b in s_alpha.iter() {
+            for c in s_third.iter() {
+                let value_weight = a.value_weight * b.value_weight * c.value_weight;
+                let slope_weights = [
+                    a.slope_weight * b.value_weight * c.value_weight,
+                    a.value_weight * b.slope_weight * c.value_weight,
+                    a.value_weight * b.value_weight * c.slope_weight,
+                ];
+                if value_weight == T::zero() && slope_weights.iter().all(|w| *w == T::zero()) {
+                    continue;
+                }
+                let indices = [a.index, b.index, c.index];
+                let values = grid.values_at(indices)?;
+                accumulate(&mut out.value, value_weight, &values);
+                for (slope, weight) in out.slopes.iter_mut().zip(slope_weights) {
+                    accumulate(slope, weight, &values);
+                }
+                if let (Some(sigma_sum), Some(sigma)) =
+                    (out.sigma.as_mut(), grid.sigma_at(indices)?)
+                {
+                    accumulate(sigma_sum, value_weight.abs(), &sigma);
+                }
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// The three stencils of `grid` for the query `coordinates` (Mach, alpha,
+/// beta or deflection), and whether each coordinate was out of domain.
+pub(crate) fn place_all<T: Scalar>(
+    grid: &GridView<'_>,
+    coordinates: [T; 3],
+    policy: DomainPolicy,
+) -> Result<([Stencil<T>; 3], [bool; 3]), TableError> {
+    let axes = grid.axes.as_array();
+    let variables = super::format::grid_variables(grid.id);
+    let mut flags = [false; 3];
+    let mut placements = [None, None, None];
+    for ((((slot, flag), axis), x), variable) in placements
+        .iter_mut()
+        .zip(flags.iter_mut())
+        .zip(axes.iter())
+        .zip(coordinates)
+        .zip(variables)
+    {
+        let id = AxisId {
+            grid: grid.id,
+            variable,
+        };
+        let placement = place(axis, x, policy, id)?;
+        *flag = placement.out_of_domain;
+        *slot = Some(placement.stencil);
+    }
+    match placements {
+        [Some(a), Some(b), Some(c)] => Ok(([a, b, c], flags)),
+        _ => Err(TableError::Malformed("grid without three axes")),
+    }
+}
+
+/// Checks a query variable for NaN and infinity.
+pub(crate) fn check_finite<T: Scalar>(x: T, variable: Variable) -> Result<T, TableError> {
+    if x.is_finite_value() {
+        Ok(x)
+    } else {
+        Err(TableError::NonFiniteQuery { variable })
+    }
+}
