@@ -70,6 +70,10 @@ pub struct VehicleSection {
     pub iyy: f64,
     /// kg m^2.
     pub izz: f64,
+    /// Centre of mass in the mesh frame (x aft of the nose, y right, z up),
+    /// m; table moments are transferred to it. Default: the table's moment
+    /// reference point.
+    pub center_of_mass: Option<[f64; 3]>,
 }
 
 impl VehicleSection {
@@ -190,6 +194,30 @@ impl CoefficientsSection {
     }
 }
 
+/// `[controls]`: deflections for table look-ups (degrees, SI sign
+/// conventions of horus-2b.md) and the trim request.
+#[derive(Debug, Clone, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+pub struct ControlsSection {
+    /// Body flap, deg (TAEM schedule: -20).
+    #[serde(default)]
+    pub body_flap_deg: f64,
+    /// Symmetric elevon, deg (ignored when `trim_elevon`).
+    #[serde(default)]
+    pub elevon_deg: f64,
+    /// Differential elevon, deg: right = elevon + aileron, left = elevon - aileron.
+    #[serde(default)]
+    pub aileron_deg: f64,
+    /// Rudder, deg.
+    #[serde(default)]
+    pub rudder_deg: f64,
+    /// Solve the symmetric elevon for C_m = 0 before the analysis.
+    #[serde(default)]
+    pub trim_elevon: bool,
+    /// Elevon limits for the trim search, deg (default: the table's elevon range).
+    pub elevon_limits_deg: Option<[f64; 2]>,
+}
+
 /// A whole point file. `coefficients` may be absent when a table supplies them.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -200,6 +228,9 @@ pub struct PointFile {
     pub condition: ConditionSection,
     /// Coefficients and derivatives.
     pub coefficients: Option<CoefficientsSection>,
+    /// Control deflections and trim (table look-ups only).
+    #[serde(default)]
+    pub controls: ControlsSection,
 }
 
 /// Reads and parses a point file.

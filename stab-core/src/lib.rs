@@ -31,6 +31,7 @@ extern crate std;
 
 pub mod analysis;
 pub mod atmosphere;
+pub mod coefficients;
 pub mod crc32;
 pub mod earth;
 pub mod eigen;

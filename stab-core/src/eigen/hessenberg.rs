@@ -21,7 +21,10 @@ pub(super) struct Reflector<T> {
 pub(super) fn reflector<T: Scalar>(alpha: T, tail: &mut [T]) -> Reflector<T> {
     let mut xnorm = norm2(tail);
     if xnorm == T::zero() {
-        return Reflector { tau: T::zero(), beta: alpha };
+        return Reflector {
+            tau: T::zero(),
+            beta: alpha,
+        };
     }
     let mut alpha = alpha;
     let mut beta = -sign(hypot(alpha, xnorm), alpha);

@@ -72,7 +72,10 @@ pub struct EigenOptions {
 
 impl Default for EigenOptions {
     fn default() -> Self {
-        Self { max_iterations_per_eigenvalue: 30, balance: true }
+        Self {
+            max_iterations_per_eigenvalue: 30,
+            balance: true,
+        }
     }
 }
 
@@ -100,7 +103,10 @@ pub fn decompose<T: Scalar, const N: usize>(
     let mut prepared = prepare(a, options)?;
     let mut q = SMatrix::<T, N, N>::identity();
     hessenberg::reduce(&mut prepared.h, Some(&mut q));
-    let job = schur::SchurJob { want_t: true, budget: options.max_iterations_per_eigenvalue };
+    let job = schur::SchurJob {
+        want_t: true,
+        budget: options.max_iterations_per_eigenvalue,
+    };
     let (mut values, iterations) = schur::schur(&mut prepared.h, Some(&mut q), job)?;
     let mut vectors = SMatrix::<Complex<T>, N, N>::from_element(Complex::new(T::zero(), T::zero()));
     vectors::eigenvectors(&prepared.h, &q, &prepared.balance, &mut vectors);
@@ -109,7 +115,11 @@ pub fn decompose<T: Scalar, const N: usize>(
     if !values.iter().all(finite) || !vectors.iter().all(finite) {
         return Err(EigenError::NonFiniteResult);
     }
-    Ok(EigenDecomposition { values, vectors, iterations })
+    Ok(EigenDecomposition {
+        values,
+        vectors,
+        iterations,
+    })
 }
 
 /// Eigenvalues of `a` only (no Schur vectors, no full T: about half the work
@@ -120,10 +130,16 @@ pub fn eigenvalues<T: Scalar, const N: usize>(
 ) -> Result<[Complex<T>; N], EigenError> {
     let mut prepared = prepare(a, options)?;
     hessenberg::reduce(&mut prepared.h, None);
-    let job = schur::SchurJob { want_t: false, budget: options.max_iterations_per_eigenvalue };
+    let job = schur::SchurJob {
+        want_t: false,
+        budget: options.max_iterations_per_eigenvalue,
+    };
     let (mut values, _) = schur::schur(&mut prepared.h, None, job)?;
     unscale(&mut values, prepared.scale);
-    if !values.iter().all(|z| z.re.is_finite_value() && z.im.is_finite_value()) {
+    if !values
+        .iter()
+        .all(|z| z.re.is_finite_value() && z.im.is_finite_value())
+    {
         return Err(EigenError::NonFiniteResult);
     }
     Ok(values)
@@ -150,7 +166,11 @@ fn prepare<T: Scalar, const N: usize>(
     if scale != T::one() {
         h.scale_mut(scale);
     }
-    let balance = if options.balance { balance::balance(&mut h) } else { [T::one(); N] };
+    let balance = if options.balance {
+        balance::balance(&mut h)
+    } else {
+        [T::one(); N]
+    };
     Ok(Prepared { h, scale, balance })
 }
 
@@ -176,6 +196,8 @@ fn range_scale<T: Scalar, const N: usize>(a: &SMatrix<T, N, N>) -> T {
 fn unscale<T: Scalar, const N: usize>(values: &mut [Complex<T>; N], scale: T) {
     if scale != T::one() {
         let inv = T::one() / scale;
-        values.iter_mut().for_each(|z| *z = Complex::new(z.re * inv, z.im * inv));
+        values
+            .iter_mut()
+            .for_each(|z| *z = Complex::new(z.re * inv, z.im * inv));
     }
 }

@@ -85,7 +85,10 @@ pub(super) fn schur<T: Scalar, const N: usize>(
             sweep_bulge(h, z.as_deref_mut(), l, m, i, (i1, i2), start);
         }
         if !deflated {
-            return Err(EigenError::NoConvergence { index: i, iterations: total });
+            return Err(EigenError::NoConvergence {
+                index: i,
+                iterations: total,
+            });
         }
         if l == i {
             if let Some(v) = values.get_mut(i) {
@@ -211,14 +214,23 @@ fn choose_shifts<T: Scalar, const N: usize>(
             // Real shifts: use the one closer to h22 twice.
             let a = tr + rtdisc;
             let b = tr - rtdisc;
-            let closer = if (a - h22).abs() <= (b - h22).abs() { a } else { b };
+            let closer = if (a - h22).abs() <= (b - h22).abs() {
+                a
+            } else {
+                b
+            };
             rt1r = closer * s;
             rt2r = rt1r;
             rt1i = zero;
             rt2i = zero;
         }
     }
-    Shifts { rt1r, rt1i, rt2r, rt2i }
+    Shifts {
+        rt1r,
+        rt1i,
+        rt2r,
+        rt2i,
+    }
 }
 
 /// Finds the bulge start m in [l, i-2] (lowest row where two consecutive
@@ -277,7 +289,11 @@ fn sweep_bulge<T: Scalar, const N: usize>(
     for k in m..i {
         let nr = (i - k + 1).min(3);
         if k > m {
-            let third = if nr == 3 { at(h, k + 2, k - 1) } else { T::zero() };
+            let third = if nr == 3 {
+                at(h, k + 2, k - 1)
+            } else {
+                T::zero()
+            };
             v = [at(h, k, k - 1), at(h, k + 1, k - 1), third];
         }
         let (head, tail) = v.split_at_mut(1);

@@ -13,7 +13,11 @@ fn modulus(z: Complex<f64>) -> f64 {
 }
 
 fn assert_no_out_of_range() {
-    assert_eq!(OUT_OF_RANGE.load(Ordering::Relaxed), 0, "an accessor was called out of range");
+    assert_eq!(
+        OUT_OF_RANGE.load(Ordering::Relaxed),
+        0,
+        "an accessor was called out of range"
+    );
 }
 
 /// max_k ||A v_k - lambda_k v_k||_2 / (||A||_F ||v_k||_2), in units of eps.
@@ -21,7 +25,12 @@ fn residual_in_eps<T: Scalar, const N: usize>(
     a: &SMatrix<T, N, N>,
     d: &EigenDecomposition<T, N>,
 ) -> f64 {
-    let norm_a = a.iter().map(|v| v.widen() * v.widen()).sum::<f64>().sqrt().max(f64::MIN_POSITIVE);
+    let norm_a = a
+        .iter()
+        .map(|v| v.widen() * v.widen())
+        .sum::<f64>()
+        .sqrt()
+        .max(f64::MIN_POSITIVE);
     let mut worst: f64 = 0.0;
     for k in 0..N {
         let lambda = d.values[k];
@@ -62,7 +71,11 @@ fn unit_norms<T: Scalar, const N: usize>(d: &EigenDecomposition<T, N>) {
             })
             .sum();
         // Contract: unit 2-norm, to rounding.
-        assert!((n.sqrt() - 1.0).abs() < 10.0 * T::EPS.widen(), "column {k} norm {}", n.sqrt());
+        assert!(
+            (n.sqrt() - 1.0).abs() < 10.0 * T::EPS.widen(),
+            "column {k} norm {}",
+            n.sqrt()
+        );
     }
 }
 
@@ -130,7 +143,10 @@ fn companion_of_known_polynomial_has_its_roots() {
     let expect = [(0.0, -1.0), (0.0, 1.0), (1.0, 0.0), (2.0, 0.0), (3.0, 0.0)];
     for (got, want) in sorted(&d.values).iter().zip(expect) {
         // Simple roots of a well-scaled polynomial: backward-stable QR gives ~1e-14.
-        assert!((got.0 - want.0).abs() < 1e-12 && (got.1 - want.1).abs() < 1e-12, "{got:?}");
+        assert!(
+            (got.0 - want.0).abs() < 1e-12 && (got.1 - want.1).abs() < 1e-12,
+            "{got:?}"
+        );
     }
     assert!(residual_in_eps(&a, &d) < 20.0);
     unit_norms(&d);
@@ -157,11 +173,20 @@ fn zero_and_one_by_one_matrices() {
 fn non_finite_input_is_rejected() {
     let mut a = Matrix3::<f64>::identity();
     a[(1, 2)] = f64::NAN;
-    assert_eq!(decompose(&a, &EigenOptions::default()).unwrap_err(), EigenError::NonFiniteInput);
+    assert_eq!(
+        decompose(&a, &EigenOptions::default()).unwrap_err(),
+        EigenError::NonFiniteInput
+    );
     a[(1, 2)] = f64::INFINITY;
-    assert_eq!(eigenvalues(&a, &EigenOptions::default()).unwrap_err(), EigenError::NonFiniteInput);
+    assert_eq!(
+        eigenvalues(&a, &EigenOptions::default()).unwrap_err(),
+        EigenError::NonFiniteInput
+    );
     let b = Matrix2::new(1.0f32, f32::NEG_INFINITY, 0.0, 1.0);
-    assert_eq!(decompose(&b, &EigenOptions::default()).unwrap_err(), EigenError::NonFiniteInput);
+    assert_eq!(
+        decompose(&b, &EigenOptions::default()).unwrap_err(),
+        EigenError::NonFiniteInput
+    );
 }
 
 /// Cyclic shift: eigenvalues are the 6th roots of unity, all of modulus one,
@@ -177,7 +202,10 @@ fn cyclic_shift<T: Scalar, const N: usize>() -> SMatrix<T, N, N> {
 #[test]
 fn iteration_bound_returns_err_instead_of_hanging() {
     let a = cyclic_shift::<f64, 6>();
-    let tight = EigenOptions { max_iterations_per_eigenvalue: 1, balance: true };
+    let tight = EigenOptions {
+        max_iterations_per_eigenvalue: 1,
+        balance: true,
+    };
     match decompose(&a, &tight) {
         Err(EigenError::NoConvergence { index, iterations }) => {
             assert!(index < 6);
@@ -185,7 +213,10 @@ fn iteration_bound_returns_err_instead_of_hanging() {
         }
         other => panic!("expected NoConvergence, got {other:?}"),
     }
-    assert!(matches!(eigenvalues(&a, &tight), Err(EigenError::NoConvergence { .. })));
+    assert!(matches!(
+        eigenvalues(&a, &tight),
+        Err(EigenError::NoConvergence { .. })
+    ));
     // With the default budget the exceptional shifts break the stall.
     let d = decompose(&a, &EigenOptions::default()).unwrap();
     for z in &d.values {
@@ -273,7 +304,10 @@ fn pairs_are_adjacent_and_conjugate() {
 #[test]
 fn unbalanced_option_still_converges() {
     let mut rng = Rng(5);
-    let opts = EigenOptions { balance: false, ..EigenOptions::default() };
+    let opts = EigenOptions {
+        balance: false,
+        ..EigenOptions::default()
+    };
     for _ in 0..50 {
         let a = random_matrix::<f64, 9>(&mut rng);
         let d = decompose(&a, &opts).unwrap();
@@ -298,12 +332,21 @@ fn extreme_but_finite_entries_never_panic() {
     for _ in 0..500 {
         let a = SMatrix::<f64, 9, 9>::from_fn(|_, _| pick(&mut rng));
         if let Ok(d) = decompose(&a, &EigenOptions::default()) {
-            assert!(d.values.iter().all(|z| z.re.is_finite() && z.im.is_finite()));
-            assert!(d.vectors.iter().all(|z| z.re.is_finite() && z.im.is_finite()));
+            assert!(d
+                .values
+                .iter()
+                .all(|z| z.re.is_finite() && z.im.is_finite()));
+            assert!(d
+                .vectors
+                .iter()
+                .all(|z| z.re.is_finite() && z.im.is_finite()));
         }
         let b = a.map(|v| v as f32);
         if let Ok(d) = decompose(&b, &EigenOptions::default()) {
-            assert!(d.values.iter().all(|z| z.re.is_finite() && z.im.is_finite()));
+            assert!(d
+                .values
+                .iter()
+                .all(|z| z.re.is_finite() && z.im.is_finite()));
         }
     }
     assert_no_out_of_range();

@@ -1,0 +1,270 @@
+//! From table evaluations to model inputs: moment-reference transfer,
+//! elevon mixing and elevon trim.
+//!
+//! ## Frames
+//! Body frame: x forward, y right, z down, origin at the centre of mass.
+//! Mesh frame: x aft, y right, z up, origin at the nose tip. So a mesh
+//! position (x, y, z) is (-x, y, -z) in body axes (plus the origin shift).
+//! The aerodynamic force in body axes, from C_D, C_S, C_L along
+//! -x_a, y_a, -z_a, is
+//! C_X = -C_D cos(a) cos(b) - C_S cos(a) sin(b) + C_L sin(a),
+//! C_Y = -C_D sin(b) + C_S cos(b),
+//! C_Z = -C_D sin(a) cos(b) - C_S sin(a) sin(b) - C_L cos(a).
+//!
+//! ## Elevon mixing
+//! delta_e = (left + right) / 2 and delta_a = (right - left) / 2, i.e.
+//! left = delta_e - delta_a and right = delta_e + delta_a, so that
+//! dC/d(delta_e) = dC/d(left) + dC/d(right) and
+//! dC/d(delta_a) = dC/d(right) - dC/d(left). With this sign a positive
+//! aileron (right elevon down) rolls left, C_l_delta_a < 0, as thesis 3.3.2
+//! states.
+
+use crate::model::AeroDerivatives;
+use crate::stability::{solve_trim, Trim, TrimError};
+use crate::table::{
+    CoefficientSet, ControlSurface, DomainPolicy, Evaluation, Query, Table, TableError,
+};
+use crate::Scalar;
+
+/// Body-axis force coefficients (C_X, C_Y, C_Z) of a coefficient set.
+pub fn body_force<T: Scalar>(c: &CoefficientSet<T>, alpha: T, beta: T) -> [T; 3] {
+    let (sa, ca) = (alpha.sin(), alpha.cos());
+    let (sb, cb) = (beta.sin(), beta.cos());
+    [
+        -c.drag * ca * cb - c.side * ca * sb + c.lift * sa,
+        -c.drag * sb + c.side * cb,
+        -c.drag * sa * cb - c.side * sa * sb - c.lift * ca,
+    ]
+}
+
+/// d(body force)/d(alpha) and d/d(beta) from the frame rotation alone
+/// (coefficients held fixed).
+fn body_force_rotation_rates<T: Scalar>(
+    c: &CoefficientSet<T>,
+    alpha: T,
+    beta: T,
+) -> ([T; 3], [T; 3]) {
+    let (sa, ca) = (alpha.sin(), alpha.cos());
+    let (sb, cb) = (beta.sin(), beta.cos());
+    let d_alpha = [
+        c.drag * sa * cb + c.side * sa * sb + c.lift * ca,
+        T::zero(),
+        -c.drag * ca * cb - c.side * ca * sb + c.lift * sa,
+    ];
+    let d_beta = [
+        c.drag * ca * sb - c.side * ca * cb,
+        -c.drag * cb - c.side * sb,
+        c.drag * sa * sb - c.side * sa * cb,
+    ];
+    (d_alpha, d_beta)
+}
+
+fn cross<T: Scalar>(a: [T; 3], b: [T; 3]) -> [T; 3] {
+    let [ax, ay, az] = a;
+    let [bx, by, bz] = b;
+    [ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx]
+}
+
+/// Moves the moment coefficients of `c` from one reference point to another.
+/// `arm` is (old reference - new reference) in body axes divided by nothing:
+/// metres; `lengths` are (b_ref, c_ref, b_ref) for (C_l, C_m, C_n).
+fn add_moment_of_force<T: Scalar>(
+    c: &mut CoefficientSet<T>,
+    arm: [T; 3],
+    force: [T; 3],
+    lengths: [T; 3],
+) {
+    let [mx, my, mz] = cross(arm, force);
+    let [lb, lc, ln] = lengths;
+    c.roll += mx / lb;
+    c.pitch += my / lc;
+    c.yaw += mz / ln;
+}
+
+/// Transfers value and derivatives of an evaluation from the table's moment
+/// reference point to `center_of_mass` (both in the mesh frame, m).
+pub fn transfer_moments<T: Scalar>(
+    evaluation: &mut Evaluation<T>,
+    alpha: T,
+    beta: T,
+    table_reference: [f64; 3],
+    center_of_mass: [f64; 3],
+    b_ref: f64,
+    c_ref: f64,
+) {
+    let [rx, ry, rz] = table_reference;
+    let [gx, gy, gz] = center_of_mass;
+    // Mesh (x aft, y right, z up) to body (x fwd, y right, z down).
+    let arm = [T::lit(-(rx - gx)), T::lit(ry - gy), T::lit(-(rz - gz))];
+    let lengths = [T::lit(b_ref), T::lit(c_ref), T::lit(b_ref)];
+    let value = evaluation.value;
+    let (rot_alpha, rot_beta) = body_force_rotation_rates(&value, alpha, beta);
+    let add = |a: [T; 3], b: [T; 3]| [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
+    let d_alpha_force = add(body_force(&evaluation.d_alpha, alpha, beta), rot_alpha);
+    let d_beta_force = add(body_force(&evaluation.d_beta, alpha, beta), rot_beta);
+    let force = body_force(&value, alpha, beta);
+    add_moment_of_force(&mut evaluation.value, arm, force, lengths);
+    add_moment_of_force(&mut evaluation.d_alpha, arm, d_alpha_force, lengths);
+    add_moment_of_force(&mut evaluation.d_beta, arm, d_beta_force, lengths);
+    let d_mach_force = body_force(&evaluation.d_mach, alpha, beta);
+    add_moment_of_force(&mut evaluation.d_mach, arm, d_mach_force, lengths);
+    for d in evaluation.d_deflection.iter_mut() {
+        let f = body_force(d, alpha, beta);
+        add_moment_of_force(d, arm, f, lengths);
+    }
+}
+
+/// Model derivatives from an evaluation (moments already about the CoM).
+pub fn derivatives_from_evaluation<T: Scalar>(e: &Evaluation<T>) -> AeroDerivatives<T> {
+    let surface = |s: ControlSurface| {
+        e.d_deflection
+            .get(s.index())
+            .copied()
+            .unwrap_or_default_set()
+    };
+    let left = surface(ControlSurface::ElevonLeft);
+    let right = surface(ControlSurface::ElevonRight);
+    let rudder = surface(ControlSurface::Rudder);
+    AeroDerivatives {
+        drag: e.value.drag,
+        lift: e.value.lift,
+        drag_alpha: e.d_alpha.drag,
+        lift_alpha: e.d_alpha.lift,
+        side_beta: e.d_beta.side,
+        pitch_alpha: e.d_alpha.pitch,
+        roll_beta: e.d_beta.roll,
+        yaw_beta: e.d_beta.yaw,
+        pitch_beta: e.d_beta.pitch,
+        drag_mach: e.d_mach.drag,
+        lift_mach: e.d_mach.lift,
+        pitch_mach: e.d_mach.pitch,
+        pitch_elevator: left.pitch + right.pitch,
+        roll_aileron: right.roll - left.roll,
+        yaw_aileron: right.yaw - left.yaw,
+        yaw_rudder: rudder.yaw,
+    }
+}
+
+trait OrZeroSet<T> {
+    fn unwrap_or_default_set(self) -> CoefficientSet<T>;
+}
+
+impl<T: Scalar> OrZeroSet<T> for Option<CoefficientSet<T>> {
+    fn unwrap_or_default_set(self) -> CoefficientSet<T> {
+        self.unwrap_or(CoefficientSet::from_array([T::zero(); 6]))
+    }
+}
+
+/// Where moments are taken for the model.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub enum MomentReference {
+    /// The table's own moment reference point is the centre of mass.
+    Table,
+    /// Centre of mass at this mesh-frame position, m.
+    CenterOfMass([f64; 3]),
+}
+
+/// Evaluates a table and returns the model derivatives about the CoM.
+pub fn evaluate_derivatives<T: Scalar>(
+    table: &Table<'_>,
+    query: &Query<T>,
+    policy: DomainPolicy,
+    moments: MomentReference,
+) -> Result<(AeroDerivatives<T>, Evaluation<T>), TableError> {
+    let mut evaluation = table.evaluate(query, policy)?;
+    if let MomentReference::CenterOfMass(com) = moments {
+        let r = table.reference();
+        transfer_moments(
+            &mut evaluation,
+            query.alpha,
+            query.beta,
+            r.moment_reference,
+            com,
+            r.b_ref,
+            r.c_ref,
+        );
+    }
+    Ok((derivatives_from_evaluation(&evaluation), evaluation))
+}
+
+/// Symmetric elevon deflection (both elevons equal, rad) that trims C_m = 0
+/// at `query`, searched within `limits` (rad). The aileron part of the
+/// query is kept: left = trim - delta_a, right = trim + delta_a.
+pub fn trim_elevon<T: Scalar>(
+    table: &Table<'_>,
+    query: &Query<T>,
+    policy: DomainPolicy,
+    moments: MomentReference,
+    limits: (T, T),
+    tolerance: T,
+) -> Result<Trim<T>, TrimError<TableError>> {
+    let half = T::lit(0.5);
+    let aileron = (query.deflections.elevon_right - query.deflections.elevon_left) * half;
+    let pitch_at = |elevator: T| {
+        let mut q = *query;
+        q.deflections.elevon_left = elevator - aileron;
+        q.deflections.elevon_right = elevator + aileron;
+        evaluate_derivatives(table, &q, policy, moments).map(|(_, e)| e.value.pitch)
+    };
+    solve_trim(pitch_at, limits.0, limits.1, tolerance)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// At alpha = beta = 0 the body force is (-C_D, C_S, -C_L) (definition).
+    #[test]
+    fn body_force_at_zero_angles() {
+        let c = CoefficientSet::from_array([0.1f64, 0.5, 0.02, 0.0, 0.0, 0.0]);
+        let f = body_force(&c, 0.0, 0.0);
+        assert_eq!(f, [-0.1, 0.02, -0.5]);
+        // Rotation preserves the force magnitude.
+        let g = body_force(&c, 0.3, -0.1);
+        let norm = |v: [f64; 3]| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+        assert!((norm(f) - norm(g)).abs() < 1e-15);
+    }
+
+    /// The analytic rotation rates match central differences (h = 1e-6,
+    /// truncation error ~1e-12).
+    #[test]
+    fn rotation_rates_match_finite_differences() {
+        let c = CoefficientSet::from_array([0.2f64, 0.6, -0.05, 0.0, 0.0, 0.0]);
+        let (a, b, h) = (0.25, 0.04, 1e-6);
+        let (da, db) = body_force_rotation_rates(&c, a, b);
+        let fa = |x: f64, y: f64| body_force(&c, x, y);
+        for k in 0..3 {
+            let num_a = (fa(a + h, b)[k] - fa(a - h, b)[k]) / (2.0 * h);
+            let num_b = (fa(a, b + h)[k] - fa(a, b - h)[k]) / (2.0 * h);
+            assert!((num_a - da[k]).abs() < 1e-8, "alpha {k}");
+            assert!((num_b - db[k]).abs() < 1e-8, "beta {k}");
+        }
+    }
+
+    /// Moving the CoM 1 m aft of the reference (mesh x + 1) with pure lift at
+    /// alpha = 0 makes C_m change by -C_L * 1 / c_ref... sign: lift acts at
+    /// the reference, now 1 m *ahead* of the CoM: nose-up, +C_L / c_ref.
+    #[test]
+    fn moment_transfer_sign() {
+        let mut e = Evaluation {
+            value: CoefficientSet::from_array([0.0f64, 0.5, 0.0, 0.0, 0.0, 0.0]),
+            d_mach: CoefficientSet::default(),
+            d_alpha: CoefficientSet::default(),
+            d_beta: CoefficientSet::default(),
+            d_deflection: [CoefficientSet::default(); 4],
+            sigma: None,
+            flags: Default::default(),
+        };
+        transfer_moments(
+            &mut e,
+            0.0,
+            0.0,
+            [14.0, 0.0, 0.0],
+            [15.0, 0.0, 0.0],
+            13.0,
+            23.0,
+        );
+        assert!((e.value.pitch - 0.5 / 23.0).abs() < 1e-15);
+    }
+}
