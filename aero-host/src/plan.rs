@@ -1,1 +1,535 @@
-//! plan (in progress).
+//! The simulation plan: which flight conditions, attitudes and control
+//! deflections to compute, and the expansion of a plan into cases.
+//!
+//! ## Case expansion (per condition of Mach M and altitude h)
+//! 1. clean: every alpha at beta = 0, no deflection (half model);
+//! 2. sideslip: every nonzero beta at every alpha (full model); -beta is
+//!    the mirror image and is not run;
+//! 3. body flap: every nonzero body-flap deflection at every alpha (half);
+//! 4. elevon: every nonzero elevon deflection, plus the condition's trim
+//!    deflection, at every alpha, applied to the LEFT elevon only (full
+//!    model); the right elevon is the mirror image and a symmetric
+//!    deflection is the sum of both (linear superposition, as the table's
+//!    increment model assumes);
+//! 5. rudder: every nonzero rudder deflection at every alpha (full model).
+//!    Rudders deflect outboard only (horus-2b.md), so positive delta_r
+//!    (clockwise seen from above) is the left rudder moving outboard and
+//!    negative delta_r the mirrored right rudder;
+//! 6. Mach step: the clean alpha sweep at M - mach_step (half model), for
+//!    the backward Mach derivatives of thesis 5.6.
+//! Extra altitudes and centres of mass reuse the Euler solutions: Euler
+//! results are independent of the free-stream density scale, only the
+//! boundary layer is recomputed (thesis 7.1 reused 20 km at 19 km).
+
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+/// The built-in HORUS-2B thesis plan.
+pub const BUILTIN_HORUS_PLAN: &str = include_str!("../data/plans/horus-2b-thesis.toml");
+
+/// Errors reading a plan; each names the file and field.
+#[derive(Debug, thiserror::Error)]
+pub enum PlanError {
+    /// Unreadable file.
+    #[error("cannot read plan {path}: {source}")]
+    Io {
+        /// File.
+        path: String,
+        /// Cause.
+        source: std::io::Error,
+    },
+    /// TOML syntax or schema error (names line and field).
+    #[error("plan {path}: {message}")]
+    Parse {
+        /// File.
+        path: String,
+        /// Parser message.
+        message: String,
+    },
+    /// A value outside its domain.
+    #[error("plan {path}: field `{field}`: {reason}")]
+    Invalid {
+        /// File.
+        path: String,
+        /// Field path.
+        field: String,
+        /// Why.
+        reason: String,
+    },
+}
+
+/// `[vehicle]`.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct VehiclePlan {
+    /// `builtin:horus-2b` or a path to a geometry TOML (relative to the plan).
+    pub geometry: String,
+    /// kg.
+    pub mass: f64,
+    /// kg m^2.
+    pub ixx: f64,
+    /// kg m^2.
+    pub iyy: f64,
+    /// kg m^2.
+    pub izz: f64,
+    /// Centre-of-mass positions to analyse, mesh frame, m.
+    pub centers_of_mass: Vec<[f64; 3]>,
+}
+
+/// `[reference]`.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct ReferencePlan {
+    /// m^2.
+    pub s_ref: f64,
+    /// m.
+    pub b_ref: f64,
+    /// m.
+    pub c_ref: f64,
+    /// Moment reference point of the tables, mesh frame, m.
+    pub moment_reference: [f64; 3],
+}
+
+/// One `[[conditions]]` entry.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct ConditionPlan {
+    /// Mach number.
+    pub mach: f64,
+    /// Geometric altitude, m (US76 free stream).
+    pub altitude: f64,
+    /// Further altitudes evaluated with the same Euler solutions, m.
+    #[serde(default)]
+    pub extra_altitudes: Vec<f64>,
+    /// Elevon trim deflection to add to the elevon cases, deg.
+    pub elevon_trim_deg: Option<f64>,
+}
+
+/// `[sweep]`.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct SweepPlan {
+    /// Angles of attack, deg.
+    pub alpha_deg: Vec<f64>,
+    /// Reference angle of attack for the derivatives, deg.
+    pub alpha_reference_deg: f64,
+    /// Sideslip angles (0 and positive values), deg.
+    pub beta_deg: Vec<f64>,
+    /// Body-flap deflections, deg.
+    pub body_flap_deg: Vec<f64>,
+    /// Elevon deflections, deg.
+    pub elevon_deg: Vec<f64>,
+    /// Rudder deflections, deg.
+    pub rudder_deg: Vec<f64>,
+    /// Backward Mach step for Mach derivatives (0 disables).
+    #[serde(default)]
+    pub mach_step: f64,
+}
+
+/// Mesh refinement level.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Hash, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum MeshLevel {
+    /// CI-sized.
+    #[default]
+    Coarse,
+    /// Engineering.
+    Medium,
+    /// Production.
+    Fine,
+}
+
+/// `[mesh]`.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Default)]
+#[serde(deny_unknown_fields)]
+pub struct MeshPlan {
+    /// Refinement level.
+    #[serde(default)]
+    pub level: MeshLevel,
+}
+
+/// Wall temperature model for the boundary layer.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
+#[serde(rename_all = "snake_case")]
+pub enum WallTemperature {
+    /// Adiabatic wall (thesis Table 7.1: T_aw).
+    Adiabatic,
+    /// Wall at the edge temperature.
+    Edge,
+    /// Fixed temperature, K.
+    Fixed(f64),
+}
+
+/// `[wall]`.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct WallPlan {
+    /// Model.
+    pub temperature: WallTemperature,
+}
+
+impl Default for WallPlan {
+    fn default() -> Self {
+        Self {
+            temperature: WallTemperature::Adiabatic,
+        }
+    }
+}
+
+/// A whole plan.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Plan {
+    /// Plan name (tables and reports are named after it).
+    pub name: String,
+    /// Vehicle.
+    pub vehicle: VehiclePlan,
+    /// Reference quantities.
+    pub reference: ReferencePlan,
+    /// Flight conditions.
+    pub conditions: Vec<ConditionPlan>,
+    /// Attitudes and deflections.
+    pub sweep: SweepPlan,
+    /// Mesh.
+    #[serde(default)]
+    pub mesh: MeshPlan,
+    /// Wall temperature.
+    #[serde(default)]
+    pub wall: WallPlan,
+    /// Euler solver settings, passed to the solver as given.
+    #[serde(default)]
+    pub solver: toml::Table,
+    /// Boundary-layer settings, passed to the boundary layer as given.
+    #[serde(default)]
+    pub boundary_layer: toml::Table,
+    /// Directory the plan was read from (for relative paths); not in TOML.
+    #[serde(skip)]
+    pub base_dir: PathBuf,
+}
+
+/// Which half of the vehicle is meshed.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Hash, PartialOrd, Ord)]
+#[serde(rename_all = "lowercase")]
+pub enum Symmetry {
+    /// Half model with a symmetry plane at y = 0 (symmetric cases only).
+    Half,
+    /// Full model.
+    Full,
+}
+
+/// Why a case is in the plan (how the table and derivatives use it).
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Hash, PartialOrd, Ord)]
+#[serde(rename_all = "snake_case")]
+pub enum CasePurpose {
+    /// Clean configuration at beta = 0.
+    Clean,
+    /// Clean configuration in sideslip.
+    Sideslip,
+    /// Body-flap increment.
+    BodyFlap,
+    /// Left-elevon increment.
+    Elevon,
+    /// Rudder increment.
+    Rudder,
+    /// Clean configuration at the backward Mach step.
+    MachStep,
+}
+
+/// One flow computation.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+pub struct CaseSpec {
+    /// Why it is computed.
+    pub purpose: CasePurpose,
+    /// Index of its condition in `Plan::conditions`.
+    pub condition: usize,
+    /// Mach number.
+    pub mach: f64,
+    /// Altitudes evaluated from this Euler solution (first = nominal), m.
+    pub altitudes: Vec<f64>,
+    /// Angle of attack, deg.
+    pub alpha_deg: f64,
+    /// Sideslip, deg.
+    pub beta_deg: f64,
+    /// Deflected parts (`body_flap`, `elevon_left`, `rudder_left`, ...), deg.
+    pub deflections_deg: BTreeMap<String, f64>,
+    /// Half or full model.
+    pub symmetry: Symmetry,
+}
+
+impl CaseSpec {
+    /// A short, unique, filesystem-safe label.
+    pub fn label(&self) -> String {
+        let mut s = format!(
+            "{:?}-M{:.3}-a{:+.2}-b{:+.2}",
+            self.purpose, self.mach, self.alpha_deg, self.beta_deg
+        )
+        .to_lowercase();
+        for (part, deg) in &self.deflections_deg {
+            s.push_str(&format!("-{part}{deg:+.2}"));
+        }
+        s
+    }
+}
+
+impl Plan {
+    /// The built-in HORUS-2B plan.
+    pub fn builtin_horus() -> Result<Self, PlanError> {
+        Self::parse(
+            BUILTIN_HORUS_PLAN,
+            "builtin:horus-2b-thesis",
+            Path::new("."),
+        )
+    }
+
+    /// Reads a plan file.
+    pub fn read(path: &Path) -> Result<Self, PlanError> {
+        let name = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|source| PlanError::Io {
+            path: name.clone(),
+            source,
+        })?;
+        let base = path.parent().unwrap_or(Path::new(".")).to_path_buf();
+        Self::parse(&text, &name, &base)
+    }
+
+    /// Parses and validates plan text.
+    pub fn parse(text: &str, name: &str, base_dir: &Path) -> Result<Self, PlanError> {
+        let mut plan: Plan = toml::from_str(text).map_err(|e| PlanError::Parse {
+            path: name.to_string(),
+            message: e.to_string(),
+        })?;
+        plan.base_dir = base_dir.to_path_buf();
+        plan.validate(name)?;
+        Ok(plan)
+    }
+
+    fn validate(&self, name: &str) -> Result<(), PlanError> {
+        let invalid = |field: &str, reason: String| PlanError::Invalid {
+            path: name.to_string(),
+            field: field.to_string(),
+            reason,
+        };
+        let positive = [
+            ("vehicle.mass", self.vehicle.mass),
+            ("vehicle.ixx", self.vehicle.ixx),
+            ("vehicle.iyy", self.vehicle.iyy),
+            ("vehicle.izz", self.vehicle.izz),
+            ("reference.s_ref", self.reference.s_ref),
+            ("reference.b_ref", self.reference.b_ref),
+            ("reference.c_ref", self.reference.c_ref),
+        ];
+        for (field, value) in positive {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(invalid(field, format!("must be positive, got {value}")));
+            }
+        }
+        if self.conditions.is_empty() {
+            return Err(invalid(
+                "conditions",
+                "at least one condition is needed".into(),
+            ));
+        }
+        for (i, c) in self.conditions.iter().enumerate() {
+            if !(c.mach.is_finite() && c.mach > 0.0) {
+                return Err(invalid(
+                    &format!("conditions[{i}].mach"),
+                    format!("got {}", c.mach),
+                ));
+            }
+            for h in std::iter::once(c.altitude).chain(c.extra_altitudes.iter().copied()) {
+                if !(0.0..=86_000.0).contains(&h) {
+                    return Err(invalid(
+                        &format!("conditions[{i}].altitude"),
+                        format!("{h} m is outside US76 (0..86 km)"),
+                    ));
+                }
+            }
+            if self.sweep.mach_step > 0.0 && c.mach - self.sweep.mach_step <= 0.0 {
+                return Err(invalid(
+                    "sweep.mach_step",
+                    format!("too large for Mach {}", c.mach),
+                ));
+            }
+        }
+        let s = &self.sweep;
+        if s.alpha_deg.is_empty() {
+            return Err(invalid("sweep.alpha_deg", "empty".into()));
+        }
+        if !s
+            .alpha_deg
+            .iter()
+            .any(|a| (a - s.alpha_reference_deg).abs() < 1e-9)
+        {
+            return Err(invalid(
+                "sweep.alpha_reference_deg",
+                format!("{} is not in sweep.alpha_deg", s.alpha_reference_deg),
+            ));
+        }
+        if !s.beta_deg.contains(&0.0) || s.beta_deg.iter().any(|b| *b < 0.0) {
+            return Err(invalid(
+                "sweep.beta_deg",
+                "must contain 0 and no negative values (mirror symmetry supplies -beta)".into(),
+            ));
+        }
+        for (field, list) in [
+            ("sweep.alpha_deg", &s.alpha_deg),
+            ("sweep.beta_deg", &s.beta_deg),
+            ("sweep.body_flap_deg", &s.body_flap_deg),
+            ("sweep.elevon_deg", &s.elevon_deg),
+            ("sweep.rudder_deg", &s.rudder_deg),
+        ] {
+            if list.iter().any(|v| !v.is_finite() || v.abs() > 90.0) {
+                return Err(invalid(
+                    field,
+                    "angles must be finite and within +-90 deg".into(),
+                ));
+            }
+        }
+        if self.vehicle.centers_of_mass.is_empty() {
+            return Err(invalid(
+                "vehicle.centers_of_mass",
+                "at least one position is needed".into(),
+            ));
+        }
+        Ok(())
+    }
+
+    /// Every case of the plan, in a deterministic order.
+    pub fn cases(&self) -> Vec<CaseSpec> {
+        let mut cases = Vec::new();
+        let s = &self.sweep;
+        for (index, condition) in self.conditions.iter().enumerate() {
+            let altitudes: Vec<f64> = std::iter::once(condition.altitude)
+                .chain(condition.extra_altitudes.iter().copied())
+                .collect();
+            let mut push =
+                |purpose, mach: f64, alpha: f64, beta: f64, part: Option<(&str, f64)>, symmetry| {
+                    let deflections_deg = part
+                        .map(|(p, d)| BTreeMap::from([(p.to_string(), d)]))
+                        .unwrap_or_default();
+                    cases.push(CaseSpec {
+                        purpose,
+                        condition: index,
+                        mach,
+                        altitudes: altitudes.clone(),
+                        alpha_deg: alpha,
+                        beta_deg: beta,
+                        deflections_deg,
+                        symmetry,
+                    });
+                };
+            let nonzero = |list: &[f64]| {
+                list.iter()
+                    .copied()
+                    .filter(|d| *d != 0.0)
+                    .collect::<Vec<_>>()
+            };
+            let mut elevons = nonzero(&s.elevon_deg);
+            if let Some(trim) = condition
+                .elevon_trim_deg
+                .filter(|t| *t != 0.0 && !elevons.contains(t))
+            {
+                elevons.push(trim);
+            }
+            elevons.sort_by(f64::total_cmp);
+            for &alpha in &s.alpha_deg {
+                let m = condition.mach;
+                push(CasePurpose::Clean, m, alpha, 0.0, None, Symmetry::Half);
+                for beta in nonzero(&s.beta_deg) {
+                    push(CasePurpose::Sideslip, m, alpha, beta, None, Symmetry::Full);
+                }
+                for d in nonzero(&s.body_flap_deg) {
+                    push(
+                        CasePurpose::BodyFlap,
+                        m,
+                        alpha,
+                        0.0,
+                        Some(("body_flap", d)),
+                        Symmetry::Half,
+                    );
+                }
+                for &d in &elevons {
+                    push(
+                        CasePurpose::Elevon,
+                        m,
+                        alpha,
+                        0.0,
+                        Some(("elevon_left", d)),
+                        Symmetry::Full,
+                    );
+                }
+                for d in nonzero(&s.rudder_deg) {
+                    let part = if d > 0.0 {
+                        ("rudder_left", d)
+                    } else {
+                        ("rudder_right", -d)
+                    };
+                    push(
+                        CasePurpose::Rudder,
+                        m,
+                        alpha,
+                        0.0,
+                        Some(part),
+                        Symmetry::Full,
+                    );
+                }
+                if s.mach_step > 0.0 {
+                    push(
+                        CasePurpose::MachStep,
+                        m - s.mach_step,
+                        alpha,
+                        0.0,
+                        None,
+                        Symmetry::Half,
+                    );
+                }
+            }
+        }
+        cases
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn builtin_plan_expands_like_thesis_table_5_1() {
+        let plan = Plan::builtin_horus().unwrap();
+        let cases = plan.cases();
+        // Per condition and alpha: clean, beta 2, flap -20, elevon 5 and trim, rudder 5, Mach step.
+        assert_eq!(cases.len(), 3 * 3 * 7);
+        let m12: Vec<_> = cases
+            .iter()
+            .filter(|c| c.condition == 1 && c.purpose == CasePurpose::Elevon)
+            .collect();
+        assert!(m12
+            .iter()
+            .any(|c| c.deflections_deg.get("elevon_left") == Some(&-27.5)));
+        let m2 = cases.iter().find(|c| c.condition == 2).unwrap();
+        assert_eq!(m2.altitudes, vec![20_000.0, 19_000.0]);
+        let labels: std::collections::BTreeSet<_> = cases.iter().map(|c| c.label()).collect();
+        assert_eq!(labels.len(), cases.len(), "labels are unique");
+    }
+
+    #[test]
+    fn invalid_plan_names_the_field() {
+        let bad =
+            BUILTIN_HORUS_PLAN.replace("alpha_reference_deg = 10.0", "alpha_reference_deg = 12.0");
+        let e = Plan::parse(&bad, "p.toml", Path::new("."))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("sweep.alpha_reference_deg"), "{e}");
+        let bad = BUILTIN_HORUS_PLAN.replace("mass = 26029.2", "mass = -1.0");
+        let e = Plan::parse(&bad, "p.toml", Path::new("."))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("vehicle.mass"), "{e}");
+        let bad = BUILTIN_HORUS_PLAN.replace("[mesh]", "[mesh]\nlevle = 1");
+        let e = Plan::parse(&bad, "p.toml", Path::new("."))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("levle"), "{e}");
+    }
+}

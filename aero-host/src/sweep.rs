@@ -1,1 +1,539 @@
-//! sweep (in progress).
+//! Running a plan's cases: content-addressed cache, resumable, parallel, with
+//! progress display. The flow solver chain is behind [`CaseRunner`], so the
+//! engine knows nothing of meshes or solvers.
+//!
+//! Each finished case is stored as `<cache>/cases/<key>.json`, where `key`
+//! is the SHA-256 of everything that determines its result (the runner's
+//! key material). Files are written to a temporary name and renamed, so an
+//! interrupted sweep leaves either a complete entry or none; a restart
+//! recomputes exactly the cases without one. A failed case writes its log
+//! to `<cache>/failed/<label>.log` and does not stop the others.
+
+use crate::plan::CaseSpec;
+use indicatif::{MultiProgress, ProgressBar, ProgressDrawTarget, ProgressStyle};
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+use sha2::{Digest, Sha256};
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::Arc;
+use std::time::Instant;
+
+/// Bumped when the cache entry layout changes, invalidating old entries.
+pub const CACHE_FORMAT: u32 = 1;
+
+/// Aerodynamic coefficients: forces in the aerodynamic frame, moments about
+/// the plan's moment reference point (C_m with c_ref, C_l and C_n with b_ref).
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Default)]
+pub struct CoefficientRecord {
+    /// C_D.
+    pub drag: f64,
+    /// C_L.
+    pub lift: f64,
+    /// C_S.
+    pub side: f64,
+    /// C_l.
+    pub roll: f64,
+    /// C_m.
+    pub pitch: f64,
+    /// C_n.
+    pub yaw: f64,
+}
+
+impl CoefficientRecord {
+    /// As `[drag, lift, side, roll, pitch, yaw]`.
+    pub fn to_array(&self) -> [f64; 6] {
+        [
+            self.drag, self.lift, self.side, self.roll, self.pitch, self.yaw,
+        ]
+    }
+
+    /// From `[drag, lift, side, roll, pitch, yaw]`.
+    pub fn from_array(v: [f64; 6]) -> Self {
+        let [drag, lift, side, roll, pitch, yaw] = v;
+        Self {
+            drag,
+            lift,
+            side,
+            roll,
+            pitch,
+            yaw,
+        }
+    }
+
+    /// Element-wise `self - other`.
+    pub fn minus(&self, other: &Self) -> Self {
+        let (a, b) = (self.to_array(), other.to_array());
+        Self::from_array(std::array::from_fn(|k| a[k] - b[k]))
+    }
+
+    /// The mirror image in the symmetry plane (beta, left/right swapped):
+    /// C_D, C_L, C_m keep their sign, C_S, C_l, C_n change it.
+    pub fn mirrored(&self) -> Self {
+        Self {
+            side: -self.side,
+            roll: -self.roll,
+            yaw: -self.yaw,
+            ..*self
+        }
+    }
+}
+
+/// The result of one case at one altitude.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+pub struct AltitudeResult {
+    /// Geometric altitude, m.
+    pub altitude: f64,
+    /// Pressure plus friction.
+    pub total: CoefficientRecord,
+    /// Inviscid pressure part.
+    pub pressure: CoefficientRecord,
+    /// Skin-friction part.
+    pub friction: CoefficientRecord,
+}
+
+/// Cost and size figures of one case.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq, Default)]
+pub struct CaseStats {
+    /// Mesh nodes.
+    pub mesh_nodes: usize,
+    /// Mesh cells.
+    pub mesh_cells: usize,
+    /// Solver iterations.
+    pub iterations: usize,
+    /// Orders of magnitude of residual drop.
+    pub residual_drop: f64,
+    /// Wall time, s.
+    pub wall_seconds: f64,
+}
+
+/// Everything a case produces.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+pub struct CaseResult {
+    /// One entry per altitude of the case, in the case's order.
+    pub altitudes: Vec<AltitudeResult>,
+    /// Per-part totals at the nominal altitude (`body_flap`, `elevon_left`, ...).
+    #[serde(default)]
+    pub parts: std::collections::BTreeMap<String, CoefficientRecord>,
+    /// Cost figures.
+    pub stats: CaseStats,
+}
+
+/// The flow-solver chain as the sweep sees it.
+pub trait CaseRunner: Sync {
+    /// Everything that determines the result (settings, geometry hash, code
+    /// version, the case itself), as text; hashed into the cache key.
+    fn key_material(&self, case: &CaseSpec) -> String;
+    /// Computes one case. `work_dir` is private to the case; `progress`
+    /// takes a completed fraction and a short status.
+    fn run(
+        &self,
+        case: &CaseSpec,
+        work_dir: &Path,
+        progress: &(dyn Fn(f64, &str) + Sync),
+    ) -> Result<CaseResult, String>;
+}
+
+/// How a case ended in this sweep.
+#[derive(Debug, Clone, PartialEq)]
+pub enum CaseStatus {
+    /// Found in the cache.
+    Reused,
+    /// Computed now.
+    Computed,
+    /// Failed with this message (log in the cache's `failed/`).
+    Failed(String),
+    /// Not started because the sweep was cancelled.
+    Cancelled,
+}
+
+/// One case's outcome.
+#[derive(Debug, Clone)]
+pub struct CaseOutcome {
+    /// The case.
+    pub case: CaseSpec,
+    /// Cache key (hex SHA-256).
+    pub key: String,
+    /// Status.
+    pub status: CaseStatus,
+    /// The result, when available.
+    pub result: Option<CaseResult>,
+}
+
+/// Settings of one sweep run.
+#[derive(Debug, Clone)]
+pub struct SweepOptions {
+    /// Cases computed at the same time.
+    pub jobs: usize,
+    /// Cache directory.
+    pub cache_dir: PathBuf,
+    /// Draw progress bars (on stderr).
+    pub show_progress: bool,
+    /// Set to stop starting new cases (running ones finish).
+    pub cancel: Arc<AtomicBool>,
+}
+
+/// Counts of a finished sweep.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct SweepCounts {
+    /// Reused from the cache.
+    pub reused: usize,
+    /// Computed now.
+    pub computed: usize,
+    /// Failed.
+    pub failed: usize,
+    /// Not started.
+    pub cancelled: usize,
+}
+
+/// Errors that stop a sweep as a whole.
+#[derive(Debug, thiserror::Error)]
+pub enum SweepError {
+    /// The cache directory is unusable.
+    #[error("cache directory {path}: {source}")]
+    Cache {
+        /// Path.
+        path: String,
+        /// Cause.
+        source: std::io::Error,
+    },
+    /// Thread pool could not start.
+    #[error("thread pool: {0}")]
+    Pool(String),
+}
+
+#[derive(Serialize, Deserialize)]
+struct CacheEntry {
+    format: u32,
+    key_material: String,
+    case: CaseSpec,
+    result: CaseResult,
+}
+
+/// Hex SHA-256 cache key of a case for a runner.
+pub fn cache_key(runner: &dyn CaseRunner, case: &CaseSpec) -> String {
+    let mut hasher = Sha256::new();
+    hasher.update(CACHE_FORMAT.to_le_bytes());
+    hasher.update(runner.key_material(case).as_bytes());
+    hasher
+        .finalize()
+        .iter()
+        .map(|b| format!("{b:02x}"))
+        .collect()
+}
+
+/// Writes `bytes` to `path` atomically (temporary file in the same
+/// directory, then rename).
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
+    let dir = path.parent().unwrap_or(Path::new("."));
+    std::fs::create_dir_all(dir)?;
+    let file_name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let temp = dir.join(format!(".{file_name}.tmp-{}", std::process::id()));
+    std::fs::write(&temp, bytes)?;
+    std::fs::rename(&temp, path)
+}
+
+fn entry_path(cache_dir: &Path, key: &str) -> PathBuf {
+    cache_dir.join("cases").join(format!("{key}.json"))
+}
+
+/// A valid cache entry for `key`, or `None` (missing, unreadable, or for
+/// different key material).
+fn load_entry(cache_dir: &Path, key: &str, key_material: &str) -> Option<CaseResult> {
+    let text = std::fs::read_to_string(entry_path(cache_dir, key)).ok()?;
+    let entry: CacheEntry = serde_json::from_str(&text).ok()?;
+    (entry.format == CACHE_FORMAT && entry.key_material == key_material).then_some(entry.result)
+}
+
+fn progress_style() -> ProgressStyle {
+    ProgressStyle::with_template("{prefix:>4} {spinner} {wide_msg} [{elapsed_precise}]")
+        .unwrap_or_else(|_| ProgressStyle::default_spinner())
+}
+
+fn overall_style() -> ProgressStyle {
+    ProgressStyle::with_template(
+        "sweep [{bar:40}] {pos}/{len} cases, {msg} [{elapsed_precise}, eta {eta}]",
+    )
+    .map(|s| s.progress_chars("=> "))
+    .unwrap_or_else(|_| ProgressStyle::default_bar())
+}
+
+/// Runs every case (reusing cached results) and returns their outcomes in
+/// the order of `cases`.
+pub fn run_sweep(
+    cases: &[CaseSpec],
+    runner: &dyn CaseRunner,
+    options: &SweepOptions,
+) -> Result<(Vec<CaseOutcome>, SweepCounts), SweepError> {
+    let cache_error = |source| SweepError::Cache {
+        path: options.cache_dir.display().to_string(),
+        source,
+    };
+    std::fs::create_dir_all(options.cache_dir.join("cases")).map_err(cache_error)?;
+    let multi = MultiProgress::with_draw_target(if options.show_progress {
+        ProgressDrawTarget::stderr()
+    } else {
+        ProgressDrawTarget::hidden()
+    });
+    let overall = multi.add(ProgressBar::new(cases.len() as u64));
+    overall.set_style(overall_style());
+    let failures = AtomicUsize::new(0);
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(options.jobs.max(1))
+        .build()
+        .map_err(|e| SweepError::Pool(e.to_string()))?;
+    let outcomes: Vec<CaseOutcome> = pool.install(|| {
+        cases
+            .par_iter()
+            .map(|case| {
+                let outcome = run_one(case, runner, options, &multi);
+                if matches!(outcome.status, CaseStatus::Failed(_)) {
+                    failures.fetch_add(1, Ordering::Relaxed);
+                }
+                overall.set_message(format!("{} failed", failures.load(Ordering::Relaxed)));
+                overall.inc(1);
+                outcome
+            })
+            .collect()
+    });
+    overall.finish();
+    let mut counts = SweepCounts::default();
+    for o in &outcomes {
+        match o.status {
+            CaseStatus::Reused => counts.reused += 1,
+            CaseStatus::Computed => counts.computed += 1,
+            CaseStatus::Failed(_) => counts.failed += 1,
+            CaseStatus::Cancelled => counts.cancelled += 1,
+        }
+    }
+    Ok((outcomes, counts))
+}
+
+fn run_one(
+    case: &CaseSpec,
+    runner: &dyn CaseRunner,
+    options: &SweepOptions,
+    multi: &MultiProgress,
+) -> CaseOutcome {
+    let key_material = runner.key_material(case);
+    let key = cache_key(runner, case);
+    let outcome = |status, result| CaseOutcome {
+        case: case.clone(),
+        key: key.clone(),
+        status,
+        result,
+    };
+    if let Some(result) = load_entry(&options.cache_dir, &key, &key_material) {
+        return outcome(CaseStatus::Reused, Some(result));
+    }
+    if options.cancel.load(Ordering::SeqCst) {
+        return outcome(CaseStatus::Cancelled, None);
+    }
+    let label = case.label();
+    let bar = multi.add(ProgressBar::new_spinner());
+    bar.set_style(progress_style());
+    bar.set_message(label.clone());
+    let work_dir = options.cache_dir.join("work").join(&label);
+    let started = Instant::now();
+    let progress = |fraction: f64, status: &str| {
+        bar.set_prefix(format!("{:3.0}%", 100.0 * fraction.clamp(0.0, 1.0)));
+        bar.set_message(format!("{label}: {status}"));
+        bar.tick();
+    };
+    let result = std::fs::create_dir_all(&work_dir)
+        .map_err(|e| format!("work directory {}: {e}", work_dir.display()))
+        .and_then(|()| runner.run(case, &work_dir, &progress));
+    bar.finish_and_clear();
+    match result {
+        Ok(mut result) => {
+            result.stats.wall_seconds = started.elapsed().as_secs_f64();
+            let entry = CacheEntry {
+                format: CACHE_FORMAT,
+                key_material,
+                case: case.clone(),
+                result,
+            };
+            let stored = serde_json::to_vec_pretty(&entry)
+                .map_err(|e| e.to_string())
+                .and_then(|bytes| {
+                    write_atomic(&entry_path(&options.cache_dir, &key), &bytes)
+                        .map_err(|e| e.to_string())
+                });
+            match stored {
+                Ok(()) => outcome(CaseStatus::Computed, Some(entry.result)),
+                Err(e) => outcome(
+                    CaseStatus::Failed(format!("result not stored: {e}")),
+                    Some(entry.result),
+                ),
+            }
+        }
+        Err(message) => {
+            let log = options
+                .cache_dir
+                .join("failed")
+                .join(format!("{label}.log"));
+            let _ = write_atomic(&log, format!("{label}\nkey {key}\n{message}\n").as_bytes());
+            outcome(CaseStatus::Failed(message), None)
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::plan::Plan;
+    use std::sync::Mutex;
+
+    /// A runner whose "aerodynamics" is a fixed function of the case, that
+    /// records which cases it computed and can cancel the sweep after n runs.
+    struct CountingRunner {
+        computed: Mutex<Vec<String>>,
+        cancel_after: Option<(usize, Arc<AtomicBool>)>,
+        fail_label_containing: Option<&'static str>,
+    }
+
+    impl CaseRunner for CountingRunner {
+        fn key_material(&self, case: &CaseSpec) -> String {
+            serde_json::to_string(case).unwrap_or_default()
+        }
+        fn run(
+            &self,
+            case: &CaseSpec,
+            _: &Path,
+            progress: &(dyn Fn(f64, &str) + Sync),
+        ) -> Result<CaseResult, String> {
+            progress(0.5, "computing");
+            if let Some(part) = self.fail_label_containing {
+                if case.label().contains(part) {
+                    return Err("synthetic failure".into());
+                }
+            }
+            let mut done = self.computed.lock().map_err(|e| e.to_string())?;
+            done.push(case.label());
+            if let Some((n, flag)) = &self.cancel_after {
+                if done.len() >= *n {
+                    flag.store(true, Ordering::SeqCst);
+                }
+            }
+            let a = case.alpha_deg.to_radians();
+            let record = CoefficientRecord {
+                drag: 0.1 + a * a,
+                lift: 2.0 * a,
+                ..Default::default()
+            };
+            Ok(CaseResult {
+                altitudes: case
+                    .altitudes
+                    .iter()
+                    .map(|&altitude| AltitudeResult {
+                        altitude,
+                        total: record,
+                        pressure: record,
+                        friction: CoefficientRecord::default(),
+                    })
+                    .collect(),
+                parts: Default::default(),
+                stats: CaseStats::default(),
+            })
+        }
+    }
+
+    fn temp_cache(name: &str) -> PathBuf {
+        let dir = std::env::temp_dir().join(format!("stab-sweep-{name}-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        dir
+    }
+
+    fn options(cache_dir: PathBuf, jobs: usize, cancel: Arc<AtomicBool>) -> SweepOptions {
+        SweepOptions {
+            jobs,
+            cache_dir,
+            show_progress: false,
+            cancel,
+        }
+    }
+
+    #[test]
+    fn interrupted_sweep_resumes_with_only_unfinished_cases() {
+        let cases = Plan::builtin_horus().unwrap().cases();
+        let cache = temp_cache("resume");
+        let cancel = Arc::new(AtomicBool::new(false));
+        let first = CountingRunner {
+            computed: Mutex::new(Vec::new()),
+            cancel_after: Some((10, cancel.clone())),
+            fail_label_containing: None,
+        };
+        let (_, counts) = run_sweep(&cases, &first, &options(cache.clone(), 1, cancel)).unwrap();
+        assert_eq!(counts.computed, 10);
+        assert_eq!(counts.cancelled, cases.len() - 10);
+        // A half-written temporary file, as a kill during a write would leave, is ignored.
+        std::fs::write(cache.join("cases").join(".junk.json.tmp-1"), b"{\"trunc").unwrap();
+
+        let second = CountingRunner {
+            computed: Mutex::new(Vec::new()),
+            cancel_after: None,
+            fail_label_containing: None,
+        };
+        let (outcomes, counts) = run_sweep(
+            &cases,
+            &second,
+            &options(cache.clone(), 2, Arc::new(AtomicBool::new(false))),
+        )
+        .unwrap();
+        assert_eq!(counts.reused, 10);
+        assert_eq!(counts.computed, cases.len() - 10);
+        let first_done: std::collections::BTreeSet<_> =
+            first.computed.lock().unwrap().iter().cloned().collect();
+        for label in second.computed.lock().unwrap().iter() {
+            assert!(!first_done.contains(label), "{label} recomputed");
+        }
+        assert!(outcomes.iter().all(|o| o.result.is_some()));
+        let _ = std::fs::remove_dir_all(&cache);
+    }
+
+    #[test]
+    fn failed_case_is_logged_and_others_finish() {
+        let cases = Plan::builtin_horus().unwrap().cases();
+        let cache = temp_cache("fail");
+        let runner = CountingRunner {
+            computed: Mutex::new(Vec::new()),
+            cancel_after: None,
+            fail_label_containing: Some("rudder"),
+        };
+        let (outcomes, counts) = run_sweep(
+            &cases,
+            &runner,
+            &options(cache.clone(), 2, Arc::new(AtomicBool::new(false))),
+        )
+        .unwrap();
+        let rudders = cases
+            .iter()
+            .filter(|c| c.label().contains("rudder"))
+            .count();
+        assert_eq!(counts.failed, rudders);
+        assert_eq!(counts.computed, cases.len() - rudders);
+        assert!(std::fs::read_dir(cache.join("failed")).unwrap().count() == rudders);
+        assert!(outcomes
+            .iter()
+            .filter(|o| matches!(o.status, CaseStatus::Failed(_)))
+            .all(|o| o.result.is_none()));
+        let _ = std::fs::remove_dir_all(&cache);
+    }
+
+    #[test]
+    fn changed_settings_change_the_key() {
+        let case = &Plan::builtin_horus().unwrap().cases()[0];
+        let runner = CountingRunner {
+            computed: Mutex::new(Vec::new()),
+            cancel_after: None,
+            fail_label_containing: None,
+        };
+        let mut other = case.clone();
+        other.alpha_deg += 1e-6;
+        assert_ne!(cache_key(&runner, case), cache_key(&runner, &other));
+        assert_eq!(cache_key(&runner, case), cache_key(&runner, &case.clone()));
+    }
+}
