@@ -15,8 +15,9 @@
 //!    Rudders deflect outboard only (horus-2b.md), so positive delta_r
 //!    (clockwise seen from above) is the left rudder moving outboard and
 //!    negative delta_r the mirrored right rudder;
-//! 6. Mach step: the clean alpha sweep at M - mach_step (half model), for
-//!    the backward Mach derivatives of thesis 5.6.
+//! 6. Mach step: the clean alpha and sideslip cases at M - mach_step, for
+//!    the backward Mach derivatives of thesis 5.6 (sideslip too, so that the
+//!    clean table grid stays rectilinear and every cell can be evaluated).
 //! Extra altitudes and centres of mass reuse the Euler solutions: Euler
 //! results are independent of the free-stream density scale, only the
 //! boundary layer is recomputed (thesis 7.1 reused 20 km at 19 km).
@@ -475,14 +476,11 @@ impl Plan {
                     );
                 }
                 if s.mach_step > 0.0 {
-                    push(
-                        CasePurpose::MachStep,
-                        m - s.mach_step,
-                        alpha,
-                        0.0,
-                        None,
-                        Symmetry::Half,
-                    );
+                    let stepped = m - s.mach_step;
+                    push(CasePurpose::MachStep, stepped, alpha, 0.0, None, Symmetry::Half);
+                    for beta in nonzero(&s.beta_deg) {
+                        push(CasePurpose::MachStep, stepped, alpha, beta, None, Symmetry::Full);
+                    }
                 }
             }
         }
@@ -498,8 +496,9 @@ mod tests {
     fn builtin_plan_expands_like_thesis_table_5_1() {
         let plan = Plan::builtin_horus().unwrap();
         let cases = plan.cases();
-        // Per condition and alpha: clean, beta 2, flap -20, elevon 5 and trim, rudder 5, Mach step.
-        assert_eq!(cases.len(), 3 * 3 * 7);
+        // Per condition and alpha: clean, beta 2, flap -20, elevon 5 and trim,
+        // rudder 5, and the Mach step's clean and beta 2.
+        assert_eq!(cases.len(), 3 * 3 * 8);
         let m12: Vec<_> = cases
             .iter()
             .filter(|c| c.condition == 1 && c.purpose == CasePurpose::Elevon)

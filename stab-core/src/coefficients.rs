@@ -81,8 +81,41 @@ fn add_moment_of_force<T: Scalar>(
     c.yaw += mz / ln;
 }
 
+/// Lever arm (old reference - new reference) in body axes, m, and the
+/// reference lengths of (C_l, C_m, C_n).
+fn arm_and_lengths<T: Scalar>(
+    table_reference: [f64; 3],
+    center_of_mass: [f64; 3],
+    b_ref: f64,
+    c_ref: f64,
+) -> ([T; 3], [T; 3]) {
+    let [rx, ry, rz] = table_reference;
+    let [gx, gy, gz] = center_of_mass;
+    // Mesh (x aft, y right, z up) to body (x fwd, y right, z down).
+    let arm = [T::lit(-(rx - gx)), T::lit(ry - gy), T::lit(-(rz - gz))];
+    (arm, [T::lit(b_ref), T::lit(c_ref), T::lit(b_ref)])
+}
+
+/// Moves the moments of one coefficient set from `table_reference` to
+/// `center_of_mass` (mesh frame, m) at the given aerodynamic angles.
+pub fn transfer_set<T: Scalar>(
+    c: &mut CoefficientSet<T>,
+    alpha: T,
+    beta: T,
+    table_reference: [f64; 3],
+    center_of_mass: [f64; 3],
+    b_ref: f64,
+    c_ref: f64,
+) {
+    let (arm, lengths) = arm_and_lengths(table_reference, center_of_mass, b_ref, c_ref);
+    let force = body_force(c, alpha, beta);
+    add_moment_of_force(c, arm, force, lengths);
+}
+
 /// Transfers value and derivatives of an evaluation from the table's moment
-/// reference point to `center_of_mass` (both in the mesh frame, m).
+/// reference point to `center_of_mass` (both in the mesh frame, m). The
+/// alpha and beta derivatives include the rotation of the force with the
+/// aerodynamic frame.
 pub fn transfer_moments<T: Scalar>(
     evaluation: &mut Evaluation<T>,
     alpha: T,
@@ -92,11 +125,7 @@ pub fn transfer_moments<T: Scalar>(
     b_ref: f64,
     c_ref: f64,
 ) {
-    let [rx, ry, rz] = table_reference;
-    let [gx, gy, gz] = center_of_mass;
-    // Mesh (x aft, y right, z up) to body (x fwd, y right, z down).
-    let arm = [T::lit(-(rx - gx)), T::lit(ry - gy), T::lit(-(rz - gz))];
-    let lengths = [T::lit(b_ref), T::lit(c_ref), T::lit(b_ref)];
+    let (arm, lengths) = arm_and_lengths(table_reference, center_of_mass, b_ref, c_ref);
     let value = evaluation.value;
     let (rot_alpha, rot_beta) = body_force_rotation_rates(&value, alpha, beta);
     let add = |a: [T; 3], b: [T; 3]| [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
