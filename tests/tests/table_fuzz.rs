@@ -1,0 +1,515 @@
+//! Property and fuzz-style tests of the stab-core table decoder and encoder:
+//! corrupted, truncated and random inputs must give an `Err` and never panic;
+//! random valid tables must round-trip exactly.
+
+use proptest::collection::vec;
+use proptest::prelude::*;
+use stab_core::crc32::crc32;
+use stab_core::table::{
+    encode, encoded_len, CoefficientSet, ControlSurface, Deflections, DomainPolicy, GridId,
+    GridSpec, Provenance, Query, ReferenceQuantities, Table, TableError, TableSpec, FORMAT_VERSION,
+    MAX_TABLE_BYTES,
+};
+
+/// Owned data behind a [`GridSpec`].
+#[derive(Debug, Clone)]
+struct OwnedGrid {
+    axes: [Vec<f64>; 3],
+    values: Vec<CoefficientSet<f32>>,
+    valid: Vec<bool>,
+    sigma: Option<Vec<CoefficientSet<f32>>>,
+}
+
+impl OwnedGrid {
+    fn spec(&self) -> GridSpec<'_> {
+        GridSpec {
+            mach: &self.axes[0],
+            alpha: &self.axes[1],
+            beta_or_deflection: &self.axes[2],
+            values: &self.values,
+            valid: &self.valid,
+            sigma: self.sigma.as_deref(),
+        }
+    }
+
+    fn node(&self, indices: [usize; 3]) -> usize {
+        (indices[0] * self.axes[1].len() + indices[1]) * self.axes[2].len() + indices[2]
+    }
+
+    fn shape(&self) -> [usize; 3] {
+        [self.axes[0].len(), self.axes[1].len(), self.axes[2].len()]
+    }
+}
+
+#[derive(Debug, Clone)]
+struct OwnedTable {
+    reference: ReferenceQuantities,
+    generator: String,
+    hash: [u8; 32],
+    created: String,
+    note: String,
+    clean: OwnedGrid,
+    surfaces: [Option<OwnedGrid>; 4],
+}
+
+impl OwnedTable {
+    fn encode(&self) -> Vec<u8> {
+        let spec = TableSpec {
+            reference: self.reference,
+            provenance: Provenance {
+                generator: &self.generator,
+                input_hash: self.hash,
+                created: &self.created,
+                note: &self.note,
+            },
+            clean: self.clean.spec(),
+            surfaces: [0, 1, 2, 3].map(|s| self.surfaces[s].as_ref().map(OwnedGrid::spec)),
+        };
+        let mut bytes = vec![0u8; encoded_len(&spec).expect("valid spec")];
+        encode(&spec, &mut bytes).expect("encode");
+        bytes
+    }
+}
+
+fn grid(axes: [Vec<f64>; 3], seed: u32, sigma: bool) -> OwnedGrid {
+    let nodes: usize = axes.iter().map(Vec::len).product();
+    let values = (0..nodes)
+        .map(|n| {
+            CoefficientSet::from_array(
+                [0, 1, 2, 3, 4, 5].map(|k| ((n * 7 + k) as f32 + seed as f32) * 0.01),
+            )
+        })
+        .collect();
+    OwnedGrid {
+        axes,
+        values,
+        valid: vec![true; nodes],
+        sigma: sigma.then(|| vec![CoefficientSet::from_array([0.001; 6]); nodes]),
+    }
+}
+
+/// A table with every block kind: clean with sigma and an invalid node,
+/// two surface grids (one with sigma).
+fn fixture() -> OwnedTable {
+    let mut clean = grid(
+        [
+            vec![0.8, 1.2, 2.0, 4.0],
+            vec![-0.1, 0.0, 0.2, 0.5],
+            vec![-0.1, 0.0, 0.1],
+        ],
+        0,
+        true,
+    );
+    let bad = clean.node([3, 3, 2]);
+    clean.valid[bad] = false;
+    let flap = grid(
+        [vec![0.8, 2.0, 4.0], vec![0.0, 0.5], vec![-0.3, 0.0, 0.3]],
+        1,
+        true,
+    );
+    let rudder = grid(
+        [vec![0.8, 4.0], vec![0.0, 0.5], vec![-0.2, 0.0, 0.2]],
+        2,
+        false,
+    );
+    OwnedTable {
+        reference: ReferenceQuantities {
+            s_ref: 7.5,
+            b_ref: 2.5,
+            c_ref: 3.0,
+            moment_reference: [5.0, 0.0, 0.1],
+        },
+        generator: "aero-host 0.1.0".into(),
+        hash: [7; 32],
+        created: "2026-12-13".into(),
+        note: "fuzz fixture".into(),
+        clean,
+        surfaces: [Some(flap), None, None, Some(rudder)],
+    }
+}
+
+fn reseal(bytes: &mut [u8]) {
+    let n = bytes.len();
+    let crc = crc32(&bytes[..n - 4]);
+    bytes[n - 4..].copy_from_slice(&crc.to_le_bytes());
+}
+
+fn q(mach: f64, alpha: f64, beta: f64, d: [f64; 4]) -> Query<f64> {
+    Query {
+        mach,
+        alpha,
+        beta,
+        deflections: Deflections {
+            body_flap: d[0],
+            elevon_left: d[1],
+            elevon_right: d[2],
+            rudder: d[3],
+        },
+    }
+}
+
+/// Evaluates a spread of queries (in and out of domain, all policies): must
+/// not panic, and every `Ok` must be finite.
+fn exercise(table: &Table<'_>) {
+    let policies = [
+        DomainPolicy::Error,
+        DomainPolicy::ClampAndFlag,
+        DomainPolicy::ExtrapolateAndFlag,
+    ];
+    for &m in &[-1.0, 0.8, 1.0, 2.0, 4.0, 9.0, 1e300] {
+        for &a in &[-0.5, 0.0, 0.3, 2.0] {
+            for &b in &[-0.1, 0.0, 0.05, 1.0] {
+                for policy in policies {
+                    if let Ok(e) = table.evaluate(&q(m, a, b, [0.0, 0.0, 0.0, 0.1]), policy) {
+                        assert!(e.value.to_array().iter().all(|x| x.is_finite()));
+                    }
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn fixture_parses() {
+    // Guards the corruption tests: they corrupt a table that is otherwise valid.
+    let bytes = fixture().encode();
+    let table = Table::parse(&bytes).expect("fixture parses");
+    exercise(&table);
+}
+
+#[test]
+fn every_single_byte_corruption_is_rejected() {
+    let bytes = fixture().encode();
+    for position in 0..bytes.len() {
+        for mask in [0x01u8, 0x10, 0x80, 0xFF] {
+            let mut corrupted = bytes.clone();
+            corrupted[position] ^= mask;
+            let result = Table::parse(&corrupted).map(|_| ());
+            match position {
+                0..8 => assert_eq!(result, Err(TableError::BadMagic), "byte {position}"),
+                8..10 => assert!(
+                    matches!(
+                        result,
+                        Err(TableError::UnsupportedVersion {
+                            supported: FORMAT_VERSION,
+                            ..
+                        })
+                    ),
+                    "byte {position}: {result:?}"
+                ),
+                // The declared length: longer than the slice, over the
+                // capacity, or shorter (trailing bytes).
+                10..14 => assert!(
+                    matches!(
+                        result,
+                        Err(TableError::Truncated { .. }
+                            | TableError::CapacityExceeded { .. }
+                            | TableError::Malformed(_))
+                    ),
+                    "byte {position}: {result:?}"
+                ),
+                // Everything after is CRC-protected: CRC-32 detects every
+                // burst of up to 32 bits, so a single corrupted byte always
+                // shows as a mismatch.
+                _ => assert!(
+                    matches!(result, Err(TableError::CrcMismatch { .. })),
+                    "byte {position}: {result:?}"
+                ),
+            }
+        }
+    }
+}
+
+#[test]
+fn every_truncation_is_rejected() {
+    let bytes = fixture().encode();
+    for len in 0..bytes.len() {
+        let result = Table::parse(&bytes[..len]).map(|_| ());
+        let needed = if len < 18 { 18 } else { bytes.len() };
+        assert_eq!(
+            result,
+            Err(TableError::Truncated {
+                needed,
+                available: len
+            }),
+            "length {len}"
+        );
+    }
+}
+
+#[test]
+fn wrong_magic_and_version_are_named() {
+    let mut bytes = fixture().encode();
+    bytes[..8].copy_from_slice(b"STABCOEG");
+    assert_eq!(Table::parse(&bytes).map(|_| ()), Err(TableError::BadMagic));
+    let mut bytes = fixture().encode();
+    bytes[8..10].copy_from_slice(&2u16.to_le_bytes());
+    reseal(&mut bytes);
+    assert_eq!(
+        Table::parse(&bytes).map(|_| ()),
+        Err(TableError::UnsupportedVersion {
+            found: 2,
+            supported: FORMAT_VERSION
+        })
+    );
+}
+
+#[test]
+fn oversized_declared_sizes_are_rejected() {
+    for declared in [MAX_TABLE_BYTES as u32 + 1, u32::MAX] {
+        let mut bytes = fixture().encode();
+        bytes[10..14].copy_from_slice(&declared.to_le_bytes());
+        reseal(&mut bytes);
+        assert!(matches!(
+            Table::parse(&bytes).map(|_| ()),
+            Err(TableError::CapacityExceeded { value, .. }) if value == declared as usize
+        ));
+    }
+    for declared_header in [u32::MAX, 1 << 20, 4096] {
+        let mut bytes = fixture().encode();
+        bytes[14..18].copy_from_slice(&declared_header.to_le_bytes());
+        reseal(&mut bytes);
+        assert!(matches!(
+            Table::parse(&bytes).map(|_| ()),
+            Err(TableError::CapacityExceeded { .. })
+        ));
+    }
+    // Header length within capacity but past the end of the table.
+    let mut bytes = fixture().encode();
+    let past_end = (bytes.len() - 18 + 1).min(1024) as u32;
+    bytes[14..18].copy_from_slice(&past_end.to_le_bytes());
+    reseal(&mut bytes);
+    assert!(Table::parse(&bytes).is_err());
+}
+
+#[test]
+fn every_header_length_mismatch_is_rejected() {
+    let bytes = fixture().encode();
+    let header_len = u32::from_le_bytes(bytes[14..18].try_into().unwrap());
+    for declared in 0..header_len + 64 {
+        if declared == header_len {
+            continue;
+        }
+        let mut changed = bytes.clone();
+        changed[14..18].copy_from_slice(&declared.to_le_bytes());
+        reseal(&mut changed);
+        assert!(Table::parse(&changed).is_err(), "header length {declared}");
+    }
+}
+
+#[test]
+fn invalid_fixture_node_errors_with_its_indices() {
+    let bytes = fixture().encode();
+    let table = Table::parse(&bytes).unwrap();
+    let result = table.evaluate(&q(3.0, 0.4, 0.05, [0.0; 4]), DomainPolicy::Error);
+    assert_eq!(
+        result.map(|_| ()),
+        Err(TableError::InvalidCell {
+            grid: GridId::Clean,
+            indices: [3, 3, 2]
+        })
+    );
+}
+
+fn axis_strategy(max_points: usize) -> impl Strategy<Value = Vec<f64>> {
+    (-2.0f64..2.0, vec(0.01f64..1.0, 1..max_points)).prop_map(|(start, steps)| {
+        std::iter::once(start)
+            .chain(steps.iter().scan(start, |x, step| {
+                *x += step;
+                Some(*x)
+            }))
+            .collect()
+    })
+}
+
+fn grid_strategy() -> impl Strategy<Value = OwnedGrid> {
+    (
+        axis_strategy(5),
+        axis_strategy(5),
+        axis_strategy(4),
+        any::<bool>(),
+    )
+        .prop_flat_map(|(m, a, t, has_sigma)| {
+            let nodes = m.len() * a.len() * t.len();
+            let values = vec(prop::array::uniform6(-10.0f32..10.0), nodes);
+            let valid = vec(prop::bool::weighted(0.9), nodes);
+            let sigma = vec(prop::array::uniform6(0.0f32..1.0), nodes);
+            (Just([m, a, t]), values, valid, sigma, Just(has_sigma))
+        })
+        .prop_map(|(axes, values, valid, sigma, has_sigma)| OwnedGrid {
+            axes,
+            values: values.into_iter().map(CoefficientSet::from_array).collect(),
+            valid,
+            sigma: has_sigma.then(|| sigma.into_iter().map(CoefficientSet::from_array).collect()),
+        })
+}
+
+fn table_strategy() -> impl Strategy<Value = OwnedTable> {
+    (
+        (
+            0.1f64..100.0,
+            0.1f64..10.0,
+            0.1f64..10.0,
+            prop::array::uniform3(-10.0f64..10.0),
+        ),
+        "[ -~]{0,64}",
+        any::<[u8; 32]>(),
+        "[0-9]{4}-[0-9]{2}-[0-9]{2}(T[0-9]{2}:[0-9]{2}:[0-9]{2}Z)?",
+        "[ -~]{0,100}",
+        grid_strategy(),
+        prop::array::uniform4(prop::option::of(grid_strategy())),
+    )
+        .prop_map(
+            |(
+                (s_ref, b_ref, c_ref, moment_reference),
+                generator,
+                hash,
+                created,
+                note,
+                clean,
+                surfaces,
+            )| {
+                OwnedTable {
+                    reference: ReferenceQuantities {
+                        s_ref,
+                        b_ref,
+                        c_ref,
+                        moment_reference,
+                    },
+                    generator,
+                    hash,
+                    created,
+                    note,
+                    clean,
+                    surfaces,
+                }
+            },
+        )
+}
+
+/// Checks one grid's stored nodes against the source data.
+fn check_nodes(table: &Table<'_>, id: GridId, grid: &OwnedGrid) {
+    let [nm, na, nt] = grid.shape();
+    for i in 0..nm {
+        for j in 0..na {
+            for l in 0..nt {
+                let n = grid.node([i, j, l]);
+                let expected = grid.valid[n].then_some(grid.values[n]);
+                // Reference: the encoded f32 data; bit-exact.
+                assert_eq!(table.node_values(id, [i, j, l]).unwrap(), expected);
+                let expected_sigma = grid
+                    .sigma
+                    .as_ref()
+                    .and_then(|s| grid.valid[n].then_some(s[n]));
+                assert_eq!(table.node_sigma(id, [i, j, l]).unwrap(), expected_sigma);
+            }
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 128, ..ProptestConfig::default() })]
+
+    #[test]
+    fn random_valid_tables_round_trip(source in table_strategy()) {
+        let bytes = source.encode();
+        let table = Table::parse(&bytes).expect("encoded table parses");
+        prop_assert_eq!(table.reference(), source.reference);
+        prop_assert_eq!(table.provenance().note, source.note.as_str());
+        prop_assert_eq!(table.provenance().created, source.created.as_str());
+        prop_assert_eq!(table.provenance().input_hash, source.hash);
+        prop_assert_eq!(table.axes().clean.mach.iter().collect::<Vec<_>>(), source.clean.axes[0].clone());
+        check_nodes(&table, GridId::Clean, &source.clean);
+        for (surface, grid) in ControlSurface::ALL.iter().zip(&source.surfaces) {
+            match grid {
+                Some(grid) => check_nodes(&table, GridId::Surface(*surface), grid),
+                None => prop_assert!(table.axes().surfaces[surface.index()].is_none()),
+            }
+        }
+        // Evaluation at clean nodes with zero deflection (a surface node only
+        // if 0 is on its axis, otherwise absent the query is out of its
+        // domain): value equals the stored node plus increments, or the error
+        // names an invalid node next to the query.
+        let [nm, na, nb] = source.clean.shape();
+        for i in 0..nm {
+            for j in 0..na {
+                for l in 0..nb {
+                    let (m, a, b) = (source.clean.axes[0][i], source.clean.axes[1][j], source.clean.axes[2][l]);
+                    match table.evaluate(&q(m, a, b, [0.0; 4]), DomainPolicy::ClampAndFlag) {
+                        Ok(e) if source.surfaces.iter().all(Option::is_none) => {
+                            let stored = source.clean.values[source.clean.node([i, j, l])];
+                            // Reference: stored f32 node value; exact at a node.
+                            prop_assert_eq!(e.value, CoefficientSet::from_array(stored.to_array().map(f64::from)));
+                            prop_assert!(!e.flags.any());
+                        }
+                        Ok(e) => prop_assert!(e.value.to_array().iter().all(|x| x.is_finite())),
+                        Err(TableError::InvalidCell { grid, indices }) => {
+                            prop_assert_eq!(table.node_values(grid, indices).unwrap(), None);
+                            if grid == GridId::Clean {
+                                let near = indices.iter().zip([i, j, l]).all(|(&x, y)| x.abs_diff(y) <= 1);
+                                prop_assert!(near, "{:?} is not next to {:?}", indices, [i, j, l]);
+                            }
+                        }
+                        Err(other) => prop_assert!(false, "unexpected {:?}", other),
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn random_bytes_are_rejected(bytes in vec(any::<u8>(), 0..2048)) {
+        prop_assert!(Table::parse(&bytes).is_err());
+    }
+
+    #[test]
+    fn random_bodies_behind_a_valid_prefix_and_crc_never_panic(
+        header_len in 0u32..1100,
+        body in vec(any::<u8>(), 0..1500),
+    ) {
+        let total = 18 + body.len() + 4;
+        let mut bytes = Vec::with_capacity(total);
+        bytes.extend_from_slice(b"STABCOEF");
+        bytes.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
+        bytes.extend_from_slice(&(total as u32).to_le_bytes());
+        bytes.extend_from_slice(&header_len.to_le_bytes());
+        bytes.extend_from_slice(&body);
+        bytes.extend_from_slice(&[0; 4]);
+        reseal(&mut bytes);
+        if let Ok(table) = Table::parse(&bytes) {
+            exercise(&table);
+        }
+    }
+
+    #[test]
+    fn mutations_behind_a_resealed_crc_never_panic(
+        edits in vec((any::<prop::sample::Index>(), any::<u8>()), 1..8),
+    ) {
+        let mut bytes = fixture().encode();
+        let body = bytes.len() - 4;
+        // Leave magic and version alone so the mutation reaches the header and blocks.
+        for (index, value) in &edits {
+            bytes[10 + index.index(body - 10)] = *value;
+        }
+        reseal(&mut bytes);
+        if let Ok(table) = Table::parse(&bytes) {
+            exercise(&table);
+        }
+    }
+
+    #[test]
+    fn unsealed_multi_byte_corruption_is_rejected(
+        edits in vec((any::<prop::sample::Index>(), 1u8..=255), 1..8),
+    ) {
+        let original = fixture().encode();
+        let mut bytes = original.clone();
+        for (index, flip) in &edits {
+            let position = 18 + index.index(bytes.len() - 18);
+            bytes[position] ^= *flip;
+        }
+        // Flips may cancel out when two land on the same byte.
+        prop_assume!(bytes != original);
+        // CRC-32 misses a random multi-byte error with probability 2^-32.
+        prop_assert!(Table::parse(&bytes).is_err());
+    }
+}
