@@ -14,6 +14,7 @@ pub struct Axis<'a> {
 
 impl<'a> Axis<'a> {
     /// Number of points.
+    #[inline]
     pub fn len(&self) -> usize {
         self.bytes.len() / AXIS_VALUE_LEN
     }
@@ -24,6 +25,7 @@ impl<'a> Axis<'a> {
     }
 
     /// Value of point `index`, or `None` past the end.
+    #[inline]
     pub fn get(&self, index: usize) -> Option<f64> {
         let start = index.checked_mul(AXIS_VALUE_LEN)?;
         let chunk = self.bytes.get(start..start.checked_add(AXIS_VALUE_LEN)?)?;
@@ -180,15 +182,18 @@ impl<'a> GridView<'a> {
     }
 
     /// Points per axis.
+    #[inline]
     pub(crate) fn points(&self) -> [usize; 3] {
         self.axes.as_array().map(|axis| axis.len())
     }
 
+    #[inline]
     pub(crate) fn has_sigma(&self) -> bool {
         self.sigma.is_some()
     }
 
     /// Flat node number of `indices`, or `None` if out of range.
+    #[inline]
     pub(crate) fn node_of(&self, indices: [usize; 3]) -> Option<usize> {
         let [_, alpha_points, third_points] = self.points();
         let [i_mach, i_alpha, i_third] = indices;
@@ -210,6 +215,7 @@ impl<'a> GridView<'a> {
         ]
     }
 
+    #[inline]
     pub(crate) fn is_valid(&self, node: usize) -> bool {
         self.validity
             .get(node / 8)
@@ -217,6 +223,7 @@ impl<'a> GridView<'a> {
     }
 
     /// Coefficients of a valid node; `InvalidCell` for an invalid one.
+    #[inline]
     pub(crate) fn values_at(
         &self,
         indices: [usize; 3],
@@ -225,6 +232,7 @@ impl<'a> GridView<'a> {
     }
 
     /// Sigma of a valid node, `None` if the grid has no sigma block.
+    #[inline]
     pub(crate) fn sigma_at(
         &self,
         indices: [usize; 3],
@@ -235,6 +243,7 @@ impl<'a> GridView<'a> {
         }
     }
 
+    #[inline]
     fn read_checked(
         &self,
         block: &[u8],
@@ -272,6 +281,7 @@ pub(crate) fn check_axis_values(
     Ok(())
 }
 
+#[inline]
 fn read_node(block: &[u8], node: usize) -> Option<[f32; COEFFICIENT_COUNT]> {
     let start = node.checked_mul(NODE_LEN)?;
     let bytes = block.get(start..start.checked_add(NODE_LEN)?)?;

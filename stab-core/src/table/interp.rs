@@ -158,20 +158,27 @@ pub(crate) fn place<T: Scalar>(
             out_of_domain: true,
         });
     }
-    let mut stencil = None;
-    for lo in 0..last {
-        if x == node::<T>(axis, lo)? {
-            stencil = Some(node_stencil(axis, lo, id)?);
-            break;
-        }
-        if x < node::<T>(axis, lo + 1)? {
-            stencil = Some(cell_stencil(axis, lo, x, id)?);
-            break;
+    if x == node::<T>(axis, last)? {
+        return Ok(Placement {
+            stencil: node_stencil(axis, last, id)?,
+            out_of_domain: false,
+        });
+    }
+    // Bisection keeping x_lo <= x < x_hi; it halves the bracket each step,
+    // so it ends after at most log2(MAX_AXIS_POINTS) iterations.
+    let (mut lo, mut hi) = (0, last);
+    while hi - lo > 1 {
+        let mid = lo + (hi - lo) / 2;
+        if node::<T>(axis, mid)? <= x {
+            lo = mid;
+        } else {
+            hi = mid;
         }
     }
-    let stencil = match stencil {
-        Some(stencil) => stencil,
-        None => node_stencil(axis, last, id)?,
+    let stencil = if x == node::<T>(axis, lo)? {
+        node_stencil(axis, lo, id)?
+    } else {
+        cell_stencil(axis, lo, x, id)?
     };
     Ok(Placement {
         stencil,

@@ -914,3 +914,89 @@ fn errors_display_their_subject() {
     );
     assert!(text.contains("left elevon deflection"));
 }
+
+#[test]
+fn deflection_policies_apply_to_surface_axes() {
+    let flap = surface_grid(0);
+    let bytes = encode_grids(&clean_grid(), [Some(&flap), None, None, None]);
+    let table = Table::parse(&bytes).expect("parse");
+    let (m, a, b) = (1.5, 0.1, 0.0);
+    let beyond = 0.75; // DELTA ends at 0.5
+    let result = table.evaluate(
+        &query(m, a, b, [beyond, 0.0, 0.0, 0.0]),
+        DomainPolicy::Error,
+    );
+    assert_eq!(
+        result,
+        Err(TableError::OutOfDomain {
+            variable: Variable::Deflection(ControlSurface::BodyFlap),
+            value: beyond,
+            min: -0.25,
+            max: 0.5
+        })
+    );
+    let extrapolated = table
+        .evaluate(
+            &query(m, a, b, [beyond, 0.0, 0.0, 0.0]),
+            DomainPolicy::ExtrapolateAndFlag,
+        )
+        .unwrap();
+    let expected = multilinear(2, m, a, b) + increment(0, 2, m, a, beyond);
+    // Reference: the increment is linear in deflection, so extrapolating the
+    // edge cell reproduces it; 1e-12.
+    assert!((extrapolated.value.side - expected).abs() < 1e-12);
+    assert_eq!(extrapolated.flags.deflection, [true, false, false, false]);
+    assert!(!extrapolated.flags.mach && !extrapolated.flags.alpha && !extrapolated.flags.beta);
+    let clamped = table
+        .evaluate(
+            &query(m, a, b, [beyond, 0.0, 0.0, 0.0]),
+            DomainPolicy::ClampAndFlag,
+        )
+        .unwrap();
+    let at_edge = table
+        .evaluate(&query(m, a, b, [0.5, 0.0, 0.0, 0.0]), DomainPolicy::Error)
+        .unwrap();
+    // Reference: the documented clamp rule (evaluate at the edge), exact.
+    assert_eq!(clamped.value, at_edge.value);
+    assert_eq!(clamped.d_deflection, at_edge.d_deflection);
+    assert!(clamped.flags.deflection[0]);
+}
+
+#[test]
+fn cells_that_collapse_in_f32_are_reported() {
+    // Distinct in f64, identical after rounding to f32: an f32 evaluation
+    // would divide by zero.
+    let mach = [1.0, 1.0 + 1e-12, 2.0];
+    let grid = OwnedGrid::sample(&mach, &ALPHA, &BETA, |m, _, _| [m; 6]);
+    let bytes = encode_grids(&grid, [None; 4]);
+    let table = Table::parse(&bytes).expect("parse");
+    let q32 = Query {
+        mach: 1.0f32,
+        alpha: 0.1,
+        beta: 0.0,
+        deflections: Deflections::default(),
+    };
+    assert_eq!(
+        table.evaluate(&q32, DomainPolicy::Error),
+        Err(TableError::AxisNotIncreasing {
+            axis: AxisId {
+                grid: GridId::Clean,
+                variable: Variable::Mach
+            }
+        })
+    );
+    assert!(table
+        .evaluate(&query(1.0, 0.1, 0.0, [0.0; 4]), DomainPolicy::Error)
+        .is_ok());
+}
+
+#[test]
+fn far_extrapolation_overflow_is_an_error_not_infinity() {
+    let bytes = encode_grids(&clean_grid(), [None; 4]);
+    let table = Table::parse(&bytes).expect("parse");
+    let result = table.evaluate(
+        &query(1e308, 0.5, 0.125, [0.0; 4]),
+        DomainPolicy::ExtrapolateAndFlag,
+    );
+    assert_eq!(result, Err(TableError::NonFiniteResult));
+}
