@@ -407,6 +407,58 @@ fn check_nodes(table: &Table<'_>, id: GridId, grid: &OwnedGrid) {
     }
 }
 
+/// A clean grid and four surface grids sharing its Mach and alpha axes, all
+/// valid and with sigma, so every clean node plus a deflection node on each
+/// surface is a point where the evaluation is a plain sum of stored values.
+fn shared_axes_strategy() -> impl Strategy<Value = OwnedTable> {
+    (table_strategy(), prop::array::uniform4(axis_strategy(4)))
+        .prop_flat_map(|(table, deflection_axes)| {
+            let [nm, na, _] = table.clean.shape();
+            let per_surface = nm * na * 4;
+            let surface_data = prop::array::uniform4((
+                vec(prop::array::uniform6(-1.0f32..1.0), per_surface),
+                vec(prop::array::uniform6(0.0f32..0.1), per_surface),
+            ));
+            (Just(table), Just(deflection_axes), surface_data)
+        })
+        .prop_map(|(mut table, deflection_axes, surface_data)| {
+            let clean = &mut table.clean;
+            clean.valid.iter_mut().for_each(|v| *v = true);
+            if clean.sigma.is_none() {
+                clean.sigma = Some(vec![
+                    CoefficientSet::from_array([0.01; 6]);
+                    clean.values.len()
+                ]);
+            }
+            let (mach, alpha) = (clean.axes[0].clone(), clean.axes[1].clone());
+            let mut surfaces =
+                deflection_axes
+                    .into_iter()
+                    .zip(surface_data)
+                    .map(|(delta, (values, sigma))| {
+                        let nodes = mach.len() * alpha.len() * delta.len();
+                        Some(OwnedGrid {
+                            axes: [mach.clone(), alpha.clone(), delta],
+                            values: values
+                                .into_iter()
+                                .take(nodes)
+                                .map(CoefficientSet::from_array)
+                                .collect(),
+                            valid: vec![true; nodes],
+                            sigma: Some(
+                                sigma
+                                    .into_iter()
+                                    .take(nodes)
+                                    .map(CoefficientSet::from_array)
+                                    .collect(),
+                            ),
+                        })
+                    });
+            table.surfaces = [(); 4].map(|_| surfaces.next().flatten());
+            table
+        })
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 128, ..ProptestConfig::default() })]
 
@@ -455,6 +507,42 @@ proptest! {
                 }
             }
         }
+    }
+
+    #[test]
+    fn evaluation_at_nodes_is_the_sum_of_stored_values(
+        source in shared_axes_strategy(),
+        picks in prop::array::uniform4(any::<prop::sample::Index>()),
+        node in prop::array::uniform3(any::<prop::sample::Index>()),
+    ) {
+        let bytes = source.encode();
+        let table = Table::parse(&bytes).expect("encoded table parses");
+        let clean = &source.clean;
+        let [i, j, l] = [0, 1, 2].map(|k| node[k].index(clean.axes[k].len()));
+        let surfaces: Vec<&OwnedGrid> = source.surfaces.iter().flatten().collect();
+        let d_index: Vec<usize> = surfaces.iter().zip(picks).map(|(g, p)| p.index(g.axes[2].len())).collect();
+        let d: Vec<f64> = surfaces.iter().zip(&d_index).map(|(g, &k)| g.axes[2][k]).collect();
+        let e = table
+            .evaluate(&q(clean.axes[0][i], clean.axes[1][j], clean.axes[2][l], [d[0], d[1], d[2], d[3]]), DomainPolicy::Error)
+            .expect("in domain and valid");
+        let mut expected = clean.values[clean.node([i, j, l])].to_array().map(f64::from);
+        let mut variance = clean.sigma.as_ref().unwrap()[clean.node([i, j, l])].to_array().map(|s| f64::from(s).powi(2));
+        for (grid, &k) in surfaces.iter().zip(&d_index) {
+            let n = grid.node([i, j, k]);
+            for ((e, v), (var, s)) in expected.iter_mut().zip(grid.values[n].to_array())
+                .zip(variance.iter_mut().zip(grid.sigma.as_ref().unwrap()[n].to_array())) {
+                *e += f64::from(v);
+                *var += f64::from(s).powi(2);
+            }
+        }
+        // Reference: C = C_clean + sum dC_s of the stored node values, summed
+        // in the same order as the evaluator; exact.
+        prop_assert_eq!(e.value.to_array(), expected);
+        for (s, var) in e.sigma.unwrap().to_array().iter().zip(variance) {
+            // Reference: root-sum-square of stored node sigmas; 1e-12 relative.
+            prop_assert!((s - var.sqrt()).abs() <= 1e-12 * var.sqrt().max(1e-300));
+        }
+        prop_assert!(!e.flags.any());
     }
 
     #[test]
