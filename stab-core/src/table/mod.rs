@@ -76,7 +76,21 @@
 //!
 //! # Out-of-domain queries
 //!
-//! See [`DomainPolicy`]. A surface without a grid has the single-point domain
+//! See [`DomainPolicy`]. Each grid has its own axes, so the query is checked
+//! against every grid it uses; under [`DomainPolicy::Error`] the error reports
+//! the range of the first grid left (clean, then surfaces in order), and the
+//! flags collect every variable that left any grid's range.
+//!
+//! # Invalid nodes
+//!
+//! An evaluation *touches* every node with a non-zero weight in the value or
+//! in any of the derivatives: the 8 corners of the cell inside a cell, plus
+//! the neighbours used for the averaged slope when the query sits exactly on
+//! a node. If one of them is invalid the evaluation fails with
+//! [`TableError::InvalidCell`] naming the grid and the node indices
+//! `[i_mach, i_alpha, i_beta_or_deflection]`.
+//!
+//! A surface without a grid has the single-point domain
 //! `{0}`: its increment and derivatives are zero at zero deflection, any other
 //! deflection is out of domain (clamped to 0 under both flagging policies,
 //! since there is nothing to extrapolate from).
