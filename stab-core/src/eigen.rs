@@ -29,10 +29,7 @@ pub struct EigenOptions {
 
 impl Default for EigenOptions {
     fn default() -> Self {
-        Self {
-            max_iterations_per_eigenvalue: 30,
-            balance: true,
-        }
+        Self { max_iterations_per_eigenvalue: 30, balance: true }
     }
 }
 
@@ -53,8 +50,5 @@ pub fn decompose<T: Scalar, const N: usize>(
     options: &EigenOptions,
 ) -> Result<EigenDecomposition<T, N>, EigenError> {
     let _ = (a, options);
-    Err(EigenError::NoConvergence {
-        index: 0,
-        iterations: 0,
-    })
+    Err(EigenError::NoConvergence { index: 0, iterations: 0 })
 }

@@ -29,16 +29,16 @@
 #[cfg(test)]
 extern crate std;
 
-pub mod analysis;
-pub mod atmosphere;
-pub mod crc32;
-pub mod earth;
-pub mod eigen;
-pub mod model;
-pub mod modes;
 pub mod scalar;
-pub mod stability;
+pub mod crc32;
 pub mod table;
+pub mod atmosphere;
+pub mod earth;
+pub mod model;
+pub mod eigen;
+pub mod modes;
+pub mod stability;
+pub mod analysis;
 
 pub use nalgebra::Complex;
 pub use scalar::Scalar;
