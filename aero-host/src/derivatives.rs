@@ -43,7 +43,13 @@ fn micro(deg: f64) -> i64 {
 
 impl ResultKey {
     /// Key of a case with at most one deflected part.
-    pub fn new(purpose: CasePurpose, condition: usize, alpha_deg: f64, beta_deg: f64, part: Option<(&str, f64)>) -> Self {
+    pub fn new(
+        purpose: CasePurpose,
+        condition: usize,
+        alpha_deg: f64,
+        beta_deg: f64,
+        part: Option<(&str, f64)>,
+    ) -> Self {
         Self {
             purpose,
             condition,
@@ -66,8 +72,19 @@ impl ResultIndex {
         let mut results = HashMap::new();
         for o in outcomes {
             if let Some(result) = &o.result {
-                let part = o.case.deflections_deg.iter().next().map(|(p, d)| (p.as_str(), *d));
-                let key = ResultKey::new(o.case.purpose, o.case.condition, o.case.alpha_deg, o.case.beta_deg, part);
+                let part = o
+                    .case
+                    .deflections_deg
+                    .iter()
+                    .next()
+                    .map(|(p, d)| (p.as_str(), *d));
+                let key = ResultKey::new(
+                    o.case.purpose,
+                    o.case.condition,
+                    o.case.alpha_deg,
+                    o.case.beta_deg,
+                    part,
+                );
                 results.insert(key, result.clone());
             }
         }
@@ -76,12 +93,22 @@ impl ResultIndex {
 
     /// The total coefficients of a case at altitude index `altitude`, moments
     /// about `center_of_mass`.
-    pub fn total(&self, key: &ResultKey, altitude: usize, transfer: &MomentTransfer) -> Option<CoefficientRecord> {
+    pub fn total(
+        &self,
+        key: &ResultKey,
+        altitude: usize,
+        transfer: &MomentTransfer,
+    ) -> Option<CoefficientRecord> {
         self.record(key, altitude, transfer, |a| a.total)
     }
 
     /// Like [`Self::total`] for the friction part.
-    pub fn friction(&self, key: &ResultKey, altitude: usize, transfer: &MomentTransfer) -> Option<CoefficientRecord> {
+    pub fn friction(
+        &self,
+        key: &ResultKey,
+        altitude: usize,
+        transfer: &MomentTransfer,
+    ) -> Option<CoefficientRecord> {
         self.record(key, altitude, transfer, |a| a.friction)
     }
 
@@ -117,7 +144,9 @@ impl MomentTransfer {
     /// Moments of `record` about `to`.
     pub fn apply(&self, record: &CoefficientRecord, alpha: f64, beta: f64) -> CoefficientRecord {
         let mut set = CoefficientSet::from_array(record.to_array());
-        transfer_set(&mut set, alpha, beta, self.from, self.to, self.b_ref, self.c_ref);
+        transfer_set(
+            &mut set, alpha, beta, self.from, self.to, self.b_ref, self.c_ref,
+        );
         CoefficientRecord::from_array(set.to_array())
     }
 }
@@ -203,7 +232,10 @@ fn add(a: &CoefficientRecord, b: &CoefficientRecord) -> CoefficientRecord {
 
 /// Smallest nonzero deflection magnitude among `list` (keeping its sign).
 fn smallest_nonzero(list: &[f64]) -> Option<f64> {
-    list.iter().copied().filter(|d| *d != 0.0).min_by(|a, b| a.abs().total_cmp(&b.abs()))
+    list.iter()
+        .copied()
+        .filter(|d| *d != 0.0)
+        .min_by(|a, b| a.abs().total_cmp(&b.abs()))
 }
 
 /// Derivatives of condition `condition` at altitude index `altitude`.
@@ -223,29 +255,55 @@ pub fn condition_derivatives(
         c_ref: plan.reference.c_ref,
     };
     let a0 = s.alpha_reference_deg;
-    let clean = |purpose, alpha: f64, beta: f64| index.total(&ResultKey::new(purpose, condition, alpha, beta, None), altitude, &transfer);
+    let clean = |purpose, alpha: f64, beta: f64| {
+        index.total(
+            &ResultKey::new(purpose, condition, alpha, beta, None),
+            altitude,
+            &transfer,
+        )
+    };
     let reference = clean(CasePurpose::Clean, a0, 0.0)?;
     let reference_friction = index
-        .friction(&ResultKey::new(CasePurpose::Clean, condition, a0, 0.0, None), altitude, &transfer)
+        .friction(
+            &ResultKey::new(CasePurpose::Clean, condition, a0, 0.0, None),
+            altitude,
+            &transfer,
+        )
         .unwrap_or_default();
 
     let mut alphas = s.alpha_deg.clone();
     alphas.sort_by(f64::total_cmp);
     let position = alphas.iter().position(|a| (a - a0).abs() < 1e-9)?;
-    let below = position.checked_sub(1).and_then(|i| alphas.get(i)).copied().unwrap_or(a0);
+    let below = position
+        .checked_sub(1)
+        .and_then(|i| alphas.get(i))
+        .copied()
+        .unwrap_or(a0);
     let above = alphas.get(position + 1).copied().unwrap_or(a0);
     let alpha = if above > below {
-        let (lo, hi) = (clean(CasePurpose::Clean, below, 0.0), clean(CasePurpose::Clean, above, 0.0));
-        lo.zip(hi).map(|(lo, hi)| scale(&hi.minus(&lo), 1.0 / (above - below).to_radians()))
+        let (lo, hi) = (
+            clean(CasePurpose::Clean, below, 0.0),
+            clean(CasePurpose::Clean, above, 0.0),
+        );
+        lo.zip(hi)
+            .map(|(lo, hi)| scale(&hi.minus(&lo), 1.0 / (above - below).to_radians()))
     } else {
         None
     };
 
-    let beta_step = s.beta_deg.iter().copied().filter(|b| *b > 0.0).min_by(f64::total_cmp);
+    let beta_step = s
+        .beta_deg
+        .iter()
+        .copied()
+        .filter(|b| *b > 0.0)
+        .min_by(f64::total_cmp);
     let beta = beta_step.and_then(|b| {
         let sideslip = clean(CasePurpose::Sideslip, a0, b)?;
         let mirrored = sideslip.mirrored();
-        Some(scale(&sideslip.minus(&mirrored), 1.0 / (2.0 * b.to_radians())))
+        Some(scale(
+            &sideslip.minus(&mirrored),
+            1.0 / (2.0 * b.to_radians()),
+        ))
     });
 
     let mach_derivative = (s.mach_step > 0.0)
@@ -255,30 +313,50 @@ pub fn condition_derivatives(
 
     let increment = |purpose, part: &str, deg: f64| {
         index
-            .total(&ResultKey::new(purpose, condition, a0, 0.0, Some((part, deg))), altitude, &transfer)
+            .total(
+                &ResultKey::new(purpose, condition, a0, 0.0, Some((part, deg))),
+                altitude,
+                &transfer,
+            )
             .map(|r| r.minus(&reference))
     };
     let body_flap = smallest_nonzero(&s.body_flap_deg).and_then(|d| {
         let delta = increment(CasePurpose::BodyFlap, "body_flap", d)?;
-        Some(ControlDerivative { deflection_deg: d, per_rad: scale(&delta, 1.0 / d.to_radians()) })
+        Some(ControlDerivative {
+            deflection_deg: d,
+            per_rad: scale(&delta, 1.0 / d.to_radians()),
+        })
     });
-    let mut elevons = s.elevon_deg.clone();
-    elevons.extend(c.elevon_trim_deg);
-    let elevon_pair = smallest_nonzero(&elevons).and_then(|d| {
+    let elevon_pair = smallest_nonzero(&plan.elevon_deflections_deg()).and_then(|d| {
         let left = increment(CasePurpose::Elevon, "elevon_left", d)?;
         let right = left.mirrored();
         let per_rad = 1.0 / d.to_radians();
         Some((
-            ControlDerivative { deflection_deg: d, per_rad: scale(&add(&left, &right), per_rad) },
-            ControlDerivative { deflection_deg: d, per_rad: scale(&right.minus(&left), per_rad) },
+            ControlDerivative {
+                deflection_deg: d,
+                per_rad: scale(&add(&left, &right), per_rad),
+            },
+            ControlDerivative {
+                deflection_deg: d,
+                per_rad: scale(&right.minus(&left), per_rad),
+            },
         ))
     });
     let rudder = smallest_nonzero(&s.rudder_deg).and_then(|d| {
-        let (part, magnitude) = if d > 0.0 { ("rudder_left", d) } else { ("rudder_right", -d) };
+        let (part, magnitude) = if d > 0.0 {
+            ("rudder_left", d)
+        } else {
+            ("rudder_right", -d)
+        };
         let delta = increment(CasePurpose::Rudder, part, magnitude)?;
-        Some(ControlDerivative { deflection_deg: d, per_rad: scale(&delta, 1.0 / d.to_radians()) })
+        Some(ControlDerivative {
+            deflection_deg: d,
+            per_rad: scale(&delta, 1.0 / d.to_radians()),
+        })
     });
-    let altitude_m = std::iter::once(c.altitude).chain(c.extra_altitudes.iter().copied()).nth(altitude)?;
+    let altitude_m = std::iter::once(c.altitude)
+        .chain(c.extra_altitudes.iter().copied())
+        .nth(altitude)?;
     Some(ConditionDerivatives {
         mach: c.mach,
         altitude: altitude_m,
@@ -321,7 +399,14 @@ pub(crate) mod tests {
         let a = case.alpha_deg.to_radians();
         let b = case.beta_deg.to_radians();
         let m = case.mach;
-        let mut c = [0.05 + 0.9 * a - 0.03 * m, -0.05 + 1.9 * a - 0.08 * m, -1.0 * b, -0.08 * b, 0.004 - 0.05 * a + 0.01 * m, 0.03 * b];
+        let mut c = [
+            0.05 + 0.9 * a - 0.03 * m,
+            -0.05 + 1.9 * a - 0.08 * m,
+            -1.0 * b,
+            -0.08 * b,
+            0.004 - 0.05 * a + 0.01 * m,
+            0.03 * b,
+        ];
         for (part, deg) in &case.deflections_deg {
             let d = deg.to_radians();
             let slope = match part.as_str() {
@@ -343,11 +428,25 @@ pub(crate) mod tests {
             .map(|case| {
                 let total = linear_record(&case);
                 let result = CaseResult {
-                    altitudes: case.altitudes.iter().map(|&altitude| AltitudeResult { altitude, total, pressure: total, friction: CoefficientRecord::default() }).collect(),
+                    altitudes: case
+                        .altitudes
+                        .iter()
+                        .map(|&altitude| AltitudeResult {
+                            altitude,
+                            total,
+                            pressure: total,
+                            friction: CoefficientRecord::default(),
+                        })
+                        .collect(),
                     parts: Default::default(),
                     stats: CaseStats::default(),
                 };
-                CaseOutcome { case, key: String::new(), status: CaseStatus::Computed, result: Some(result) }
+                CaseOutcome {
+                    case,
+                    key: String::new(),
+                    status: CaseStatus::Computed,
+                    result: Some(result),
+                }
             })
             .collect()
     }
@@ -368,7 +467,11 @@ pub(crate) mod tests {
         let mach = d.mach_derivative.unwrap();
         assert!((mach.lift + 0.08).abs() < 1e-9 && (mach.pitch - 0.01).abs() < 1e-9);
         let elevator = d.elevator.unwrap();
-        assert!(close(elevator.per_rad.pitch, -0.06), "{}", elevator.per_rad.pitch);
+        assert!(
+            close(elevator.per_rad.pitch, -0.06),
+            "{}",
+            elevator.per_rad.pitch
+        );
         assert!(close(elevator.per_rad.roll, 0.0));
         let aileron = d.aileron.unwrap();
         assert!(close(aileron.per_rad.roll, -0.08) && close(aileron.per_rad.pitch, 0.0));
@@ -395,6 +498,10 @@ pub(crate) mod tests {
         let cn_alpha = cla * a.cos() - cl * a.sin() + cda * a.sin() + cd * a.cos();
         let shift = d1.alpha.unwrap().pitch - d0.alpha.unwrap().pitch;
         // Reference 1 m ahead of the CoM: a lift increase pitches nose up.
-        assert!((shift - cn_alpha / 23.0).abs() < 5e-3 * (cn_alpha / 23.0).abs(), "{shift} vs {}", cn_alpha / 23.0);
+        assert!(
+            (shift - cn_alpha / 23.0).abs() < 5e-3 * (cn_alpha / 23.0).abs(),
+            "{shift} vs {}",
+            cn_alpha / 23.0
+        );
     }
 }

@@ -6,7 +6,7 @@
 //! 2. sideslip: every nonzero beta at every alpha (full model); -beta is
 //!    the mirror image and is not run;
 //! 3. body flap: every nonzero body-flap deflection at every alpha (half);
-//! 4. elevon: every nonzero elevon deflection, plus the condition's trim
+//! 4. elevon: every nonzero elevon deflection, plus every condition's trim
 //!    deflection, at every alpha, applied to the LEFT elevon only (full
 //!    model); the right elevon is the mirror image and a symmetric
 //!    deflection is the sum of both (linear superposition, as the table's
@@ -396,6 +396,24 @@ impl Plan {
         Ok(())
     }
 
+    /// Nonzero elevon deflections run at every condition: the plan's list
+    /// plus every condition's trim deflection, so that the elevon grid of
+    /// the table is rectilinear (a trim value computed at one Mach only
+    /// would leave invalid neighbours that no interpolation can use).
+    pub fn elevon_deflections_deg(&self) -> Vec<f64> {
+        let mut elevons: Vec<f64> = self
+            .sweep
+            .elevon_deg
+            .iter()
+            .copied()
+            .chain(self.conditions.iter().filter_map(|c| c.elevon_trim_deg))
+            .filter(|d| *d != 0.0)
+            .collect();
+        elevons.sort_by(f64::total_cmp);
+        elevons.dedup();
+        elevons
+    }
+
     /// Every case of the plan, in a deterministic order.
     pub fn cases(&self) -> Vec<CaseSpec> {
         let mut cases = Vec::new();
@@ -426,14 +444,7 @@ impl Plan {
                     .filter(|d| *d != 0.0)
                     .collect::<Vec<_>>()
             };
-            let mut elevons = nonzero(&s.elevon_deg);
-            if let Some(trim) = condition
-                .elevon_trim_deg
-                .filter(|t| *t != 0.0 && !elevons.contains(t))
-            {
-                elevons.push(trim);
-            }
-            elevons.sort_by(f64::total_cmp);
+            let elevons = self.elevon_deflections_deg();
             for &alpha in &s.alpha_deg {
                 let m = condition.mach;
                 push(CasePurpose::Clean, m, alpha, 0.0, None, Symmetry::Half);
@@ -477,9 +488,23 @@ impl Plan {
                 }
                 if s.mach_step > 0.0 {
                     let stepped = m - s.mach_step;
-                    push(CasePurpose::MachStep, stepped, alpha, 0.0, None, Symmetry::Half);
+                    push(
+                        CasePurpose::MachStep,
+                        stepped,
+                        alpha,
+                        0.0,
+                        None,
+                        Symmetry::Half,
+                    );
                     for beta in nonzero(&s.beta_deg) {
-                        push(CasePurpose::MachStep, stepped, alpha, beta, None, Symmetry::Full);
+                        push(
+                            CasePurpose::MachStep,
+                            stepped,
+                            alpha,
+                            beta,
+                            None,
+                            Symmetry::Full,
+                        );
                     }
                 }
             }
@@ -496,9 +521,9 @@ mod tests {
     fn builtin_plan_expands_like_thesis_table_5_1() {
         let plan = Plan::builtin_horus().unwrap();
         let cases = plan.cases();
-        // Per condition and alpha: clean, beta 2, flap -20, elevon 5 and trim,
-        // rudder 5, and the Mach step's clean and beta 2.
-        assert_eq!(cases.len(), 3 * 3 * 8);
+        // Per condition and alpha: clean, beta 2, flap -20, elevon 5, -16 and
+        // -27.5 (both trims), rudder 5, and the Mach step's clean and beta 2.
+        assert_eq!(cases.len(), 3 * 3 * 9);
         let m12: Vec<_> = cases
             .iter()
             .filter(|c| c.condition == 1 && c.purpose == CasePurpose::Elevon)

@@ -91,3 +91,377 @@ fn elevon_range(table: &Table<'_>) -> Option<(f64, f64)> {
     let (r_lo, r_hi) = range(ControlSurface::ElevonRight)?;
     Some((l_lo.max(r_lo), l_hi.min(r_hi)))
 }
+
+use crate::derivatives::MomentTransfer;
+use crate::derivatives::{ResultIndex, ResultKey};
+use crate::plan::{CasePurpose, Plan};
+use crate::sweep::CoefficientRecord;
+use stab_core::table::{
+    encode, encoded_len, CoefficientSet, GridSpec, Provenance, ReferenceQuantities, TableSpec,
+};
+
+/// Why a table could not be built.
+#[derive(Debug, thiserror::Error)]
+pub enum TableBuildError {
+    /// stab-core rejected the grids (capacity, axes, ...).
+    #[error("table encoding: {0}")]
+    Encode(String),
+    /// No case of the plan has a result.
+    #[error("no finished case for condition {0}")]
+    Empty(usize),
+}
+
+/// One grid's data before encoding.
+#[derive(Debug, Clone, Default)]
+pub struct GridData {
+    /// Mach axis.
+    pub mach: Vec<f64>,
+    /// Alpha axis, rad.
+    pub alpha: Vec<f64>,
+    /// Beta or deflection axis, rad.
+    pub third: Vec<f64>,
+    /// Values per node, row-major [mach][alpha][third].
+    pub values: Vec<CoefficientSet<f32>>,
+    /// Validity per node.
+    pub valid: Vec<bool>,
+}
+
+impl GridData {
+    fn new(mach: Vec<f64>, alpha_deg: &[f64], third_deg: &[f64]) -> Self {
+        let n = mach.len() * alpha_deg.len() * third_deg.len();
+        Self {
+            mach,
+            alpha: alpha_deg.iter().map(|a| a.to_radians()).collect(),
+            third: third_deg.iter().map(|a| a.to_radians()).collect(),
+            values: vec![CoefficientSet::default(); n],
+            valid: vec![false; n],
+        }
+    }
+
+    fn set(&mut self, i: usize, j: usize, k: usize, record: Option<CoefficientRecord>) {
+        let index = (i * self.alpha.len() + j) * self.third.len() + k;
+        if let (Some(r), Some(value), Some(valid)) = (
+            record,
+            self.values.get_mut(index),
+            self.valid.get_mut(index),
+        ) {
+            *value = CoefficientSet::from_array(r.to_array().map(|v| v as f32));
+            *valid = true;
+        }
+    }
+
+    fn spec(&self) -> GridSpec<'_> {
+        GridSpec {
+            mach: &self.mach,
+            alpha: &self.alpha,
+            beta_or_deflection: &self.third,
+            values: &self.values,
+            valid: &self.valid,
+            sigma: None,
+        }
+    }
+
+    /// Number of valid nodes.
+    pub fn valid_nodes(&self) -> usize {
+        self.valid.iter().filter(|v| **v).count()
+    }
+}
+
+/// All grids of a plan's table.
+#[derive(Debug, Clone)]
+pub struct TableGrids {
+    /// Clean configuration over Mach x alpha x beta.
+    pub clean: GridData,
+    /// Increments per surface (body flap, left elevon, right elevon, rudder).
+    pub surfaces: [Option<GridData>; 4],
+}
+
+fn sorted_unique(mut v: Vec<f64>) -> Vec<f64> {
+    v.sort_by(f64::total_cmp);
+    v.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
+    v
+}
+
+/// Assembles the table grids from a sweep's results at the nominal altitude
+/// of every condition, moments about the plan's moment reference point.
+///
+/// - clean: Mach axis = condition and Mach-step Mach numbers; beta axis =
+///   the plan's betas mirrored to negative values (mirror symmetry);
+/// - body flap: increments over the plan's flap deflections (0 included);
+/// - elevons: left-elevon increments over the plan's elevon deflections
+///   (every condition's trim included); the right elevon is the mirror image;
+/// - rudder: positive deflections from the left rudder, negative ones the
+///   mirrored right rudder.
+pub fn assemble_grids(plan: &Plan, index: &ResultIndex) -> TableGrids {
+    let s = &plan.sweep;
+    let none = MomentTransfer {
+        from: plan.reference.moment_reference,
+        to: plan.reference.moment_reference,
+        b_ref: plan.reference.b_ref,
+        c_ref: plan.reference.c_ref,
+    };
+    let alphas = sorted_unique(s.alpha_deg.clone());
+    let nominal_machs: Vec<(usize, f64)> = plan
+        .conditions
+        .iter()
+        .enumerate()
+        .map(|(i, c)| (i, c.mach))
+        .collect();
+    let mut machs: Vec<(usize, f64, CasePurpose)> = nominal_machs
+        .iter()
+        .map(|&(i, m)| (i, m, CasePurpose::Clean))
+        .collect();
+    if s.mach_step > 0.0 {
+        machs.extend(
+            nominal_machs
+                .iter()
+                .map(|&(i, m)| (i, m - s.mach_step, CasePurpose::MachStep)),
+        );
+    }
+    machs.sort_by(|a, b| a.1.total_cmp(&b.1));
+    let positive_betas: Vec<f64> =
+        sorted_unique(s.beta_deg.iter().copied().filter(|b| *b > 0.0).collect());
+    let mut betas: Vec<f64> = positive_betas.iter().map(|b| -b).collect();
+    betas.push(0.0);
+    betas.extend(positive_betas.iter().copied());
+    let betas = sorted_unique(betas);
+
+    let mut clean = GridData::new(machs.iter().map(|m| m.1).collect(), &alphas, &betas);
+    for (i, &(condition, _, purpose)) in machs.iter().enumerate() {
+        for (j, &alpha) in alphas.iter().enumerate() {
+            for (k, &beta) in betas.iter().enumerate() {
+                let sideslip_purpose = if purpose == CasePurpose::Clean && beta != 0.0 {
+                    CasePurpose::Sideslip
+                } else {
+                    purpose
+                };
+                let key = ResultKey::new(sideslip_purpose, condition, alpha, beta.abs(), None);
+                let record =
+                    index
+                        .total(&key, 0, &none)
+                        .map(|r| if beta < 0.0 { r.mirrored() } else { r });
+                clean.set(i, j, k, record);
+            }
+        }
+    }
+
+    let condition_machs: Vec<f64> = nominal_machs.iter().map(|m| m.1).collect();
+    let clean_at = |condition: usize, alpha: f64| {
+        index.total(
+            &ResultKey::new(CasePurpose::Clean, condition, alpha, 0.0, None),
+            0,
+            &none,
+        )
+    };
+    let increment_grid = |purpose: CasePurpose,
+                          part: &str,
+                          axis: &[f64],
+                          mirror_negative: Option<&str>|
+     -> Option<GridData> {
+        if axis.iter().all(|d| *d == 0.0) {
+            return None;
+        }
+        let mut grid = GridData::new(condition_machs.clone(), &alphas, axis);
+        for (i, &(condition, _)) in nominal_machs.iter().enumerate() {
+            for (j, &alpha) in alphas.iter().enumerate() {
+                let base = clean_at(condition, alpha);
+                for (k, &d) in axis.iter().enumerate() {
+                    let record = if d == 0.0 {
+                        base.map(|_| CoefficientRecord::default())
+                    } else {
+                        let (case_part, deg, mirror) = match mirror_negative {
+                            Some(other) if d < 0.0 => (other, -d, true),
+                            _ => (part, d, false),
+                        };
+                        let deflected = index.total(
+                            &ResultKey::new(purpose, condition, alpha, 0.0, Some((case_part, deg))),
+                            0,
+                            &none,
+                        );
+                        deflected.zip(base).map(|(x, b)| {
+                            let delta = x.minus(&b);
+                            if mirror {
+                                delta.mirrored()
+                            } else {
+                                delta
+                            }
+                        })
+                    };
+                    grid.set(i, j, k, record);
+                }
+            }
+        }
+        Some(grid)
+    };
+    let with_zero =
+        |list: &[f64]| sorted_unique(list.iter().copied().chain(std::iter::once(0.0)).collect());
+    let flap_axis = with_zero(&s.body_flap_deg);
+    let elevon_axis = with_zero(&plan.elevon_deflections_deg());
+    let rudder_magnitudes: Vec<f64> = s
+        .rudder_deg
+        .iter()
+        .map(|d| d.abs())
+        .filter(|d| *d > 0.0)
+        .collect();
+    let rudder_axis = with_zero(
+        &rudder_magnitudes
+            .iter()
+            .flat_map(|d| [*d, -*d])
+            .collect::<Vec<_>>(),
+    );
+
+    let body_flap = increment_grid(CasePurpose::BodyFlap, "body_flap", &flap_axis, None);
+    let elevon_left = increment_grid(CasePurpose::Elevon, "elevon_left", &elevon_axis, None);
+    let elevon_right = elevon_left.as_ref().map(|left| {
+        let mut right = left.clone();
+        for v in right.values.iter_mut() {
+            let r = CoefficientRecord::from_array(v.to_array().map(f64::from)).mirrored();
+            *v = CoefficientSet::from_array(r.to_array().map(|x| x as f32));
+        }
+        right
+    });
+    // Positive delta_r: left rudder outboard; negative: the right rudder, the mirror image.
+    let rudder = increment_grid(
+        CasePurpose::Rudder,
+        "rudder_left",
+        &rudder_axis,
+        Some("rudder_left"),
+    );
+    TableGrids {
+        clean,
+        surfaces: [body_flap, elevon_left, elevon_right, rudder],
+    }
+}
+
+/// Encodes grids into stab-core's binary format.
+pub fn encode_table(
+    plan: &Plan,
+    grids: &TableGrids,
+    generator: &str,
+    input_hash: [u8; 32],
+    created: &str,
+    note: &str,
+) -> Result<Vec<u8>, TableBuildError> {
+    let surfaces: [Option<GridSpec<'_>>; 4] = std::array::from_fn(|k| {
+        grids
+            .surfaces
+            .get(k)
+            .and_then(|g| g.as_ref())
+            .map(GridData::spec)
+    });
+    let spec = TableSpec {
+        reference: ReferenceQuantities {
+            s_ref: plan.reference.s_ref,
+            b_ref: plan.reference.b_ref,
+            c_ref: plan.reference.c_ref,
+            moment_reference: plan.reference.moment_reference,
+        },
+        provenance: Provenance {
+            generator,
+            input_hash,
+            created,
+            note,
+        },
+        clean: grids.clean.spec(),
+        surfaces,
+    };
+    let len = encoded_len(&spec).map_err(|e| TableBuildError::Encode(e.to_string()))?;
+    let mut bytes = vec![0u8; len];
+    let written = encode(&spec, &mut bytes).map_err(|e| TableBuildError::Encode(e.to_string()))?;
+    bytes.truncate(written);
+    Ok(bytes)
+}
+
+/// Today's date (UTC) as `YYYY-MM-DD`, from the system clock.
+pub fn utc_date_today() -> String {
+    let days = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map(|d| d.as_secs() / 86_400)
+        .unwrap_or(0) as i64;
+    civil_date(days)
+}
+
+/// Proleptic Gregorian date of a day count since 1970-01-01 (Howard
+/// Hinnant's days-from-civil inverse).
+fn civil_date(days_since_epoch: i64) -> String {
+    let z = days_since_epoch + 719_468;
+    let era = z.div_euclid(146_097);
+    let doe = z - era * 146_097;
+    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
+    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    let mp = (5 * doy + 2) / 153;
+    let day = doy - (153 * mp + 2) / 5 + 1;
+    let month = if mp < 10 { mp + 3 } else { mp - 9 };
+    let year = yoe + era * 400 + i64::from(month <= 2);
+    format!("{year:04}-{month:02}-{day:02}")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::derivatives::tests::{linear_outcomes, linear_record};
+    use stab_core::table::{DomainPolicy, Query, Table};
+
+    #[test]
+    fn civil_dates() {
+        assert_eq!(civil_date(0), "1970-01-01");
+        assert_eq!(civil_date(20_800), "2026-12-13");
+        assert_eq!(civil_date(11_016), "2000-02-29");
+    }
+
+    /// The table built from linear results reproduces them at the nodes
+    /// (f32 storage: 1e-6 relative) and interpolates exactly in between.
+    #[test]
+    fn built_table_reproduces_case_results() {
+        let plan = Plan::builtin_horus().unwrap();
+        let outcomes = linear_outcomes(&plan);
+        let index = ResultIndex::from_outcomes(&outcomes);
+        let grids = assemble_grids(&plan, &index);
+        assert_eq!(
+            grids.clean.valid_nodes(),
+            grids.clean.valid.len(),
+            "every clean node computed"
+        );
+        let bytes = encode_table(&plan, &grids, "test", [0; 32], "2026-12-13", "").unwrap();
+        let table = Table::parse(&bytes).unwrap();
+        let case = outcomes
+            .iter()
+            .find(|o| o.case.purpose == CasePurpose::Elevon && o.case.condition == 2)
+            .unwrap();
+        let mut query = Query {
+            mach: case.case.mach,
+            alpha: case.case.alpha_deg.to_radians(),
+            beta: 0.0,
+            deflections: Default::default(),
+        };
+        query.deflections.elevon_left = case.case.deflections_deg["elevon_left"].to_radians();
+        let e = table.evaluate(&query, DomainPolicy::Error).unwrap();
+        let expected = linear_record(&case.case).to_array();
+        for (got, want) in e.value.to_array().iter().zip(expected) {
+            assert!(
+                (got - want).abs() < 1e-6 * (1.0 + want.abs()),
+                "{got} vs {want}"
+            );
+        }
+        // Negative sideslip comes from the mirror: C_S(-2 deg) = -C_S(2 deg).
+        let q = Query {
+            mach: 2.0,
+            alpha: 10f64.to_radians(),
+            beta: (-2f64).to_radians(),
+            deflections: Default::default(),
+        };
+        let e = table.evaluate(&q, DomainPolicy::Error).unwrap();
+        assert!((e.value.side - 1.0 * 2f64.to_radians()).abs() < 1e-6);
+        // Between nodes the interpolant of linear data is exact.
+        let q = Query {
+            mach: 1.6,
+            alpha: 7.5f64.to_radians(),
+            beta: 1f64.to_radians(),
+            deflections: Default::default(),
+        };
+        let e = table.evaluate(&q, DomainPolicy::Error).unwrap();
+        let a = 7.5f64.to_radians();
+        assert!((e.value.lift - (-0.05 + 1.9 * a - 0.08 * 1.6)).abs() < 1e-6);
+        assert!((e.d_alpha.lift - 1.9).abs() < 1e-4);
+    }
+}
