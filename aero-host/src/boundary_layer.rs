@@ -1,1 +1,0 @@
-//! boundary_layer (in progress).
