@@ -15,7 +15,9 @@
 
 use std::f64::consts::PI;
 
-use super::{solve_boundary_layer, BoundaryLayerError, BoundaryLayerSettings, BoundaryLayerSolution};
+use super::{
+    solve_boundary_layer, BoundaryLayerError, BoundaryLayerSettings, BoundaryLayerSolution,
+};
 use crate::surface::{FreestreamState, GasModel, SurfaceFlow};
 
 /// A rectangular flat plate in a uniform stream along +x.
@@ -66,7 +68,11 @@ impl FlatPlate {
         let mut nodes = Vec::with_capacity((nx + 1) * (ny + 1));
         for j in 0..=ny {
             for i in 0..=nx {
-                nodes.push([self.length * i as f64 / nx as f64, self.width * (j as f64 / ny as f64 - 0.5), 0.0]);
+                nodes.push([
+                    self.length * i as f64 / nx as f64,
+                    self.width * (j as f64 / ny as f64 - 0.5),
+                    0.0,
+                ]);
             }
         }
         let id = |i: usize, j: usize| (j * (nx + 1) + i) as u32;
@@ -149,9 +155,11 @@ impl Meridian {
     pub fn arc_length(&self) -> f64 {
         match *self {
             Meridian::Sphere { radius, max_angle } => radius * max_angle,
-            Meridian::SphereCone { nose_radius, half_angle, cone_length } => {
-                nose_radius * (0.5 * PI - half_angle) + cone_length
-            }
+            Meridian::SphereCone {
+                nose_radius,
+                half_angle,
+                cone_length,
+            } => nose_radius * (0.5 * PI - half_angle) + cone_length,
             Meridian::Cone { length, .. } => length,
         }
     }
@@ -160,26 +168,40 @@ impl Meridian {
     pub fn at(&self, s: f64) -> MeridianPoint {
         match *self {
             Meridian::Sphere { radius, .. } => sphere_point(radius, s),
-            Meridian::SphereCone { nose_radius, half_angle, .. } => {
+            Meridian::SphereCone {
+                nose_radius,
+                half_angle,
+                ..
+            } => {
                 let s_tangent = nose_radius * (0.5 * PI - half_angle);
                 if s <= s_tangent {
                     sphere_point(nose_radius, s)
                 } else {
                     let t = sphere_point(nose_radius, s_tangent);
                     let l = s - s_tangent;
-                    MeridianPoint { x: t.x + l * half_angle.cos(), r: t.r + l * half_angle.sin(), slope: half_angle }
+                    MeridianPoint {
+                        x: t.x + l * half_angle.cos(),
+                        r: t.r + l * half_angle.sin(),
+                        slope: half_angle,
+                    }
                 }
             }
-            Meridian::Cone { half_angle, .. } => {
-                MeridianPoint { x: s * half_angle.cos(), r: s * half_angle.sin(), slope: half_angle }
-            }
+            Meridian::Cone { half_angle, .. } => MeridianPoint {
+                x: s * half_angle.cos(),
+                r: s * half_angle.sin(),
+                slope: half_angle,
+            },
         }
     }
 }
 
 fn sphere_point(radius: f64, s: f64) -> MeridianPoint {
     let angle = s / radius;
-    MeridianPoint { x: radius * (1.0 - angle.cos()), r: radius * angle.sin(), slope: 0.5 * PI - angle }
+    MeridianPoint {
+        x: radius * (1.0 - angle.cos()),
+        r: radius * angle.sin(),
+        slope: 0.5 * PI - angle,
+    }
 }
 
 /// A body of revolution mesh and its Newtonian surface flow.
@@ -224,7 +246,9 @@ impl BodyOfRevolution {
             let inclination = slope.max(0.0).sin();
             let p = self.pressure + cp_max * q_inf * inclination * inclination;
             let ratio = (p / p02).min(1.0);
-            let speed = (2.0 * cp_gas * t0 * (1.0 - ratio.powf((g - 1.0) / g))).max(0.0).sqrt();
+            let speed = (2.0 * cp_gas * t0 * (1.0 - ratio.powf((g - 1.0) / g)))
+                .max(0.0)
+                .sqrt();
             let density = p02 / (gas.gas_constant * t0) * ratio.powf(1.0 / g);
             (p, speed, density)
         };
@@ -241,7 +265,11 @@ impl BodyOfRevolution {
                 let psi = 2.0 * PI * k as f64 / n_az as f64;
                 let (c, s) = (psi.cos(), psi.sin());
                 nodes.push([m.x, m.r * c, m.r * s]);
-                velocity.push([speed * m.slope.cos(), speed * m.slope.sin() * c, speed * m.slope.sin() * s]);
+                velocity.push([
+                    speed * m.slope.cos(),
+                    speed * m.slope.sin() * c,
+                    speed * m.slope.sin() * s,
+                ]);
                 pressure.push(p);
                 density.push(rho);
             }
@@ -284,7 +312,11 @@ fn orient_outward(nodes: &[[f64; 3]], triangles: &mut [[u32; 3]]) {
         let [a, b, c] = tri.map(|i| nodes[i as usize]);
         let e1 = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
         let e2 = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
-        let n = [e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]];
+        let n = [
+            e1[1] * e2[2] - e1[2] * e2[1],
+            e1[2] * e2[0] - e1[0] * e2[2],
+            e1[0] * e2[1] - e1[1] * e2[0],
+        ];
         let centroid_radial = [0.0, (a[1] + b[1] + c[1]) / 3.0, (a[2] + b[2] + c[2]) / 3.0];
         // Outward: away from the axis, or upstream (-x) at the nose cap.
         let outward = n[1] * centroid_radial[1] + n[2] * centroid_radial[2] - n[0] * 1e-12;

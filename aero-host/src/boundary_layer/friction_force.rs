@@ -7,19 +7,26 @@ use super::surface_interpolation::{InterpolatedSurface, Vec3};
 /// Friction force on each triangle, N, mesh frame: the mean of the nodal wall
 /// shear vectors (tau_w along the local velocity) times the area, projected
 /// onto the element plane (thesis 5.4 result aggregation).
-pub fn triangle_friction_forces(surface: &InterpolatedSurface, wall_shear: &[f64]) -> Vec<[f64; 3]> {
+pub fn triangle_friction_forces(
+    surface: &InterpolatedSurface,
+    wall_shear: &[f64],
+) -> Vec<[f64; 3]> {
     let shear_vectors: Vec<Vec3> = surface
         .velocity
         .iter()
         .zip(wall_shear)
-        .map(|(v, &tau)| v.try_normalize(0.0).map_or_else(Vec3::zeros, |direction| direction * tau))
+        .map(|(v, &tau)| {
+            v.try_normalize(0.0)
+                .map_or_else(Vec3::zeros, |direction| direction * tau)
+        })
         .collect();
     surface
         .triangles
         .iter()
         .enumerate()
         .map(|(t, tri)| {
-            let mean = (shear_vectors[tri[0]] + shear_vectors[tri[1]] + shear_vectors[tri[2]]) / 3.0;
+            let mean =
+                (shear_vectors[tri[0]] + shear_vectors[tri[1]] + shear_vectors[tri[2]]) / 3.0;
             let n = surface.normals[t];
             ((mean - n * mean.dot(&n)) * surface.areas[t]).into()
         })
@@ -56,7 +63,11 @@ pub fn integrate_loads(
     part_count: usize,
     reference_point: [f64; 3],
 ) -> LoadTotals {
-    let mut totals = LoadTotals { reference_point, total: ForceMoment::default(), per_part: vec![ForceMoment::default(); part_count] };
+    let mut totals = LoadTotals {
+        reference_point,
+        total: ForceMoment::default(),
+        per_part: vec![ForceMoment::default(); part_count],
+    };
     let reference = Vec3::from(reference_point);
     for ((f, x), &part) in forces.iter().zip(application_points).zip(parts) {
         let force = Vec3::from(*f);

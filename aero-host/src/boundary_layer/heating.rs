@@ -9,7 +9,12 @@ use super::reference_state::{EdgeState, ReferenceState};
 
 /// Laminar Stanton number from (4.51):
 /// 0.22 Re_theta^-1 (rho*/rho_e)(mu*/mu_e) Pr^-0.6.
-pub fn laminar_stanton(re_theta: f64, edge: &EdgeState, reference: &ReferenceState, prandtl: f64) -> f64 {
+pub fn laminar_stanton(
+    re_theta: f64,
+    edge: &EdgeState,
+    reference: &ReferenceState,
+    prandtl: f64,
+) -> f64 {
     if re_theta <= 0.0 {
         return 0.0;
     }
@@ -37,5 +42,8 @@ pub fn turbulent_stanton(
 
 /// Wall heat flux into the wall, W/m^2: St rho_e u_e (H_aw - H_w).
 pub fn heat_flux(stanton: f64, edge: &EdgeState, reference: &ReferenceState) -> f64 {
-    stanton * edge.density * edge.speed * (reference.adiabatic_wall_enthalpy - reference.wall_enthalpy)
+    stanton
+        * edge.density
+        * edge.speed
+        * (reference.adiabatic_wall_enthalpy - reference.wall_enthalpy)
 }

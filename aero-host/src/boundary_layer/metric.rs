@@ -22,11 +22,19 @@ use super::surface_interpolation::{InterpolatedSurface, Vec3};
 const MIN_EPSILON_COSINE: f64 = 0.1;
 
 /// Initial metric coefficient at the first point of a streamline, m.
-pub fn initial_metric(surface: &InterpolatedSurface, streamline: &Streamline, stagnation: Option<&StagnationPoint>) -> f64 {
+pub fn initial_metric(
+    surface: &InterpolatedSurface,
+    streamline: &Streamline,
+    stagnation: Option<&StagnationPoint>,
+) -> f64 {
     match (streamline.origin, stagnation) {
         (StreamlineOrigin::EpsilonCurve, Some(stag)) => {
             let first = &streamline.points[0];
-            let radial = surface.position(first) - Vec3::from(stag.position);
+            // Radial direction in the tangent plane (the chord from the
+            // stagnation point leaves the surface on a curved nose).
+            let n = surface.normals[first.triangle];
+            let chord = surface.position(first) - Vec3::from(stag.position);
+            let radial = chord - n * chord.dot(&n);
             let v = surface.velocity_at(first);
             let cosine = match (radial.try_normalize(0.0), v.try_normalize(0.0)) {
                 (Some(r), Some(v)) => r.dot(&v).abs().max(MIN_EPSILON_COSINE),
@@ -42,9 +50,17 @@ pub fn initial_metric(surface: &InterpolatedSurface, streamline: &Streamline, st
 }
 
 /// Hamilton metric at every point of the streamline.
-pub fn hamilton_metric(surface: &InterpolatedSurface, streamline: &Streamline, h0: f64, speed_floor: f64) -> Vec<f64> {
-    let speeds: Vec<f64> =
-        streamline.points.iter().map(|p| surface.velocity_at(p).norm().max(speed_floor)).collect();
+pub fn hamilton_metric(
+    surface: &InterpolatedSurface,
+    streamline: &Streamline,
+    h0: f64,
+    speed_floor: f64,
+) -> Vec<f64> {
+    let speeds: Vec<f64> = streamline
+        .points
+        .iter()
+        .map(|p| surface.velocity_at(p).norm().max(speed_floor))
+        .collect();
     let ratio: Vec<f64> = streamline
         .points
         .iter()
@@ -74,7 +90,11 @@ pub fn parhizkar_metric(
     if main.origin != adjacent.origin || adjacent.points.len() < 2 || main.points.len() < 2 {
         return None;
     }
-    let adjacent_positions: Vec<Vec3> = adjacent.points.iter().map(|p| surface.position(p)).collect();
+    let adjacent_positions: Vec<Vec3> = adjacent
+        .points
+        .iter()
+        .map(|p| surface.position(p))
+        .collect();
     let spacing: Vec<f64> = main
         .points
         .iter()
@@ -82,7 +102,10 @@ pub fn parhizkar_metric(
         .map(|(p, &s)| {
             let x = surface.position(p);
             let q = point_at_length(&adjacent_positions, &adjacent.arc_length, s);
-            let tangent = surface.velocity_at(p).try_normalize(0.0).unwrap_or_else(Vec3::zeros);
+            let tangent = surface
+                .velocity_at(p)
+                .try_normalize(0.0)
+                .unwrap_or_else(Vec3::zeros);
             let d = q - x;
             (d - tangent * d.dot(&tangent)).norm()
         })

@@ -37,8 +37,8 @@ pub use analytic::{run_flat_plate, FlatPlate};
 pub use error::BoundaryLayerError;
 pub use friction_force::{integrate_loads, ForceMoment, LoadTotals};
 pub use settings::{
-    BoundaryLayerSettings, LaminarFriction, MetricMethod, StagnationSearch, TransitionModel, TurbulentFriction,
-    WallTemperature,
+    BoundaryLayerSettings, LaminarFriction, MetricMethod, StagnationSearch, TransitionModel,
+    TurbulentFriction, WallTemperature,
 };
 pub use stagnation::StagnationPoint;
 pub use streamline::{Streamline, StreamlineOrigin};
@@ -129,14 +129,29 @@ pub struct BoundaryLayerContext {
 
 impl BoundaryLayerContext {
     /// Validate inputs and run the preparation stages (1-2).
-    pub fn new(flow: &SurfaceFlow, settings: &BoundaryLayerSettings) -> Result<Self, BoundaryLayerError> {
+    pub fn new(
+        flow: &SurfaceFlow,
+        settings: &BoundaryLayerSettings,
+    ) -> Result<Self, BoundaryLayerError> {
         settings.validate()?;
         let surface = InterpolatedSurface::new(flow)?;
         let freestream_speed = Vec3::from(flow.freestream.velocity).norm();
-        let max_speed = surface.velocity.iter().map(|v| v.norm()).fold(0.0, f64::max);
-        let reference_speed = if freestream_speed > 0.0 { freestream_speed } else { max_speed };
+        let max_speed = surface
+            .velocity
+            .iter()
+            .map(|v| v.norm())
+            .fold(0.0, f64::max);
+        let reference_speed = if freestream_speed > 0.0 {
+            freestream_speed
+        } else {
+            max_speed
+        };
         let stagnation = stagnation::find_stagnation_point(&surface, reference_speed, settings);
-        let attachment = stagnation::find_attachment_elements(&surface, stagnation.as_ref(), &settings.attachment_lines);
+        let attachment = stagnation::find_attachment_elements(
+            &surface,
+            stagnation.as_ref(),
+            &settings.attachment_lines,
+        );
         Ok(Self {
             surface,
             stagnation,
@@ -180,8 +195,10 @@ pub fn solve_boundary_layer(
     let context = BoundaryLayerContext::new(flow, settings)?;
     let gas = GasProperties::new(&flow.gas, settings);
     let physics = Physics::new(gas, settings);
-    let outcomes: Vec<NodeOutcome> =
-        (0..context.surface.nodes.len()).into_par_iter().map(|node| solve_node(&context, &physics, node)).collect();
+    let outcomes: Vec<NodeOutcome> = (0..context.surface.nodes.len())
+        .into_par_iter()
+        .map(|node| solve_node(&context, &physics, node))
+        .collect();
     Ok(assemble(&context, outcomes))
 }
 
@@ -209,14 +226,21 @@ fn solve_node(context: &BoundaryLayerContext, physics: &Physics, node: usize) ->
     }
 }
 
-fn parhizkar(context: &BoundaryLayerContext, node: usize, main: &Streamline, h0: f64) -> Option<Vec<f64>> {
+fn parhizkar(
+    context: &BoundaryLayerContext,
+    node: usize,
+    main: &Streamline,
+    h0: f64,
+) -> Option<Vec<f64>> {
     if main.points.len() < 2 {
         return None;
     }
     let surface = &context.surface;
     let end = main.points[main.points.len() - 1];
     let velocity = surface.velocity_at(&end);
-    let sideways = surface.normals[end.triangle].cross(&velocity).try_normalize(0.0)?;
+    let sideways = surface.normals[end.triangle]
+        .cross(&velocity)
+        .try_normalize(0.0)?;
     let offset = sideways * (PARHIZKAR_OFFSET_FRACTION * surface.min_altitude[end.triangle]);
     let start = match surface.walk(surface.start_point(node, &offset), offset) {
         Walk::Inside(p) => p,
@@ -254,15 +278,25 @@ fn streamline_state(
     };
     let model_speed = match streamline.origin {
         StreamlineOrigin::InsideEpsilon => context.stagnation.as_ref().map(|stag| {
-            let gradient = if stag.velocity_gradient > 0.0 { stag.velocity_gradient } else { edge[0].speed / stag.epsilon };
+            let gradient = if stag.velocity_gradient > 0.0 {
+                stag.velocity_gradient
+            } else {
+                edge[0].speed / stag.epsilon
+            };
             gradient * s0.max(1e-6 * stag.epsilon)
         }),
-        StreamlineOrigin::AttachmentLine if streamline.points.len() == 1 => {
-            context.attachment[streamline.points[0].triangle].map(|line| line.divergence_rate * s0.max(f64::MIN_POSITIVE))
-        }
+        StreamlineOrigin::AttachmentLine if streamline.points.len() == 1 => context.attachment
+            [streamline.points[0].triangle]
+            .map(|line| line.divergence_rate * s0.max(f64::MIN_POSITIVE)),
         _ => None,
     };
-    StreamlineState { running_length, edge, metric, origin_growth, model_speed }
+    StreamlineState {
+        running_length,
+        edge,
+        metric,
+        origin_growth,
+        model_speed,
+    }
 }
 
 fn assemble(context: &BoundaryLayerContext, outcomes: Vec<NodeOutcome>) -> BoundaryLayerSolution {
@@ -278,7 +312,8 @@ fn assemble(context: &BoundaryLayerContext, outcomes: Vec<NodeOutcome>) -> Bound
         parhizkar_fallbacks: outcomes.iter().filter(|o| o.parhizkar_fallback).count(),
         unconverged_turbulent: outcomes.iter().filter(|o| !o.result.converged).count(),
     };
-    let field = |f: fn(&NodeResult) -> f64| outcomes.iter().map(|o| f(&o.result)).collect::<Vec<f64>>();
+    let field =
+        |f: fn(&NodeResult) -> f64| outcomes.iter().map(|o| f(&o.result)).collect::<Vec<f64>>();
     BoundaryLayerSolution {
         theta: field(|r| r.theta),
         re_theta: field(|r| r.re_theta),
@@ -292,7 +327,9 @@ fn assemble(context: &BoundaryLayerContext, outcomes: Vec<NodeOutcome>) -> Bound
         origin: outcomes.iter().map(|o| o.origin).collect(),
         metric_coefficient: outcomes.iter().map(|o| o.metric).collect(),
         triangle_friction_force: friction_force::triangle_friction_forces(surface, &wall_shear),
-        triangle_centroid: (0..surface.triangles.len()).map(|t| surface.centroid(t).into()).collect(),
+        triangle_centroid: (0..surface.triangles.len())
+            .map(|t| surface.centroid(t).into())
+            .collect(),
         wall_shear,
         stagnation: context.stagnation.clone(),
         attachment_triangles: context
@@ -307,7 +344,11 @@ fn assemble(context: &BoundaryLayerContext, outcomes: Vec<NodeOutcome>) -> Bound
 
 /// Total friction force and moment about `reference_point`, with the
 /// breakdown per wall part of `flow`.
-pub fn friction_loads(flow: &SurfaceFlow, solution: &BoundaryLayerSolution, reference_point: [f64; 3]) -> LoadTotals {
+pub fn friction_loads(
+    flow: &SurfaceFlow,
+    solution: &BoundaryLayerSolution,
+    reference_point: [f64; 3],
+) -> LoadTotals {
     integrate_loads(
         &solution.triangle_friction_force,
         &solution.triangle_centroid,

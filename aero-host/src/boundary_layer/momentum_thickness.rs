@@ -41,7 +41,15 @@ impl TurbulentCoefficients {
         let c5 = 2.2433 + 0.93 * n;
         let c1 = (1.0 / c5).powf(2.0 * n / (n + 1.0)) * (n / ((n + 1.0) * (n + 2.0))).powf(m);
         let c3 = 1.0 + m;
-        Self { n, m, c1, c2: (1.0 + m) * c1, c3, c4: 1.0 / c3, c5 }
+        Self {
+            n,
+            m,
+            c1,
+            c2: (1.0 + m) * c1,
+            c3,
+            c4: 1.0 / c3,
+            c5,
+        }
     }
 
     /// Incompressible shape factor of the power-law profile, (N + 2) / N.
@@ -79,7 +87,10 @@ fn interpolate_log(table: &[[f64; 2]], re: f64) -> f64 {
     if re <= table[0][0] {
         return table[0][1];
     }
-    let upper = table.iter().position(|row| row[0] >= re).unwrap_or(table.len() - 1);
+    let upper = table
+        .iter()
+        .position(|row| row[0] >= re)
+        .unwrap_or(table.len() - 1);
     let [r0, n0] = table[upper - 1];
     let [r1, n1] = table[upper];
     let w = (re.log10() - r0.log10()) / (r1.log10() - r0.log10());
@@ -100,14 +111,24 @@ pub fn laminar_theta(integral: f64, edge: &EdgeState, h: f64) -> f64 {
 
 /// Turbulent momentum thickness (4.59) from the running integral of
 /// rho* V_e mu*^m h^c3 ds.
-pub fn turbulent_theta(coefficients: &TurbulentCoefficients, integral: f64, edge: &EdgeState, h: f64) -> f64 {
+pub fn turbulent_theta(
+    coefficients: &TurbulentCoefficients,
+    integral: f64,
+    edge: &EdgeState,
+    h: f64,
+) -> f64 {
     (coefficients.c2 * integral.max(0.0)).powf(coefficients.c4) / (edge.density * edge.speed * h)
 }
 
 /// Turbulent integral that reproduces momentum thickness `theta` at a point
 /// (inverse of (4.59)); used to start the turbulent integral at transition
 /// with a continuous theta.
-pub fn turbulent_integral_for_theta(coefficients: &TurbulentCoefficients, theta: f64, edge: &EdgeState, h: f64) -> f64 {
+pub fn turbulent_integral_for_theta(
+    coefficients: &TurbulentCoefficients,
+    theta: f64,
+    edge: &EdgeState,
+    h: f64,
+) -> f64 {
     (theta * edge.density * edge.speed * h).powf(coefficients.c3) / coefficients.c2
 }
 
@@ -117,6 +138,11 @@ pub fn turbulent_integral_for_theta(coefficients: &TurbulentCoefficients, theta:
 /// (s/s0)^q (q = 1 near a stagnation point, 0 near a line); the integrand
 /// is `integrand_at_start` * (s/s0)^(1 + p q) for h^p, so the integral is
 /// `integrand_at_start * s0 / (2 + p q)`.
-pub fn origin_region_integral(integrand_at_start: f64, s0: f64, h_power: f64, h_growth: f64) -> f64 {
+pub fn origin_region_integral(
+    integrand_at_start: f64,
+    s0: f64,
+    h_power: f64,
+    h_growth: f64,
+) -> f64 {
     integrand_at_start * s0 / (2.0 + h_power * h_growth)
 }

@@ -4,12 +4,13 @@
 
 use super::heating::{heat_flux, laminar_stanton, turbulent_stanton};
 use super::momentum_thickness::{
-    laminar_theta, origin_region_integral, turbulent_integral_for_theta, turbulent_theta, ProfileExponent,
-    TurbulentCoefficients,
+    laminar_theta, origin_region_integral, turbulent_integral_for_theta, turbulent_theta,
+    ProfileExponent, TurbulentCoefficients,
 };
 use super::reference_state::{EdgeState, GasProperties, ReferenceState};
 use super::settings::{
-    BoundaryLayerSettings, LaminarFriction, TransitionModel, TurbulentFriction, WallTemperature, BLASIUS_SHAPE_FACTOR,
+    BoundaryLayerSettings, LaminarFriction, TransitionModel, TurbulentFriction, WallTemperature,
+    BLASIUS_SHAPE_FACTOR,
 };
 use super::skin_friction::{blasius_eckert, reynolds_analogy, van_driest_ii, zoby_turbulent};
 use super::transition::transition_reynolds;
@@ -57,7 +58,10 @@ impl Physics {
             laminar_shape_factor,
             laminar_friction: settings.laminar_friction,
             turbulent_friction: settings.turbulent_friction,
-            exponent: ProfileExponent::new(settings.turbulent_n_table.clone(), settings.turbulent_n_floor),
+            exponent: ProfileExponent::new(
+                settings.turbulent_n_table.clone(),
+                settings.turbulent_n_floor,
+            ),
             tolerance: settings.turbulent_tolerance,
             max_iterations: settings.turbulent_max_iterations,
         }
@@ -115,27 +119,50 @@ pub struct NodeResult {
 /// Propagate along one streamline and evaluate the node at its end.
 pub fn propagate(state: &StreamlineState, physics: &Physics) -> NodeResult {
     let last = state.edge.len() - 1;
-    let laminar_refs: Vec<ReferenceState> =
-        state.edge.iter().map(|e| ReferenceState::new(&physics.gas, e, &physics.wall, false)).collect();
+    let laminar_refs: Vec<ReferenceState> = state
+        .edge
+        .iter()
+        .map(|e| ReferenceState::new(&physics.gas, e, &physics.wall, false))
+        .collect();
     let laminar_integrand: Vec<f64> = (0..=last)
-        .map(|k| laminar_refs[k].viscosity * laminar_refs[k].density * state.edge[k].speed * state.metric[k].powi(2))
+        .map(|k| {
+            laminar_refs[k].viscosity
+                * laminar_refs[k].density
+                * state.edge[k].speed
+                * state.metric[k].powi(2)
+        })
         .collect();
     let laminar_start = state.origin_growth.map_or(0.0, |q| {
-        origin_region_integral(model_integrand(state, &laminar_integrand), state.running_length[0], 2.0, q)
+        origin_region_integral(
+            model_integrand(state, &laminar_integrand),
+            state.running_length[0],
+            2.0,
+            q,
+        )
     });
-    let laminar_integral = cumulative_trapezoid(&state.running_length, &laminar_integrand, laminar_start);
-    let theta_laminar = |k: usize| laminar_theta(laminar_integral[k], &theta_edge(state, k), state.metric[k]);
+    let laminar_integral =
+        cumulative_trapezoid(&state.running_length, &laminar_integrand, laminar_start);
+    let theta_laminar =
+        |k: usize| laminar_theta(laminar_integral[k], &theta_edge(state, k), state.metric[k]);
 
     let transition = if physics.fully_turbulent {
         Some(0)
     } else {
-        (0..=last).find(|&k| state.edge[k].reynolds(state.running_length[k]) >= physics.transition_reynolds)
+        (0..=last).find(|&k| {
+            state.edge[k].reynolds(state.running_length[k]) >= physics.transition_reynolds
+        })
     };
     let edge = state.edge[last];
     match transition {
         None => {
             let theta = theta_laminar(last);
-            laminar_node(theta, &edge, &laminar_refs[last], state.running_length[last], physics)
+            laminar_node(
+                theta,
+                &edge,
+                &laminar_refs[last],
+                state.running_length[last],
+                physics,
+            )
         }
         Some(k_tr) => {
             let theta_at_transition = (!physics.fully_turbulent).then(|| theta_laminar(k_tr));
@@ -173,7 +200,13 @@ fn cumulative_trapezoid(s: &[f64], f: &[f64], start: f64) -> Vec<f64> {
     out
 }
 
-fn laminar_node(theta: f64, edge: &EdgeState, reference: &ReferenceState, length: f64, physics: &Physics) -> NodeResult {
+fn laminar_node(
+    theta: f64,
+    edge: &EdgeState,
+    reference: &ReferenceState,
+    length: f64,
+    physics: &Physics,
+) -> NodeResult {
     let re_theta = edge.reynolds(theta);
     let stanton = laminar_stanton(re_theta, edge, reference, physics.gas.prandtl);
     let skin_friction = match physics.laminar_friction {
@@ -204,8 +237,11 @@ fn turbulent_node(
     physics: &Physics,
 ) -> NodeResult {
     let last = state.edge.len() - 1;
-    let refs: Vec<ReferenceState> =
-        state.edge.iter().map(|e| ReferenceState::new(&physics.gas, e, &physics.wall, true)).collect();
+    let refs: Vec<ReferenceState> = state
+        .edge
+        .iter()
+        .map(|e| ReferenceState::new(&physics.gas, e, &physics.wall, true))
+        .collect();
     let edge = state.edge[last];
     let theta_for = |coefficients: &TurbulentCoefficients| {
         let integrand: Vec<f64> = (k_tr..=last)
@@ -217,9 +253,12 @@ fn turbulent_node(
             })
             .collect();
         let start = match (theta_at_transition, state.origin_growth) {
-            (Some(theta), _) => {
-                turbulent_integral_for_theta(coefficients, theta, &theta_edge(state, k_tr), state.metric[k_tr])
-            }
+            (Some(theta), _) => turbulent_integral_for_theta(
+                coefficients,
+                theta,
+                &theta_edge(state, k_tr),
+                state.metric[k_tr],
+            ),
             (None, Some(q)) => origin_region_integral(
                 model_integrand(state, &integrand),
                 state.running_length[0],
@@ -229,8 +268,17 @@ fn turbulent_node(
             (None, None) => 0.0,
         };
         let integral = cumulative_trapezoid(&state.running_length[k_tr..], &integrand, start);
-        let edge_for_theta = if last == 0 { theta_edge(state, 0) } else { edge };
-        turbulent_theta(coefficients, integral[integral.len() - 1], &edge_for_theta, state.metric[last])
+        let edge_for_theta = if last == 0 {
+            theta_edge(state, 0)
+        } else {
+            edge
+        };
+        turbulent_theta(
+            coefficients,
+            integral[integral.len() - 1],
+            &edge_for_theta,
+            state.metric[last],
+        )
     };
     let mut coefficients = TurbulentCoefficients::new(INITIAL_PROFILE_EXPONENT);
     let mut theta = theta_for(&coefficients);

@@ -74,7 +74,13 @@ impl EdgeState {
     /// Edge state from wall-solution density, speed and pressure.
     pub fn new(gas: &GasProperties, density: f64, speed: f64, pressure: f64) -> Self {
         let temperature = pressure / (density * gas.gas_constant);
-        Self { density, speed, pressure, temperature, viscosity: gas.viscosity(temperature) }
+        Self {
+            density,
+            speed,
+            pressure,
+            temperature,
+            viscosity: gas.viscosity(temperature),
+        }
     }
 
     /// Mach number.
@@ -111,7 +117,12 @@ pub struct ReferenceState {
 
 impl ReferenceState {
     /// Eckert reference state (4.46): H* = 0.5 H_e + 0.5 H_w + 0.22 Rec V_e^2 / 2.
-    pub fn new(gas: &GasProperties, edge: &EdgeState, wall: &WallTemperature, turbulent: bool) -> Self {
+    pub fn new(
+        gas: &GasProperties,
+        edge: &EdgeState,
+        wall: &WallTemperature,
+        turbulent: bool,
+    ) -> Self {
         let recovery = gas.recovery_factor(turbulent);
         let edge_enthalpy = gas.cp * edge.temperature;
         let dynamic_enthalpy = 0.5 * edge.speed * edge.speed;
@@ -122,7 +133,8 @@ impl ReferenceState {
             WallTemperature::Edge => edge.temperature,
         };
         let wall_enthalpy = gas.cp * wall_temperature;
-        let enthalpy = 0.5 * edge_enthalpy + 0.5 * wall_enthalpy + 0.22 * recovery * dynamic_enthalpy;
+        let enthalpy =
+            0.5 * edge_enthalpy + 0.5 * wall_enthalpy + 0.22 * recovery * dynamic_enthalpy;
         let temperature = enthalpy / gas.cp;
         Self {
             adiabatic_wall_enthalpy,

@@ -115,7 +115,12 @@ pub struct AttachmentLineSettings {
 
 impl Default for AttachmentLineSettings {
     fn default() -> Self {
-        Self { enabled: true, min_convergence: 0.5, max_anisotropy: 0.5, stagnation_exclusion_epsilons: 3.0 }
+        Self {
+            enabled: true,
+            min_convergence: 0.5,
+            max_anisotropy: 0.5,
+            stagnation_exclusion_epsilons: 3.0,
+        }
     }
 }
 
@@ -180,7 +185,9 @@ impl Default for BoundaryLayerSettings {
             epsilon_edge_lengths: 2.0,
             stagnation_speed_fraction: 0.05,
             attachment_lines: AttachmentLineSettings::default(),
-            transition: TransitionModel::Wazzan { shape_factor: default_laminar_shape_factor() },
+            transition: TransitionModel::Wazzan {
+                shape_factor: default_laminar_shape_factor(),
+            },
             laminar_friction: LaminarFriction::BlasiusEckert,
             turbulent_friction: TurbulentFriction::VanDriestII,
             metric: MetricMethod::Hamilton,
@@ -211,7 +218,10 @@ impl BoundaryLayerSettings {
             if value.is_finite() && value > 0.0 {
                 Ok(())
             } else {
-                Err(BoundaryLayerError::InvalidSetting { field, reason: format!("must be finite and > 0, got {value}") })
+                Err(BoundaryLayerError::InvalidSetting {
+                    field,
+                    reason: format!("must be finite and > 0, got {value}"),
+                })
             }
         };
         if let WallTemperature::Fixed { temperature_k } = self.wall_temperature {
@@ -222,11 +232,22 @@ impl BoundaryLayerSettings {
         }
         positive("epsilon_edge_lengths", self.epsilon_edge_lengths)?;
         positive("stagnation_speed_fraction", self.stagnation_speed_fraction)?;
-        positive("attachment_lines.min_convergence", self.attachment_lines.min_convergence)?;
-        positive("attachment_lines.max_anisotropy", self.attachment_lines.max_anisotropy)?;
-        positive("attachment_lines.stagnation_exclusion_epsilons", self.attachment_lines.stagnation_exclusion_epsilons)?;
+        positive(
+            "attachment_lines.min_convergence",
+            self.attachment_lines.min_convergence,
+        )?;
+        positive(
+            "attachment_lines.max_anisotropy",
+            self.attachment_lines.max_anisotropy,
+        )?;
+        positive(
+            "attachment_lines.stagnation_exclusion_epsilons",
+            self.attachment_lines.stagnation_exclusion_epsilons,
+        )?;
         match self.transition {
-            TransitionModel::Wazzan { shape_factor } => positive("transition.shape_factor", shape_factor)?,
+            TransitionModel::Wazzan { shape_factor } => {
+                positive("transition.shape_factor", shape_factor)?
+            }
             TransitionModel::User { reynolds_x } => positive("transition.reynolds_x", reynolds_x)?,
             TransitionModel::Laminar | TransitionModel::Turbulent => {}
         }
@@ -234,11 +255,17 @@ impl BoundaryLayerSettings {
         if self.step_fraction > 1.0 {
             return Err(BoundaryLayerError::InvalidSetting {
                 field: "step_fraction",
-                reason: format!("must be <= 1 (one element altitude per step), got {}", self.step_fraction),
+                reason: format!(
+                    "must be <= 1 (one element altitude per step), got {}",
+                    self.step_fraction
+                ),
             });
         }
         if self.max_steps == 0 {
-            return Err(BoundaryLayerError::InvalidSetting { field: "max_steps", reason: "must be >= 1".into() });
+            return Err(BoundaryLayerError::InvalidSetting {
+                field: "max_steps",
+                reason: "must be >= 1".into(),
+            });
         }
         positive("prandtl", self.prandtl)?;
         positive("sutherland_b", self.sutherland_b)?;
@@ -253,7 +280,9 @@ impl BoundaryLayerSettings {
         }
         if let Some(table) = &self.turbulent_n_table {
             let ascending = table.windows(2).all(|pair| pair[1][0] > pair[0][0]);
-            let valid = table.iter().all(|row| row[0] > 0.0 && row[1] > 0.0 && row.iter().all(|v| v.is_finite()));
+            let valid = table
+                .iter()
+                .all(|row| row[0] > 0.0 && row[1] > 0.0 && row.iter().all(|v| v.is_finite()));
             if table.is_empty() || !ascending || !valid {
                 return Err(BoundaryLayerError::InvalidSetting {
                     field: "turbulent_n_table",

@@ -24,7 +24,12 @@ pub fn reynolds_analogy(stanton: f64, prandtl: f64) -> f64 {
 /// reference-state factors (rho*/rho_e)(mu*/mu_e)^m that make it the local
 /// momentum-integral slope d theta/dx of (4.59) on a flat plate (the thesis
 /// prints the incompressible form, which these factors reduce to).
-pub fn zoby_turbulent(coefficients: &TurbulentCoefficients, re_theta: f64, edge: &EdgeState, reference: &ReferenceState) -> f64 {
+pub fn zoby_turbulent(
+    coefficients: &TurbulentCoefficients,
+    re_theta: f64,
+    edge: &EdgeState,
+    reference: &ReferenceState,
+) -> f64 {
     if re_theta <= 0.0 {
         return 0.0;
     }

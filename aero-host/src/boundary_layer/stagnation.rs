@@ -100,7 +100,13 @@ impl LinearField {
         let inverse = m.try_inverse()?;
         let cu = inverse * u;
         let cv = inverse * v;
-        Some(Self { origin, t1, t2, a: [cu[0], cv[0]], j: [[cu[1], cu[2]], [cv[1], cv[2]]] })
+        Some(Self {
+            origin,
+            t1,
+            t2,
+            a: [cu[0], cv[0]],
+            j: [[cu[1], cu[2]], [cv[1], cv[2]]],
+        })
     }
 
     fn trace(&self) -> f64 {
@@ -138,7 +144,11 @@ impl LinearField {
         // l^T (J - lambda I) = 0: l is orthogonal to the columns of J - lambda I.
         let col0 = [self.j[0][0] - lambda, self.j[1][0]];
         let col1 = [self.j[0][1], self.j[1][1] - lambda];
-        let col = if col0[0].hypot(col0[1]) >= col1[0].hypot(col1[1]) { col0 } else { col1 };
+        let col = if col0[0].hypot(col0[1]) >= col1[0].hypot(col1[1]) {
+            col0
+        } else {
+            col1
+        };
         let l2 = [-col[1], col[0]];
         let norm = l2[0].hypot(l2[1]).max(f64::MIN_POSITIVE);
         (self.t1 * l2[0] + self.t2 * l2[1]) / norm
@@ -147,7 +157,10 @@ impl LinearField {
     fn velocity(&self, x: &Vec3) -> [f64; 2] {
         let d = x - self.origin;
         let (px, py) = (d.dot(&self.t1), d.dot(&self.t2));
-        [self.a[0] + self.j[0][0] * px + self.j[0][1] * py, self.a[1] + self.j[1][0] * px + self.j[1][1] * py]
+        [
+            self.a[0] + self.j[0][0] * px + self.j[0][1] * py,
+            self.a[1] + self.j[1][0] * px + self.j[1][1] * py,
+        ]
     }
 }
 
@@ -165,7 +178,9 @@ pub fn find_stagnation_point(
         Some((point, gradient)) => (point, true, gradient),
         None => {
             let speed = surface.velocity[node].norm();
-            if speed > settings.stagnation_speed_fraction * freestream_speed {
+            if speed > settings.stagnation_speed_fraction * freestream_speed
+                || !node_like_flow_around(surface, node)
+            {
                 return None;
             }
             let point = surface.start_point(node, &Vec3::zeros());
@@ -173,9 +188,15 @@ pub fn find_stagnation_point(
         }
     };
     let position = surface.position(&point);
-    let epsilon = settings.epsilon_m.unwrap_or(settings.epsilon_edge_lengths * surface.mean_edge_length(node));
+    let epsilon = settings
+        .epsilon_m
+        .unwrap_or(settings.epsilon_edge_lengths * surface.mean_edge_length(node));
     let (length, closed) = epsilon_curve(surface, &position, epsilon);
-    let span = if closed { 2.0 * std::f64::consts::PI } else { std::f64::consts::PI };
+    let span = if closed {
+        2.0 * std::f64::consts::PI
+    } else {
+        std::f64::consts::PI
+    };
     let initial_metric = if length > 0.0 { length / span } else { epsilon };
     Some(StagnationPoint {
         point,
@@ -191,11 +212,19 @@ pub fn find_stagnation_point(
 }
 
 fn highest_pressure_node(surface: &InterpolatedSurface) -> usize {
-    let p_max = surface.pressure.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+    let p_max = surface
+        .pressure
+        .iter()
+        .cloned()
+        .fold(f64::NEG_INFINITY, f64::max);
     let tolerance = 1e-9 * p_max.abs();
     (0..surface.nodes.len())
         .filter(|&n| surface.pressure[n] >= p_max - tolerance)
-        .min_by(|&a, &b| surface.velocity[a].norm().total_cmp(&surface.velocity[b].norm()))
+        .min_by(|&a, &b| {
+            surface.velocity[a]
+                .norm()
+                .total_cmp(&surface.velocity[b].norm())
+        })
         .unwrap_or(0)
 }
 
@@ -220,12 +249,35 @@ fn critical_point_near(surface: &InterpolatedSurface, node: usize) -> Option<(Su
             (repelling && inside).then(|| {
                 let bary = bary.map(|b| b.max(0.0));
                 let sum: f64 = bary.iter().sum();
-                (SurfacePoint { triangle: t, bary: bary.map(|b| b / sum) }, 0.5 * field.trace(), (x - node_position).norm())
+                (
+                    SurfacePoint {
+                        triangle: t,
+                        bary: bary.map(|b| b / sum),
+                    },
+                    0.5 * field.trace(),
+                    (x - node_position).norm(),
+                )
             })
         })
         .min_by(|a, b| a.2.total_cmp(&b.2))
         .map(|(point, gradient, _)| (point, gradient))
 }
+
+/// Whether the flow in some element at `node` diverges in both directions
+/// (positive trace and clearly positive determinant): a stagnation point,
+/// not a slow stretch of an attachment line (where the determinant vanishes).
+fn node_like_flow_around(surface: &InterpolatedSurface, node: usize) -> bool {
+    surface.node_triangles[node].iter().any(|&t| {
+        LinearField::fit(surface, t).is_some_and(|field| {
+            let trace = field.trace();
+            trace > 0.0 && field.determinant() > NODE_DETERMINANT_FRACTION * trace * trace
+        })
+    })
+}
+
+/// det(J) / trace(J)^2 above which a linear field counts as a node; 1/4 for
+/// an isotropic node, 0 for a line.
+const NODE_DETERMINANT_FRACTION: f64 = 0.01;
 
 /// Length of the curve |x - centre| = epsilon on the surface and whether it
 /// is closed (does not cut any open edge).
@@ -238,7 +290,12 @@ pub fn epsilon_curve(surface: &InterpolatedSurface, centre: &Vec3, epsilon: f64)
         for edge in 0..3 {
             let (i, j) = ((edge + 1) % 3, (edge + 2) % 3);
             if (f[i] < 0.0) != (f[j] < 0.0) {
-                let w = f[i] / (f[i] - f[j]);
+                let w = sphere_crossing(
+                    &surface.nodes[tri[i]],
+                    &surface.nodes[tri[j]],
+                    centre,
+                    epsilon,
+                );
                 crossings.push(surface.nodes[tri[i]] * (1.0 - w) + surface.nodes[tri[j]] * w);
                 if surface.neighbours[t][edge].is_none() {
                     closed = false;
@@ -250,6 +307,24 @@ pub fn epsilon_curve(surface: &InterpolatedSurface, centre: &Vec3, epsilon: f64)
         }
     }
     (length, closed)
+}
+
+/// Parameter w in [0, 1] where the segment a + w (b - a) cuts the sphere
+/// |x - centre| = radius (one end inside, one outside).
+fn sphere_crossing(a: &Vec3, b: &Vec3, centre: &Vec3, radius: f64) -> f64 {
+    let d = b - a;
+    let m = a - centre;
+    let (qa, qb, qc) = (
+        d.norm_squared(),
+        2.0 * m.dot(&d),
+        m.norm_squared() - radius * radius,
+    );
+    let root = (qb * qb - 4.0 * qa * qc).max(0.0).sqrt();
+    let candidates = [(-qb - root) / (2.0 * qa), (-qb + root) / (2.0 * qa)];
+    candidates
+        .into_iter()
+        .find(|w| (0.0..=1.0).contains(w))
+        .unwrap_or(0.5)
 }
 
 /// Elements that carry an attachment line.

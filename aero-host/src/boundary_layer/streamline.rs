@@ -83,6 +83,9 @@ pub struct Tracer<'a> {
 /// along the edge (symmetry planes, side edges).
 const LEAVE_COSINE: f64 = 0.5;
 
+/// A step that moves less than this fraction of its length has stalled.
+const STALL_FRACTION: f64 = 1e-6;
+
 /// Bisection steps used to place the epsilon-curve crossing.
 const CROSSING_BISECTIONS: usize = 40;
 
@@ -139,6 +142,12 @@ impl Tracer<'_> {
                         origin_offset = self.stagnation.map_or(0.0, |s| s.epsilon);
                         break;
                     }
+                    let moved =
+                        (self.surface.position(&next) - self.surface.position(&current)).norm();
+                    if moved <= STALL_FRACTION * h {
+                        // No progress (degenerate walk): stop as undetermined.
+                        break;
+                    }
                     push(&mut points, &mut lengths, next, length);
                     if let Some(line) = self.attachment[next.triangle] {
                         origin = StreamlineOrigin::AttachmentLine;
@@ -152,7 +161,13 @@ impl Tracer<'_> {
         points.reverse();
         let total = *lengths.last().unwrap_or(&0.0);
         let arc_length = lengths.iter().rev().map(|l| total - l).collect();
-        Streamline { points, arc_length, origin, origin_offset, steps }
+        Streamline {
+            points,
+            arc_length,
+            origin,
+            origin_offset,
+            steps,
+        }
     }
 
     /// Unit upstream direction at a point, or None at a critical point.
@@ -176,21 +191,37 @@ impl Tracer<'_> {
             let projected = surface.project_keep_length(plane, &d);
             projected.try_normalize(0.0).unwrap_or(projected)
         };
-        let Some(k1) = self.upstream_direction(&p0) else { return StepEnd::Critical };
-        let Some(k2) = self.upstream_direction(&self.stage_point(p0, k1 * (0.5 * h))).map(in_plane) else {
+        let Some(k1) = self.upstream_direction(&p0) else {
             return StepEnd::Critical;
         };
-        let Some(k3) = self.upstream_direction(&self.stage_point(p0, k2 * (0.5 * h))).map(in_plane) else {
+        let Some(k2) = self
+            .upstream_direction(&self.stage_point(p0, k1 * (0.5 * h)))
+            .map(in_plane)
+        else {
             return StepEnd::Critical;
         };
-        let Some(k4) = self.upstream_direction(&self.stage_point(p0, k3 * h)).map(in_plane) else {
+        let Some(k3) = self
+            .upstream_direction(&self.stage_point(p0, k2 * (0.5 * h)))
+            .map(in_plane)
+        else {
+            return StepEnd::Critical;
+        };
+        let Some(k4) = self
+            .upstream_direction(&self.stage_point(p0, k3 * h))
+            .map(in_plane)
+        else {
             return StepEnd::Critical;
         };
         let d = (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (h / 6.0);
         let length = d.norm();
         match surface.walk(p0, d) {
             Walk::Inside(p) => StepEnd::Continue(p, length),
-            Walk::Boundary { point, outward, edge_direction, remaining } => {
+            Walk::Boundary {
+                point,
+                outward,
+                edge_direction,
+                remaining,
+            } => {
                 let rest = remaining.norm();
                 let applied = length - rest;
                 if rest > 0.0 && remaining.dot(&outward) > LEAVE_COSINE * rest {
@@ -200,9 +231,11 @@ impl Tracer<'_> {
                 let slide = edge_direction * remaining.dot(&edge_direction);
                 match surface.walk(point, slide) {
                     Walk::Inside(p) => StepEnd::Continue(p, applied + slide.norm()),
-                    Walk::Boundary { point: p, remaining: r, .. } => {
-                        StepEnd::Continue(p, applied + slide.norm() - r.norm())
-                    }
+                    Walk::Boundary {
+                        point: p,
+                        remaining: r,
+                        ..
+                    } => StepEnd::Continue(p, applied + slide.norm() - r.norm()),
                 }
             }
         }
@@ -210,7 +243,12 @@ impl Tracer<'_> {
 
     /// If the step from `from` to `to` enters the epsilon curve, the crossing
     /// point and the arc length to it.
-    fn epsilon_crossing(&self, from: SurfacePoint, to: SurfacePoint, length: f64) -> Option<(SurfacePoint, f64)> {
+    fn epsilon_crossing(
+        &self,
+        from: SurfacePoint,
+        to: SurfacePoint,
+        length: f64,
+    ) -> Option<(SurfacePoint, f64)> {
         let stag = self.stagnation?;
         let centre = Vec3::from(stag.position);
         let inside = |p: &SurfacePoint| (self.surface.position(p) - centre).norm() <= stag.epsilon;
@@ -242,5 +280,11 @@ fn push(points: &mut Vec<SurfacePoint>, lengths: &mut Vec<f64>, p: SurfacePoint,
 }
 
 fn single_point(p: SurfacePoint, origin: StreamlineOrigin, offset: f64) -> Streamline {
-    Streamline { points: vec![p], arc_length: vec![0.0], origin, origin_offset: offset, steps: 0 }
+    Streamline {
+        points: vec![p],
+        arc_length: vec![0.0],
+        origin,
+        origin_offset: offset,
+        steps: 0,
+    }
 }

@@ -23,6 +23,10 @@ pub type Vec3 = Vector3<f64>;
 /// vertices of degenerate meshes).
 const MAX_CROSSINGS: usize = 10_000;
 
+/// Sine of the angle below which a displacement counts as parallel to an
+/// element edge it lies on.
+const EDGE_PARALLEL_TOLERANCE: f64 = 1e-9;
+
 /// A point on the wall: an element and its barycentric coordinates.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SurfacePoint {
@@ -84,8 +88,11 @@ impl InterpolatedSurface {
     pub fn new(flow: &SurfaceFlow) -> Result<Self, BoundaryLayerError> {
         validate_flow(flow)?;
         let nodes: Vec<Vec3> = flow.nodes.iter().map(|p| Vec3::from(*p)).collect();
-        let triangles: Vec<[usize; 3]> =
-            flow.triangles.iter().map(|t| [t[0] as usize, t[1] as usize, t[2] as usize]).collect();
+        let triangles: Vec<[usize; 3]> = flow
+            .triangles
+            .iter()
+            .map(|t| [t[0] as usize, t[1] as usize, t[2] as usize])
+            .collect();
         let mut normals = Vec::with_capacity(triangles.len());
         let mut areas = Vec::with_capacity(triangles.len());
         let mut min_altitude = Vec::with_capacity(triangles.len());
@@ -96,7 +103,10 @@ impl InterpolatedSurface {
             let cross = (b - a).cross(&(c - a));
             let area = 0.5 * cross.norm();
             if !(area > 1e-14 * scale * scale) {
-                return Err(BoundaryLayerError::DegenerateTriangle { triangle: index, area });
+                return Err(BoundaryLayerError::DegenerateTriangle {
+                    triangle: index,
+                    area,
+                });
             }
             let normal = cross / (2.0 * area);
             let vertices = [a, b, c];
@@ -152,7 +162,9 @@ impl InterpolatedSurface {
     /// Interpolated velocity, projected onto the element plane, m/s.
     pub fn velocity_at(&self, p: &SurfacePoint) -> Vec3 {
         let tri = self.triangles[p.triangle];
-        let v = (0..3).fold(Vec3::zeros(), |acc, i| acc + self.velocity[tri[i]] * p.bary[i]);
+        let v = (0..3).fold(Vec3::zeros(), |acc, i| {
+            acc + self.velocity[tri[i]] * p.bary[i]
+        });
         let n = self.normals[p.triangle];
         v - n * v.dot(&n)
     }
@@ -160,16 +172,23 @@ impl InterpolatedSurface {
     /// Element-constant surface divergence of the linearly interpolated velocity.
     pub fn element_divergence(&self, triangle: usize) -> f64 {
         let tri = self.triangles[triangle];
-        (0..3).map(|i| self.bary_gradients[triangle][i].dot(&self.velocity[tri[i]])).sum()
+        (0..3)
+            .map(|i| self.bary_gradients[triangle][i].dot(&self.velocity[tri[i]]))
+            .sum()
     }
 
     fn recover_nodal_divergence(&self) -> Vec<f64> {
-        let element: Vec<f64> = (0..self.triangles.len()).map(|t| self.element_divergence(t)).collect();
+        let element: Vec<f64> = (0..self.triangles.len())
+            .map(|t| self.element_divergence(t))
+            .collect();
         self.node_triangles
             .iter()
             .map(|tris| {
                 let area: f64 = tris.iter().map(|&t| self.areas[t]).sum();
-                tris.iter().map(|&t| element[t] * self.areas[t]).sum::<f64>() / area.max(f64::MIN_POSITIVE)
+                tris.iter()
+                    .map(|&t| element[t] * self.areas[t])
+                    .sum::<f64>()
+                    / area.max(f64::MIN_POSITIVE)
             })
             .collect()
     }
@@ -184,7 +203,11 @@ impl InterpolatedSurface {
     /// Rate of change of the barycentric coordinates along `direction`.
     pub fn bary_rate(&self, triangle: usize, direction: &Vec3) -> [f64; 3] {
         let g = &self.bary_gradients[triangle];
-        [g[0].dot(direction), g[1].dot(direction), g[2].dot(direction)]
+        [
+            g[0].dot(direction),
+            g[1].dot(direction),
+            g[2].dot(direction),
+        ]
     }
 
     /// The surface point at node `node`, in the incident element into which
@@ -193,7 +216,10 @@ impl InterpolatedSurface {
     pub fn start_point(&self, node: usize, direction: &Vec3) -> SurfacePoint {
         let mut best: Option<(f64, usize, usize)> = None;
         for &t in &self.node_triangles[node] {
-            let local = self.triangles[t].iter().position(|&n| n == node).unwrap_or(0);
+            let local = self.triangles[t]
+                .iter()
+                .position(|&n| n == node)
+                .unwrap_or(0);
             let d = self.project_keep_length(t, direction);
             let rate = self.bary_rate(t, &d);
             // Entering the element from its vertex: both other coordinates grow.
@@ -226,11 +252,15 @@ impl InterpolatedSurface {
         let mut point = start;
         let mut remaining = self.project_keep_length(start.triangle, &d);
         for _ in 0..MAX_CROSSINGS {
+            remaining = self.slide_along_touched_edges(&point, remaining);
             let rate = self.bary_rate(point.triangle, &remaining);
             let mut t_exit = 1.0;
             let mut exit_edge = None;
+            let g = &self.bary_gradients[point.triangle];
             for i in 0..3 {
-                if rate[i] < 0.0 {
+                let parallel_to_touched_edge = point.bary[i] <= 1e-12
+                    && -rate[i] <= EDGE_PARALLEL_TOLERANCE * remaining.norm() * g[i].norm();
+                if rate[i] < 0.0 && !parallel_to_touched_edge {
                     let t = point.bary[i].max(0.0) / -rate[i];
                     if t < t_exit {
                         t_exit = t;
@@ -244,22 +274,36 @@ impl InterpolatedSurface {
             }
             let sum: f64 = bary.iter().sum();
             bary.iter_mut().for_each(|b| *b /= sum);
-            let here = SurfacePoint { triangle: point.triangle, bary };
+            let here = SurfacePoint {
+                triangle: point.triangle,
+                bary,
+            };
             let Some(edge) = exit_edge else {
                 return Walk::Inside(here);
             };
             let rest = remaining * (1.0 - t_exit);
             let (edge_direction, outward) = self.edge_frame(point.triangle, edge);
             match self.neighbours[point.triangle][edge] {
-                None => return Walk::Boundary { point: here, outward, edge_direction, remaining: rest },
+                None => {
+                    return Walk::Boundary {
+                        point: here,
+                        outward,
+                        edge_direction,
+                        remaining: rest,
+                    }
+                }
                 Some(next) => {
                     let x = self.position(&here);
                     let inward = -self.edge_frame_from(next, point.triangle).1;
-                    remaining = edge_direction * rest.dot(&edge_direction) + inward * rest.dot(&outward);
+                    remaining =
+                        edge_direction * rest.dot(&edge_direction) + inward * rest.dot(&outward);
                     let mut nb = self.bary_of(next, &x).map(|b| b.max(0.0));
                     let s: f64 = nb.iter().sum();
                     nb.iter_mut().for_each(|b| *b /= s);
-                    point = SurfacePoint { triangle: next, bary: nb };
+                    point = SurfacePoint {
+                        triangle: next,
+                        bary: nb,
+                    };
                     if remaining.norm() <= 1e-14 * self.min_altitude[next] {
                         return Walk::Inside(point);
                     }
@@ -267,6 +311,25 @@ impl InterpolatedSurface {
             }
         }
         Walk::Inside(point)
+    }
+
+    /// On an edge of the element (zero barycentric coordinate), a
+    /// displacement that leaves through that edge only by round-off is made
+    /// exactly parallel to it; otherwise a walk along a mesh edge ping-pongs
+    /// between the two elements sharing it without moving.
+    fn slide_along_touched_edges(&self, point: &SurfacePoint, mut d: Vec3) -> Vec3 {
+        let g = &self.bary_gradients[point.triangle];
+        for i in 0..3 {
+            let rate = g[i].dot(&d);
+            let tangential_scale = d.norm() * g[i].norm();
+            if point.bary[i] <= 1e-12
+                && rate < 0.0
+                && -rate <= EDGE_PARALLEL_TOLERANCE * tangential_scale
+            {
+                d -= g[i] * (rate / g[i].norm_squared());
+            }
+        }
+        d
     }
 
     /// Unit direction and unit outward in-plane normal of the edge opposite
@@ -283,7 +346,9 @@ impl InterpolatedSurface {
 
     /// Edge frame of `triangle` for the edge it shares with `other`.
     fn edge_frame_from(&self, triangle: usize, other: usize) -> (Vec3, Vec3) {
-        let edge = (0..3).find(|&i| self.neighbours[triangle][i] == Some(other)).unwrap_or(0);
+        let edge = (0..3)
+            .find(|&i| self.neighbours[triangle][i] == Some(other))
+            .unwrap_or(0);
         self.edge_frame(triangle, edge)
     }
 
@@ -324,7 +389,8 @@ fn bounding_diagonal(nodes: &[Vec3]) -> f64 {
 }
 
 fn build_neighbours(triangles: &[[usize; 3]]) -> Vec<[Option<usize>; 3]> {
-    let mut edges: HashMap<(usize, usize), Vec<(usize, usize)>> = HashMap::with_capacity(triangles.len() * 2);
+    let mut edges: HashMap<(usize, usize), Vec<(usize, usize)>> =
+        HashMap::with_capacity(triangles.len() * 2);
     for (t, tri) in triangles.iter().enumerate() {
         for i in 0..3 {
             let a = tri[(i + 1) % 3];
@@ -354,7 +420,9 @@ fn tangential_node_velocity(
         .enumerate()
         .map(|(node, v)| {
             let v = Vec3::from(*v);
-            let n = node_triangles[node].iter().fold(Vec3::zeros(), |acc, &t| acc + normals[t] * areas[t]);
+            let n = node_triangles[node]
+                .iter()
+                .fold(Vec3::zeros(), |acc, &t| acc + normals[t] * areas[t]);
             match n.try_normalize(0.0) {
                 Some(n) => v - n * v.dot(&n),
                 None => v,
@@ -375,26 +443,44 @@ fn validate_flow(flow: &SurfaceFlow) -> Result<(), BoundaryLayerError> {
         ("density", flow.density.len(), node_count),
         ("velocity", flow.velocity.len(), node_count),
         ("pressure", flow.pressure.len(), node_count),
-        ("triangle_part", flow.triangle_part.len(), flow.triangles.len()),
+        (
+            "triangle_part",
+            flow.triangle_part.len(),
+            flow.triangles.len(),
+        ),
     ];
     for (field, found, expected) in lengths {
         if found != expected {
-            return Err(BoundaryLayerError::LengthMismatch { field, expected, found });
+            return Err(BoundaryLayerError::LengthMismatch {
+                field,
+                expected,
+                found,
+            });
         }
     }
     for (triangle, tri) in flow.triangles.iter().enumerate() {
         if let Some(&node) = tri.iter().find(|&&n| n as usize >= node_count) {
-            return Err(BoundaryLayerError::NodeIndexOutOfRange { triangle, node, node_count });
+            return Err(BoundaryLayerError::NodeIndexOutOfRange {
+                triangle,
+                node,
+                node_count,
+            });
         }
     }
     for (index, p) in flow.nodes.iter().enumerate() {
         if p.iter().any(|c| !c.is_finite()) {
-            return Err(BoundaryLayerError::NonFinite { field: "nodes", index });
+            return Err(BoundaryLayerError::NonFinite {
+                field: "nodes",
+                index,
+            });
         }
     }
     for (index, v) in flow.velocity.iter().enumerate() {
         if v.iter().any(|c| !c.is_finite()) {
-            return Err(BoundaryLayerError::NonFinite { field: "velocity", index });
+            return Err(BoundaryLayerError::NonFinite {
+                field: "velocity",
+                index,
+            });
         }
     }
     for (field, values) in [("density", &flow.density), ("pressure", &flow.pressure)] {
@@ -403,14 +489,25 @@ fn validate_flow(flow: &SurfaceFlow) -> Result<(), BoundaryLayerError> {
                 return Err(BoundaryLayerError::NonFinite { field, index });
             }
             if value <= 0.0 {
-                return Err(BoundaryLayerError::NonPositive { field, index, value });
+                return Err(BoundaryLayerError::NonPositive {
+                    field,
+                    index,
+                    value,
+                });
             }
         }
     }
     let gas = &flow.gas;
-    for (field, value) in [("gas.gamma", gas.gamma - 1.0), ("gas.gas_constant", gas.gas_constant)] {
+    for (field, value) in [
+        ("gas.gamma", gas.gamma - 1.0),
+        ("gas.gas_constant", gas.gas_constant),
+    ] {
         if !(value.is_finite() && value > 0.0) {
-            return Err(BoundaryLayerError::NonPositive { field, index: 0, value });
+            return Err(BoundaryLayerError::NonPositive {
+                field,
+                index: 0,
+                value,
+            });
         }
     }
     Ok(())

@@ -1,0 +1,227 @@
+//! Streamline backtracing (thesis 6.1.3): traced streamlines must stay
+//! parallel to the surface velocity and every node's origin is classified.
+
+use std::f64::consts::PI;
+
+use aero_host::boundary_layer::analytic::{BodyOfRevolution, Meridian};
+use aero_host::boundary_layer::{
+    solve_boundary_layer, BoundaryLayerContext, BoundaryLayerSettings, FlatPlate, StreamlineOrigin,
+    TransitionModel,
+};
+
+fn plate(cells: usize) -> FlatPlate {
+    FlatPlate {
+        length: 1.0,
+        width: 0.5,
+        cells_x: cells,
+        cells_y: cells / 2,
+        mach: 0.3,
+        temperature: 288.15,
+        pressure: 101_325.0,
+    }
+}
+
+/// Largest |t - V/|V|| between the chord direction t of successive traced
+/// points and the exact unit velocity at the chord midpoint (the thesis's
+/// "difference between the local velocity vector and the streamline
+/// direction"), over the given nodes' streamlines.
+fn max_direction_error(
+    context: &BoundaryLayerContext,
+    nodes: &[usize],
+    exact: impl Fn([f64; 3]) -> [f64; 3],
+) -> f64 {
+    let mut worst: f64 = 0.0;
+    for &node in nodes {
+        let streamline = context.trace_node(node);
+        let positions: Vec<_> = streamline
+            .points
+            .iter()
+            .map(|p| context.surface.position(p))
+            .collect();
+        for pair in positions.windows(2) {
+            let chord = pair[1] - pair[0];
+            let Some(t) = chord.try_normalize(1e-15) else {
+                continue;
+            };
+            let mid = (pair[0] + pair[1]) * 0.5;
+            let v = nalgebra::Vector3::from(exact(mid.into()));
+            let Some(v) = v.try_normalize(1e-12) else {
+                continue;
+            };
+            worst = worst.max((t - v).norm());
+        }
+    }
+    worst
+}
+
+#[test]
+fn streamlines_follow_curved_plate_flow() {
+    let (u, amplitude, k) = (100.0, 0.3, 4.0 * PI);
+    let field = move |p: [f64; 3]| [u, u * amplitude * (k * p[0]).sin(), 0.0];
+    let plate = plate(80);
+    let flow = plate.surface_flow_with(field);
+    let settings = BoundaryLayerSettings {
+        transition: TransitionModel::Laminar,
+        ..Default::default()
+    };
+    let context = BoundaryLayerContext::new(&flow, &settings).expect("context");
+    let nodes: Vec<usize> = (0..flow.nodes.len())
+        .filter(|&n| flow.nodes[n][0] > 0.5 && flow.nodes[n][1].abs() < 0.1)
+        .collect();
+    let error = max_direction_error(&context, &nodes, field);
+    println!(
+        "curved plate flow: max |t - V/|V|| = {:.3} % over {} streamlines",
+        100.0 * error,
+        nodes.len()
+    );
+    // Thesis: below 5 %; here RK4 on linear elements, tolerance 0.5 %.
+    assert!(error < 0.005, "direction error {error}");
+
+    // Position against the exact streamline y(x) = y_n - (A/k)(cos kx - cos k x_n).
+    let mut worst_offset: f64 = 0.0;
+    for &node in &nodes {
+        let streamline = context.trace_node(node);
+        let [xn, yn, _] = flow.nodes[node];
+        for p in &streamline.points {
+            let x = context.surface.position(p);
+            let y_exact = yn - amplitude / k * ((k * x[0]).cos() - (k * xn).cos());
+            worst_offset = worst_offset.max((x[1] - y_exact).abs());
+        }
+    }
+    println!("curved plate flow: max lateral offset from the exact streamline = {worst_offset:.2e} m (cell 1.25e-2 m)");
+    // Linear interpolation of the sine field misplaces the streamline by about
+    // (A/k)(k dx)^2/8 = 7e-5 m; tolerance 2e-4 m (1.6 % of a cell).
+    assert!(worst_offset < 2e-4, "offset {worst_offset}");
+
+    let bl = solve_boundary_layer(&flow, &settings).expect("boundary layer");
+    let classified: usize = bl.statistics.origin_counts.iter().map(|(_, c)| c).sum();
+    assert_eq!(
+        classified,
+        flow.nodes.len(),
+        "every node has an origin class"
+    );
+    assert!(
+        bl.origin.iter().all(|&o| o == StreamlineOrigin::OpenEdge),
+        "{:?}",
+        bl.statistics.origin_counts
+    );
+}
+
+#[test]
+fn sphere_streamlines_stay_on_meridians() {
+    let body = BodyOfRevolution {
+        meridian: Meridian::Sphere {
+            radius: 0.1,
+            max_angle: 150f64.to_radians(),
+        },
+        rings: 40,
+        azimuthal: 40,
+        mach: 3.0,
+        temperature: 220.0,
+        pressure: 5_000.0,
+    };
+    let flow = body.surface_flow();
+    let settings = BoundaryLayerSettings::default();
+    let context = BoundaryLayerContext::new(&flow, &settings).expect("context");
+    let stag = context.stagnation.as_ref().expect("stagnation point");
+    let offset = nalgebra::Vector3::from(stag.position).norm();
+    assert!(
+        offset < 1e-9,
+        "stagnation point at the nose (offset {offset} m)"
+    );
+    assert!(
+        context.attachment.iter().all(Option::is_none),
+        "no ghost attachment lines on a sphere"
+    );
+    // Exact flow direction: along the meridian, away from the nose.
+    let meridian_direction = |p: [f64; 3]| {
+        let r = p[1].hypot(p[2]);
+        let polar = r.atan2(0.1 - p[0]);
+        let (c, s) = (p[1] / r.max(1e-300), p[2] / r.max(1e-300));
+        [polar.sin(), polar.cos() * c, polar.cos() * s]
+    };
+    let nodes: Vec<usize> = (1..flow.nodes.len()).step_by(7).collect();
+    let error = max_direction_error(&context, &nodes, meridian_direction);
+    let mut drift: f64 = 0.0;
+    for &node in &nodes {
+        let psi_node = flow.nodes[node][2].atan2(flow.nodes[node][1]);
+        for p in &context.trace_node(node).points {
+            let x = context.surface.position(p);
+            let r = x[1].hypot(x[2]);
+            if r > 0.02 {
+                let dpsi = (x[2].atan2(x[1]) - psi_node + PI).rem_euclid(2.0 * PI) - PI;
+                drift = drift.max((dpsi * r).abs());
+            }
+        }
+    }
+    println!(
+        "sphere: max |t - V/|V|| = {:.3} %, max drift off the meridian plane = {drift:.2e} m",
+        100.0 * error
+    );
+    // Faceted sphere (40 x 40): the exact meridian direction differs from the
+    // element plane by up to half a facet angle; tolerance 5 % (thesis value)
+    // on direction, 1e-4 m (0.1 % of the radius) on drift.
+    assert!(error < 0.05, "direction error {error}");
+    assert!(drift < 1e-4, "drift {drift}");
+    let bl = solve_boundary_layer(&flow, &settings).expect("boundary layer");
+    let classified: usize = bl.statistics.origin_counts.iter().map(|(_, c)| c).sum();
+    assert_eq!(classified, flow.nodes.len());
+    assert!(
+        bl.origin.iter().all(|o| matches!(
+            o,
+            StreamlineOrigin::EpsilonCurve | StreamlineOrigin::InsideEpsilon
+        )),
+        "{:?}",
+        bl.statistics.origin_counts
+    );
+}
+
+#[test]
+fn swept_attachment_line_is_found_and_used_as_origin() {
+    // V = (a (x - x_l), w0): a swept attachment line at x = x_l, flow
+    // diverging from it at rate a and running along it at w0.
+    let (a, x_line, w0) = (200.0, 0.4321, 1.0);
+    let field = move |p: [f64; 3]| [a * (p[0] - x_line), w0, 0.0];
+    let plate = plate(60);
+    let flow = plate.surface_flow_with(field);
+    let settings = BoundaryLayerSettings {
+        transition: TransitionModel::Laminar,
+        ..Default::default()
+    };
+    let bl = solve_boundary_layer(&flow, &settings).expect("boundary layer");
+    assert!(
+        bl.stagnation.is_none(),
+        "the slow line is not a stagnation point"
+    );
+    let crossing: Vec<usize> = flow
+        .triangles
+        .iter()
+        .enumerate()
+        .filter(|(_, tri)| {
+            let xs = tri.map(|n| flow.nodes[n as usize][0] - x_line);
+            xs.iter().any(|&d| d > 0.0) && xs.iter().any(|&d| d < 0.0)
+        })
+        .map(|(t, _)| t)
+        .collect();
+    println!(
+        "attachment elements found {}, elements cut by the line {}",
+        bl.attachment_triangles.len(),
+        crossing.len()
+    );
+    // Exact: the flagged set is the set of elements cut by x = x_l.
+    assert_eq!(bl.attachment_triangles, crossing);
+    let from_line = bl
+        .origin
+        .iter()
+        .filter(|&&o| o == StreamlineOrigin::AttachmentLine)
+        .count();
+    println!("origins {:?}", bl.statistics.origin_counts);
+    // Streamlines reach the line unless they leave through the upstream side
+    // edge first; at least 80 % here.
+    assert!(
+        from_line as f64 >= 0.8 * flow.nodes.len() as f64,
+        "{:?}",
+        bl.statistics.origin_counts
+    );
+    assert!(bl.theta.iter().all(|t| t.is_finite() && *t >= 0.0));
+}
