@@ -53,6 +53,9 @@ use surface_interpolation::{InterpolatedSurface, Vec3, Walk};
 /// Speeds below this fraction of the reference speed count as zero.
 const CRITICAL_SPEED_FRACTION: f64 = 1e-6;
 
+/// Running lengths below this fraction of the element altitude count as zero.
+const ZERO_LENGTH_FRACTION: f64 = 1e-6;
+
 /// Offset of the Parhizkar adjacent streamline, in element altitudes.
 const PARHIZKAR_OFFSET_FRACTION: f64 = 0.25;
 
@@ -290,12 +293,15 @@ fn streamline_state(
             .map(|line| line.divergence_rate * s0.max(f64::MIN_POSITIVE)),
         _ => None,
     };
+    let start = streamline.points[streamline.points.len() - 1];
+    let zero_length = ZERO_LENGTH_FRACTION * surface.min_altitude[start.triangle];
     StreamlineState {
         running_length,
         edge,
         metric,
         origin_growth,
         model_speed,
+        zero_length,
     }
 }
 

@@ -83,6 +83,10 @@ pub struct StreamlineState {
     /// For a streamline reduced to its node inside the origin region: the
     /// speed of the linear origin-region model there (V = a s), used in theta.
     pub model_speed: Option<f64>,
+    /// Running lengths up to this value (m) are zero: the node lies on the
+    /// open edge its streamline starts from (a plate's leading edge), where
+    /// theta = 0 and the wall shear is singular; the node gets zero results.
+    pub zero_length: f64,
 }
 
 /// Boundary-layer result at one wall node.
@@ -119,6 +123,10 @@ pub struct NodeResult {
 /// Propagate along one streamline and evaluate the node at its end.
 pub fn propagate(state: &StreamlineState, physics: &Physics) -> NodeResult {
     let last = state.edge.len() - 1;
+    if state.origin_growth.is_none() && state.running_length[last] <= state.zero_length {
+        let reference = ReferenceState::new(&physics.gas, &state.edge[last], &physics.wall, false);
+        return laminar_node(0.0, &state.edge[last], &reference, 0.0, physics);
+    }
     let laminar_refs: Vec<ReferenceState> = state
         .edge
         .iter()
