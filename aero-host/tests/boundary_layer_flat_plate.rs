@@ -320,8 +320,8 @@ fn transition_at_wazzan_reynolds_number() {
     let last_laminar = line
         .iter()
         .copied()
-        .filter(|&n| !bl.turbulent[n])
-        .last()
+        .rev()
+        .find(|&n| !bl.turbulent[n])
         .expect("laminar part");
     let (re_lo, re_hi) = (
         reynolds_x(&flow, last_laminar),

@@ -111,7 +111,7 @@ pub fn parhizkar_metric(
         })
         .collect();
     let first = spacing[0];
-    if !(first > 0.0) {
+    if first.is_nan() || first <= 0.0 {
         return None;
     }
     Some(spacing.iter().map(|s| s * h0 / first).collect())

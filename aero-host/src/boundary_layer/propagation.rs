@@ -251,14 +251,20 @@ fn turbulent_node(
         .map(|e| ReferenceState::new(&physics.gas, e, &physics.wall, true))
         .collect();
     let edge = state.edge[last];
+    // Logarithms once, so that each N iteration costs one exp per point.
+    let log_terms: Vec<[f64; 3]> = (k_tr..=last)
+        .map(|k| {
+            [
+                (refs[k].density * state.edge[k].speed).ln(),
+                refs[k].viscosity.ln(),
+                state.metric[k].ln(),
+            ]
+        })
+        .collect();
     let theta_for = |coefficients: &TurbulentCoefficients| {
-        let integrand: Vec<f64> = (k_tr..=last)
-            .map(|k| {
-                refs[k].density
-                    * state.edge[k].speed
-                    * refs[k].viscosity.powf(coefficients.m)
-                    * state.metric[k].powf(coefficients.c3)
-            })
+        let integrand: Vec<f64> = log_terms
+            .iter()
+            .map(|[a, mu, h]| (a + coefficients.m * mu + coefficients.c3 * h).exp())
             .collect();
         let start = match (theta_at_transition, state.origin_growth) {
             (Some(theta), _) => turbulent_integral_for_theta(

@@ -198,7 +198,7 @@ impl Default for BoundaryLayerSettings {
             sutherland_s_k: 110.4,
             turbulent_n_table: None,
             turbulent_n_floor: 4.0,
-            turbulent_tolerance: 1e-9,
+            turbulent_tolerance: 1e-7,
             turbulent_max_iterations: 100,
         }
     }

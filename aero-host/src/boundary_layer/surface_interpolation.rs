@@ -102,7 +102,7 @@ impl InterpolatedSurface {
             let [a, b, c] = tri.map(|i| nodes[i]);
             let cross = (b - a).cross(&(c - a));
             let area = 0.5 * cross.norm();
-            if !(area > 1e-14 * scale * scale) {
+            if area.is_nan() || area <= 1e-14 * scale * scale {
                 return Err(BoundaryLayerError::DegenerateTriangle {
                     triangle: index,
                     area,
@@ -318,15 +318,11 @@ impl InterpolatedSurface {
     /// exactly parallel to it; otherwise a walk along a mesh edge ping-pongs
     /// between the two elements sharing it without moving.
     fn slide_along_touched_edges(&self, point: &SurfacePoint, mut d: Vec3) -> Vec3 {
-        let g = &self.bary_gradients[point.triangle];
-        for i in 0..3 {
-            let rate = g[i].dot(&d);
-            let tangential_scale = d.norm() * g[i].norm();
-            if point.bary[i] <= 1e-12
-                && rate < 0.0
-                && -rate <= EDGE_PARALLEL_TOLERANCE * tangential_scale
-            {
-                d -= g[i] * (rate / g[i].norm_squared());
+        for (gradient, &b) in self.bary_gradients[point.triangle].iter().zip(&point.bary) {
+            let rate = gradient.dot(&d);
+            let tangential_scale = d.norm() * gradient.norm();
+            if b <= 1e-12 && rate < 0.0 && -rate <= EDGE_PARALLEL_TOLERANCE * tangential_scale {
+                d -= gradient * (rate / gradient.norm_squared());
             }
         }
         d
