@@ -85,7 +85,7 @@ fn metric_follows_radius_on_sphere_cone() {
         100.0 * max,
         100.0 * rms
     );
-    // Exact axisymmetric analogue (h = r). Measured: rms 1.4 %, max 4.8 % on
+    // Exact axisymmetric analogue (h = r). Measured: rms 0.75 %, max 4.1 % on
     // the ring at the sphere-cone tangency (curvature jump, where the
     // recovered nodal divergence is least accurate). Tolerance 5 %.
     assert!(max < 0.05, "Hamilton: {max}");
@@ -128,7 +128,7 @@ fn parhizkar_momentum_thickness_agrees_with_hamilton_on_sphere_cone() {
         parhizkar.statistics.parhizkar_fallbacks
     );
     // theta depends on the shape of h only; Hamilton as the peer method.
-    // Measured 8.1 % worst node (the local spacing of two nearby traced
+    // Measured 6.2 % worst node (the local spacing of two nearby traced
     // streamlines is noisy, as in thesis 4.7); tolerance 10 %.
     assert!(max_theta < 0.10, "theta Parhizkar vs Hamilton: {max_theta}");
     // The local spacing is noisier (thesis 4.7 found the same); 15 %.
@@ -151,7 +151,7 @@ fn metric_follows_radius_on_cone() {
         100.0 * max,
         100.0 * rms
     );
-    // Exact analogue; tolerance 3 % (the 1/s divergence near the apex is
-    // integrated with linear elements).
-    assert!(max < 0.03, "{max}");
+    // Exact analogue. Measured 0.86 % (the 1/s divergence near the apex is
+    // integrated with linear elements, a constant offset); tolerance 2 %.
+    assert!(max < 0.02, "{max}");
 }

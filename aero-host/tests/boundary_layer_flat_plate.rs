@@ -351,7 +351,9 @@ fn laminar_heating_against_colburn_analogy() {
     let plate = plate(0.5, 50, 2.0, 220.0, 5_000.0);
     let settings = BoundaryLayerSettings {
         transition: TransitionModel::Laminar,
-        wall_temperature: WallTemperature::Fixed { temperature_k: 200.0 },
+        wall_temperature: WallTemperature::Fixed {
+            temperature_k: 200.0,
+        },
         ..Default::default()
     };
     let (flow, bl) = solve(&plate, &settings);
@@ -363,14 +365,24 @@ fn laminar_heating_against_colburn_analogy() {
     for n in centre_line(&flow) {
         // Colburn/Reynolds analogy on the Blasius-Eckert c_f (White 2005):
         // q_w = (c_f / 2) Pr^(-2/3) rho_e u_e (H_aw - H_w).
-        let q_ref = 0.5 * bl.skin_friction[n] * pr.powf(-2.0 / 3.0) * f.density * u * (h_aw - cp * 200.0);
+        let q_ref =
+            0.5 * bl.skin_friction[n] * pr.powf(-2.0 / 3.0) * f.density * u * (h_aw - cp * 200.0);
         assert!(bl.heat_flux[n] > 0.0, "cold wall heats");
         worst = worst.max((bl.heat_flux[n] / q_ref - 1.0).abs());
     }
-    println!("laminar q_w (Zoby 4.51) vs Colburn analogy: max |dev| = {:.2} %", 100.0 * worst);
+    println!(
+        "laminar q_w (Zoby 4.51) vs Colburn analogy: max |dev| = {:.2} %",
+        100.0 * worst
+    );
     // Zoby's 0.22 Pr^-0.6 vs 0.2205 Pr^-2/3: expected ratio Pr^0.067 = 0.977; 3 %.
     assert!(worst < 0.03, "heating deviation {worst}");
-    let adiabatic = BoundaryLayerSettings { wall_temperature: WallTemperature::Adiabatic, ..settings };
+    let adiabatic = BoundaryLayerSettings {
+        wall_temperature: WallTemperature::Adiabatic,
+        ..settings
+    };
     let (_, bl) = solve(&plate, &adiabatic);
-    assert!(bl.heat_flux.iter().all(|q| q.abs() < 1e-9), "adiabatic wall has no heat flux");
+    assert!(
+        bl.heat_flux.iter().all(|q| q.abs() < 1e-9),
+        "adiabatic wall has no heat flux"
+    );
 }

@@ -137,8 +137,10 @@ pub struct BoundaryLayerSettings {
     /// recommendation 8.2.
     pub epsilon_m: Option<f64>,
     /// Automatic epsilon = this many mean edge lengths around the stagnation
-    /// node: large enough that the linear stagnation-region model holds on
-    /// resolved elements, small compared with the body.
+    /// node. Smaller values put the start of the metric integration where
+    /// div/V ~ 2/s is poorly resolved by linear elements (2 edges: 2 % metric
+    /// error on a cone, 3 edges: 0.9 %); larger ones stretch the analytic
+    /// stagnation-region model. 3 is the measured compromise.
     pub epsilon_edge_lengths: f64,
     /// A node counts as a stagnation node if its speed is below this fraction
     /// of the free-stream speed (used when no critical point is found).
@@ -182,7 +184,7 @@ impl Default for BoundaryLayerSettings {
             wall_temperature: WallTemperature::Adiabatic,
             stagnation: StagnationSearch::Auto,
             epsilon_m: None,
-            epsilon_edge_lengths: 2.0,
+            epsilon_edge_lengths: 3.0,
             stagnation_speed_fraction: 0.05,
             attachment_lines: AttachmentLineSettings::default(),
             transition: TransitionModel::Wazzan {
