@@ -310,3 +310,20 @@ fn cost_on_ten_thousand_triangles() {
         );
     }
 }
+
+#[test]
+fn orphan_node_is_classified_and_gets_zero_results() {
+    let mut flow = small_plate().surface_flow();
+    flow.nodes.push([0.5, 5.0, 0.0]);
+    flow.velocity.push([10.0, 0.0, 0.0]);
+    flow.density.push(1.2);
+    flow.pressure.push(101_325.0);
+    let bl = solve_boundary_layer(&flow, &BoundaryLayerSettings::default())
+        .expect("orphan node is not an error");
+    let orphan = flow.nodes.len() - 1;
+    assert_eq!(
+        bl.origin[orphan],
+        aero_host::boundary_layer::StreamlineOrigin::NotOnSurface
+    );
+    assert_eq!((bl.theta[orphan], bl.wall_shear[orphan]), (0.0, 0.0));
+}

@@ -16,6 +16,11 @@ pub fn blasius_eckert(re_theta: f64, edge: &EdgeState, reference: &ReferenceStat
 }
 
 /// Reynolds analogy (4.57): c_f = 2 St Pr^(2/3).
+///
+/// Measured against the van Driest II data at M = 2 on an adiabatic plate
+/// (turbulent St from (4.67)): 17.6 % (Re_theta = 25 000) to 31.5 %
+/// (Re_theta = 400) low, slightly beyond the thesis's ~30 % engineering
+/// agreement; the laminar form is within 2.5 % of Colburn's analogy.
 pub fn reynolds_analogy(stanton: f64, prandtl: f64) -> f64 {
     2.0 * stanton * prandtl.powf(2.0 / 3.0)
 }

@@ -29,19 +29,23 @@ pub enum StreamlineOrigin {
     /// Reached a point where the velocity vanishes that is not the
     /// stagnation point.
     CriticalPoint,
-    /// Hit the step limit (e.g. a leeward vortex) - counted, not an error.
+    /// Hit the step limit (e.g. a leeward vortex) or stalled - counted, not
+    /// an error.
     StepLimit,
+    /// The node belongs to no wall triangle; it gets zero results.
+    NotOnSurface,
 }
 
 impl StreamlineOrigin {
     /// All variants, for reports.
-    pub const ALL: [StreamlineOrigin; 6] = [
+    pub const ALL: [StreamlineOrigin; 7] = [
         StreamlineOrigin::EpsilonCurve,
         StreamlineOrigin::InsideEpsilon,
         StreamlineOrigin::AttachmentLine,
         StreamlineOrigin::OpenEdge,
         StreamlineOrigin::CriticalPoint,
         StreamlineOrigin::StepLimit,
+        StreamlineOrigin::NotOnSurface,
     ];
 }
 
@@ -101,6 +105,9 @@ impl Tracer<'_> {
         let surface = self.surface;
         let upstream = -surface.velocity[node];
         let start = surface.start_point(node, &upstream);
+        if surface.node_triangles[node].is_empty() {
+            return single_point(start, StreamlineOrigin::NotOnSurface, 0.0);
+        }
         if let Some(stag) = self.stagnation {
             let distance = (surface.nodes[node] - Vec3::from(stag.position)).norm();
             if distance <= stag.epsilon {
