@@ -155,3 +155,81 @@ fn metric_follows_radius_on_cone() {
     // integrated with linear elements, a constant offset); tolerance 2 %.
     assert!(max < 0.02, "{max}");
 }
+
+#[test]
+fn half_model_with_symmetry_edge() {
+    // Keep only the elements with z > 0: the meridians at z = 0 become open
+    // (symmetry) edges; nodes below become orphans.
+    let b = body(
+        Meridian::SphereCone {
+            nose_radius: 0.1,
+            half_angle: 15f64.to_radians(),
+            cone_length: 1.0,
+        },
+        60,
+        48,
+    );
+    let mut flow = b.surface_flow();
+    let keep: Vec<usize> = (0..flow.triangles.len())
+        .filter(|&t| {
+            flow.triangles[t]
+                .iter()
+                .map(|&n| flow.nodes[n as usize][2])
+                .sum::<f64>()
+                > 0.0
+        })
+        .collect();
+    flow.triangles = keep.iter().map(|&t| flow.triangles[t]).collect();
+    flow.triangle_part = vec![0; flow.triangles.len()];
+    let bl = solve_boundary_layer(&flow, &BoundaryLayerSettings::default()).expect("half model");
+    let stag = bl.stagnation.as_ref().expect("stagnation point");
+    println!(
+        "half model: epsilon curve closed {}, h0 {:.4e} m (r(eps) {:.4e} m); origins {:?}",
+        stag.epsilon_curve_closed,
+        stag.initial_metric,
+        0.1 * (stag.epsilon / 0.1).sin(),
+        bl.statistics.origin_counts
+    );
+    assert!(
+        !stag.epsilon_curve_closed,
+        "the curve ends on the symmetry edges"
+    );
+    let mut worst: f64 = 0.0;
+    let mut worst_edge: f64 = 0.0;
+    for (n, p) in flow.nodes.iter().enumerate() {
+        if p[2] < -1e-12 {
+            assert_eq!(bl.origin[n], StreamlineOrigin::NotOnSurface);
+            continue;
+        }
+        assert!(
+            matches!(
+                bl.origin[n],
+                StreamlineOrigin::EpsilonCurve | StreamlineOrigin::InsideEpsilon
+            ),
+            "node {n} at {p:?}: {:?}",
+            bl.origin[n]
+        );
+        if p[0] > 0.05 {
+            let e = (bl.metric_coefficient[n] / p[1].hypot(p[2]) - 1.0).abs();
+            if p[2].abs() < 1e-12 {
+                worst_edge = worst_edge.max(e);
+            } else {
+                worst = worst.max(e);
+            }
+        }
+    }
+    println!(
+        "half model: max |h/r - 1| = {:.2} % inside, {:.2} % on the symmetry edges",
+        100.0 * worst,
+        100.0 * worst_edge
+    );
+    // Same tolerance as the full model (5 %) off the edges; the half curve
+    // gives h0 = L/pi. On the symmetry edges the stencils are one-sided:
+    // measured 6.3 % with the least-squares recovery (9.2 % with the element
+    // mean); tolerance 8 %.
+    assert!(worst < 0.05, "half model h/r: {worst}");
+    assert!(
+        worst_edge < 0.08,
+        "half model h/r on the symmetry edges: {worst_edge}"
+    );
+}
