@@ -225,3 +225,73 @@ fn swept_attachment_line_is_found_and_used_as_origin() {
     );
     assert!(bl.theta.iter().all(|t| t.is_finite() && *t >= 0.0));
 }
+
+/// Move interior nodes of a plate by up to 30 % of a cell (deterministic
+/// LCG), so that streamlines cross elements at arbitrary angles and vertices.
+fn jitter_interior(flow: &mut aero_host::surface::SurfaceFlow, plate: &FlatPlate) {
+    let (dx, dy) = (
+        plate.length / plate.cells_x as f64,
+        plate.width / plate.cells_y as f64,
+    );
+    let mut state: u64 = 0x9E37_79B9_7F4A_7C15;
+    let mut next = || {
+        state = state
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+    };
+    for p in flow.nodes.iter_mut() {
+        let interior =
+            p[0] > 1e-9 && p[0] < plate.length - 1e-9 && p[1].abs() < 0.5 * plate.width - 1e-9;
+        if interior {
+            p[0] += 0.6 * dx * next();
+            p[1] += 0.6 * dy * next();
+        }
+    }
+}
+
+#[test]
+fn jittered_mesh_keeps_blasius_and_streamline_accuracy() {
+    let plate = plate(60);
+    let mut flow = plate.surface_flow();
+    jitter_interior(&mut flow, &plate);
+    let settings = BoundaryLayerSettings {
+        transition: TransitionModel::Laminar,
+        wall_temperature: aero_host::boundary_layer::WallTemperature::Edge,
+        ..Default::default()
+    };
+    let bl = solve_boundary_layer(&flow, &settings).expect("jittered plate");
+    let f = &flow.freestream;
+    let mu = 1.458e-6 * f.temperature.powf(1.5) / (f.temperature + 110.4);
+    let mut worst: f64 = 0.0;
+    for (n, p) in flow.nodes.iter().enumerate().filter(|(_, p)| p[0] > 0.05) {
+        let re_x = f.density * f.velocity[0] * p[0] / mu;
+        worst = worst.max((bl.theta[n] * re_x.sqrt() / p[0] / 0.664115 - 1.0).abs());
+        assert_eq!(bl.origin[n], StreamlineOrigin::OpenEdge);
+    }
+    println!(
+        "jittered plate: max |theta / Blasius - 1| = {:.3} %",
+        100.0 * worst
+    );
+    // Blasius 0.664115 x / sqrt(Re_x); uniform flow, so 1 % as on the regular mesh
+    // (M = 0.3 gives C* = 0.9992).
+    assert!(worst < 0.01, "jittered Blasius deviation {worst}");
+
+    let (u, amplitude, k) = (100.0, 0.3, 4.0 * PI);
+    let field = move |p: [f64; 3]| [u, u * amplitude * (k * p[0]).sin(), 0.0];
+    let mut curved = plate.surface_flow_with(field);
+    jitter_interior(&mut curved, &plate);
+    curved.velocity = curved.nodes.iter().map(|&p| field(p)).collect();
+    let context = BoundaryLayerContext::new(&curved, &settings).expect("context");
+    // Away from the side edges, where upstream traces slide along the edge.
+    let nodes: Vec<usize> = (0..curved.nodes.len())
+        .filter(|&n| curved.nodes[n][0] > 0.5 && curved.nodes[n][1].abs() < 0.1)
+        .collect();
+    let error = max_direction_error(&context, &nodes, field);
+    println!(
+        "jittered curved flow: max |t - V/|V|| = {:.3} %",
+        100.0 * error
+    );
+    // Thesis 5 %; on the jittered mesh 1 %.
+    assert!(error < 0.01, "jittered direction error {error}");
+}
