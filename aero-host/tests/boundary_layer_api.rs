@@ -327,3 +327,29 @@ fn orphan_node_is_classified_and_gets_zero_results() {
     );
     assert_eq!((bl.theta[orphan], bl.wall_shear[orphan]), (0.0, 0.0));
 }
+
+#[test]
+fn zero_velocity_node_gives_finite_results() {
+    let mut flow = small_plate().surface_flow();
+    let middle = flow
+        .nodes
+        .iter()
+        .position(|p| (p[0] - 0.5).abs() < 1e-9 && p[1].abs() < 1e-9)
+        .expect("middle node");
+    flow.velocity[middle] = [0.0; 3];
+    let bl = solve_boundary_layer(&flow, &BoundaryLayerSettings::default())
+        .expect("plate with a dead node");
+    let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
+    assert!(
+        finite(&bl.theta)
+            && finite(&bl.skin_friction)
+            && finite(&bl.wall_shear)
+            && finite(&bl.heat_flux)
+    );
+    assert!(bl
+        .triangle_friction_force
+        .iter()
+        .flatten()
+        .all(|f| f.is_finite()));
+    assert_eq!(bl.wall_shear[middle], 0.0, "no shear without flow");
+}

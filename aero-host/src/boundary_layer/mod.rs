@@ -302,6 +302,7 @@ fn streamline_state(
         origin_growth,
         model_speed,
         zero_length,
+        zero_speed: context.critical_speed,
     }
 }
 

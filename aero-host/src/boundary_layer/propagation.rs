@@ -87,6 +87,10 @@ pub struct StreamlineState {
     /// open edge its streamline starts from (a plate's leading edge), where
     /// theta = 0 and the wall shear is singular; the node gets zero results.
     pub zero_length: f64,
+    /// Edge speeds up to this value (m/s) are zero: at such a node (a
+    /// critical point other than the stagnation point) theta is undefined
+    /// and the node gets zero results (no wall shear without flow).
+    pub zero_speed: f64,
 }
 
 /// Boundary-layer result at one wall node.
@@ -123,7 +127,10 @@ pub struct NodeResult {
 /// Propagate along one streamline and evaluate the node at its end.
 pub fn propagate(state: &StreamlineState, physics: &Physics) -> NodeResult {
     let last = state.edge.len() - 1;
-    if state.origin_growth.is_none() && state.running_length[last] <= state.zero_length {
+    let stagnant = state.edge[last].speed <= state.zero_speed && state.model_speed.is_none();
+    if stagnant
+        || (state.origin_growth.is_none() && state.running_length[last] <= state.zero_length)
+    {
         let reference = ReferenceState::new(&physics.gas, &state.edge[last], &physics.wall, false);
         return laminar_node(0.0, &state.edge[last], &reference, 0.0, physics);
     }
