@@ -2,7 +2,7 @@
 //! with the sweep, the writer.
 
 use crate::point::PointFile;
-use stab_core::coefficients::{evaluate_derivatives, trim_elevon, MomentReference};
+use stab_core::coefficients::{evaluate_derivatives, trim_elevon as trim_elevon_fn, MomentReference};
 use stab_core::model::{AeroDerivatives, ReferenceState};
 use stab_core::table::{ControlSurface, Deflections, DomainPolicy, Query, Table};
 
@@ -13,6 +13,87 @@ pub struct LookedUp {
     pub derivatives: AeroDerivatives<f64>,
     /// Human-readable summary: deflections used, trim, domain flags.
     pub note: String,
+    /// Trimmed symmetric elevon, rad, when trimming was asked for.
+    pub trim_elevon: Option<f64>,
+    /// Some query variable was outside a grid (clamped or extrapolated).
+    pub out_of_domain: bool,
+}
+
+/// What to look up in a table for one flight condition.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LookupRequest {
+    /// Mach number.
+    pub mach: f64,
+    /// Angle of attack, rad.
+    pub alpha: f64,
+    /// Sideslip, rad.
+    pub beta: f64,
+    /// Body flap, rad.
+    pub body_flap: f64,
+    /// Symmetric elevon, rad (starting value when trimming).
+    pub elevon: f64,
+    /// Differential elevon, rad (right = elevon + aileron).
+    pub aileron: f64,
+    /// Rudder, rad.
+    pub rudder: f64,
+    /// Solve the symmetric elevon for C_m = 0 first.
+    pub trim_elevon: bool,
+    /// Elevon search range for the trim, rad (default: the table's range).
+    pub elevon_limits: Option<(f64, f64)>,
+    /// Where the model wants its moments.
+    pub moments: MomentReference,
+}
+
+/// Looks up model derivatives for one request.
+pub fn lookup(table: &Table<'_>, request: &LookupRequest, policy: DomainPolicy) -> Result<LookedUp, String> {
+    let aileron = request.aileron;
+    let mut query = Query {
+        mach: request.mach,
+        alpha: request.alpha,
+        beta: request.beta,
+        deflections: Deflections {
+            body_flap: request.body_flap,
+            elevon_left: request.elevon - aileron,
+            elevon_right: request.elevon + aileron,
+            rudder: request.rudder,
+        },
+    };
+    let mut note = String::new();
+    let mut trim_elevon = None;
+    if request.trim_elevon {
+        let limits = match request.elevon_limits {
+            Some(limits) => limits,
+            None => elevon_range(table)
+                .ok_or("trim_elevon: the table has no elevon grids; give elevon limits")?,
+        };
+        let trim = trim_elevon_fn(table, &query, policy, request.moments, limits, 1e-6)
+            .map_err(|e| format!("no elevon trim within {:.1}..{:.1} deg: {e:?}", limits.0.to_degrees(), limits.1.to_degrees()))?;
+        query.deflections.elevon_left = trim.value - aileron;
+        query.deflections.elevon_right = trim.value + aileron;
+        trim_elevon = Some(trim.value);
+        note.push_str(&format!(
+            "trimmed elevon {:.3} deg (C_m residual {:.2e}); ",
+            trim.value.to_degrees(),
+            trim.residual
+        ));
+    }
+    let (derivatives, evaluation) = evaluate_derivatives(table, &query, policy, request.moments)
+        .map_err(|e| format!("table look-up: {e}"))?;
+    note.push_str(&format!(
+        "table look-up at Mach {:.3}, alpha {:.2} deg, beta {:.2} deg, body flap {:.1} deg, elevons L/R {:.2}/{:.2} deg, rudder {:.1} deg",
+        query.mach,
+        query.alpha.to_degrees(),
+        query.beta.to_degrees(),
+        query.deflections.body_flap.to_degrees(),
+        query.deflections.elevon_left.to_degrees(),
+        query.deflections.elevon_right.to_degrees(),
+        query.deflections.rudder.to_degrees(),
+    ));
+    let out_of_domain = evaluation.flags.any();
+    if out_of_domain {
+        note.push_str(&format!("; OUT OF DOMAIN: {:?}", evaluation.flags));
+    }
+    Ok(LookedUp { derivatives, note, trim_elevon, out_of_domain })
 }
 
 /// Evaluates `table_bytes` at the point's condition and controls, trimming
@@ -25,56 +106,22 @@ pub fn derivatives_at_point(
 ) -> Result<LookedUp, String> {
     let table = Table::parse(table_bytes).map_err(|e| format!("table rejected: {e}"))?;
     let controls = &point.controls;
-    let aileron = controls.aileron_deg.to_radians();
-    let mut query = Query {
+    let request = LookupRequest {
         mach: reference.velocity / reference.speed_of_sound,
         alpha: reference.alpha,
         beta: reference.beta,
-        deflections: Deflections {
-            body_flap: controls.body_flap_deg.to_radians(),
-            elevon_left: controls.elevon_deg.to_radians() - aileron,
-            elevon_right: controls.elevon_deg.to_radians() + aileron,
-            rudder: controls.rudder_deg.to_radians(),
+        body_flap: controls.body_flap_deg.to_radians(),
+        elevon: controls.elevon_deg.to_radians(),
+        aileron: controls.aileron_deg.to_radians(),
+        rudder: controls.rudder_deg.to_radians(),
+        trim_elevon: controls.trim_elevon,
+        elevon_limits: controls.elevon_limits_deg.map(|[lo, hi]| (lo.to_radians(), hi.to_radians())),
+        moments: match point.vehicle.center_of_mass {
+            Some(com) => MomentReference::CenterOfMass(com),
+            None => MomentReference::Table,
         },
     };
-    let moments = match point.vehicle.center_of_mass {
-        Some(com) => MomentReference::CenterOfMass(com),
-        None => MomentReference::Table,
-    };
-    let mut note = String::new();
-    if controls.trim_elevon {
-        let limits = match controls.elevon_limits_deg {
-            Some([lo, hi]) => (lo.to_radians(), hi.to_radians()),
-            None => elevon_range(&table).ok_or(
-                "trim_elevon: the table has no elevon grids; give controls.elevon_limits_deg",
-            )?,
-        };
-        let trim = trim_elevon(&table, &query, policy, moments, limits, 1e-6)
-            .map_err(|e| format!("controls.trim_elevon: no trim: {e:?}"))?;
-        query.deflections.elevon_left = trim.value - aileron;
-        query.deflections.elevon_right = trim.value + aileron;
-        note.push_str(&format!(
-            "trimmed elevon {:.3} deg (C_m residual {:.2e}); ",
-            trim.value.to_degrees(),
-            trim.residual
-        ));
-    }
-    let (derivatives, evaluation) = evaluate_derivatives(&table, &query, policy, moments)
-        .map_err(|e| format!("table look-up: {e}"))?;
-    note.push_str(&format!(
-        "table look-up at Mach {:.3}, alpha {:.2} deg, beta {:.2} deg, body flap {:.1} deg, elevons L/R {:.2}/{:.2} deg, rudder {:.1} deg",
-        query.mach,
-        query.alpha.to_degrees(),
-        query.beta.to_degrees(),
-        query.deflections.body_flap.to_degrees(),
-        query.deflections.elevon_left.to_degrees(),
-        query.deflections.elevon_right.to_degrees(),
-        query.deflections.rudder.to_degrees(),
-    ));
-    if evaluation.flags.any() {
-        note.push_str(&format!("; OUT OF DOMAIN: {:?}", evaluation.flags));
-    }
-    Ok(LookedUp { derivatives, note })
+    lookup(&table, &request, policy)
 }
 
 /// The deflection range both elevon grids cover, rad.
