@@ -11,7 +11,7 @@
 //! 3. Householder reduction to Hessenberg form, Q accumulated;
 //! 4. Francis implicit double-shift QR (`dlahqr`): Ahues-Tisseur deflation,
 //!    exceptional shifts after 10 and 20 stalled sweeps, at most
-//!    `max_iterations_per_eigenvalue` sweeps per deflation, 2x2 blocks
+//!    `N * max_iterations_per_eigenvalue` sweeps in total, 2x2 blocks
 //!    standardised (`dlanv2`) to real Schur form `A = Q T Q^T`;
 //! 5. right eigenvectors of T by back-substitution (`dtrevc`: tiny pivots
 //!    perturbed to `eps |lambda|`, overflow-safe rescaling), back-transformed
@@ -63,8 +63,8 @@ pub enum EigenError {
 #[derive(Debug, Clone, Copy)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct EigenOptions {
-    /// Maximum QR sweeps per deflation of one or two eigenvalues (EISPACK
-    /// and LAPACK use 30).
+    /// QR sweep budget per eigenvalue; the `N` times larger total is shared
+    /// by all eigenvalues (as EISPACK `hqr`'s 30 N).
     pub max_iterations_per_eigenvalue: u32,
     /// Apply diagonal balancing first.
     pub balance: bool,

@@ -16,9 +16,10 @@
 //!   real pairs are split, and the rotation is applied to the rest of T and
 //!   to Z.
 //!
-//! The iteration budget is `max_iterations_per_eigenvalue` QR sweeps per
-//! deflation (of one or two eigenvalues); when it runs out the routine returns
-//! [`EigenError::NoConvergence`] instead of looping on.
+//! The iteration budget is `max_iterations_per_eigenvalue * N` QR sweeps in
+//! total, shared by all eigenvalues as in EISPACK `hqr` (LAPACK `dlahqr`
+//! allows `30 max(10, N)` per deflation instead); when it runs out the routine
+//! returns [`EigenError::NoConvergence`] instead of looping on.
 
 use super::access::{at, put, safe_min, ulp};
 use super::hessenberg::reflector;
@@ -39,7 +40,7 @@ pub(super) struct SchurJob {
     /// Compute the full quasi-triangular T (otherwise only eigenvalues are
     /// valid and the parts of `h` outside the active block are stale).
     pub want_t: bool,
-    /// QR sweeps allowed per deflation.
+    /// QR sweeps allowed per eigenvalue; the total allowed is N times this.
     pub budget: u32,
 }
 
@@ -58,6 +59,9 @@ pub(super) fn schur<T: Scalar, const N: usize>(
     let ulp = ulp::<T>();
     let smlnum = safe_min::<T>() * (T::lit(N as f64) / ulp);
     let mut total: u32 = 0;
+    // Pooled like EISPACK hqr's ITN = 30 N: a hard eigenvalue may use the
+    // sweeps that easy ones did not need.
+    let budget = job.budget.saturating_mul(u32::try_from(N).unwrap_or(u32::MAX));
     // Active block is rows/columns l..=i; `end` = i + 1 (exclusive).
     let mut end = N;
     while end > 0 {
@@ -65,7 +69,7 @@ pub(super) fn schur<T: Scalar, const N: usize>(
         let mut l = 0;
         let mut stalled: u32 = 0;
         let mut deflated = false;
-        for sweep in 0..=job.budget {
+        loop {
             l = deflation_point(h, l, i, smlnum, ulp);
             if l > 0 {
                 put(h, l, l - 1, zero);
@@ -74,11 +78,11 @@ pub(super) fn schur<T: Scalar, const N: usize>(
                 deflated = true;
                 break;
             }
-            if sweep == job.budget {
+            if total >= budget {
                 break;
             }
             stalled += 1;
-            total = total.saturating_add(1);
+            total += 1;
             let (i1, i2) = if job.want_t { (0, N - 1) } else { (l, i) };
             let shifts = choose_shifts(h, l, i, stalled);
             let (m, start) = bulge_start(h, l, i, &shifts, ulp);

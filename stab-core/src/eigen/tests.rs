@@ -21,19 +21,22 @@ fn residual_in_eps<T: Scalar, const N: usize>(
     a: &SMatrix<T, N, N>,
     d: &EigenDecomposition<T, N>,
 ) -> f64 {
-    let norm_a = a.iter().map(|v| v.widen() * v.widen()).sum::<f64>().sqrt().max(f64::MIN_POSITIVE);
+    // Everything is divided by max|a_ij| so extreme matrices do not overflow here.
+    let s = a.iter().fold(f64::MIN_POSITIVE, |m, v| m.max(v.widen().abs()));
+    let a = a.map(|v| v.widen() / s);
+    let norm_a = a.iter().map(|v| v * v).sum::<f64>().sqrt().max(f64::MIN_POSITIVE);
     let mut worst: f64 = 0.0;
     for k in 0..N {
         let lambda = d.values[k];
-        let (lr, li) = (lambda.re.widen(), lambda.im.widen());
+        let (lr, li) = (lambda.re.widen() / s, lambda.im.widen() / s);
         let mut res = 0.0;
         let mut vnorm = 0.0;
         for r in 0..N {
             let (mut sr, mut si) = (0.0, 0.0);
             for c in 0..N {
                 let v = d.vectors[(c, k)];
-                sr += a[(r, c)].widen() * v.re.widen();
-                si += a[(r, c)].widen() * v.im.widen();
+                sr += a[(r, c)] * v.re.widen();
+                si += a[(r, c)] * v.im.widen();
             }
             let v = d.vectors[(r, k)];
             let (vr, vi) = (v.re.widen(), v.im.widen());
@@ -181,7 +184,8 @@ fn iteration_bound_returns_err_instead_of_hanging() {
     match decompose(&a, &tight) {
         Err(EigenError::NoConvergence { index, iterations }) => {
             assert!(index < 6);
-            assert_eq!(iterations, 1, "one sweep allowed before giving up");
+            // Budget is 1 sweep per eigenvalue, pooled: 6 sweeps for N = 6.
+            assert_eq!(iterations, 6);
         }
         other => panic!("expected NoConvergence, got {other:?}"),
     }
@@ -281,30 +285,41 @@ fn unbalanced_option_still_converges() {
     }
 }
 
+/// An entry for the fuzz test: zero, subnormal, near-overflow, near-underflow
+/// or random magnitude over the whole exponent range of a type whose largest
+/// decimal exponent is `max_exp` and whose smallest normal is `min_normal`.
+fn extreme_entry(rng: &mut Rng, max_exp: f64, min_normal: f64) -> f64 {
+    let u = rng.next_f64();
+    match (rng.next_f64().abs() * 6.0) as u32 {
+        0 => 0.0,
+        1 => min_normal * u * 1e-3, // subnormal
+        2 => u * 10f64.powf(max_exp),
+        3 => u * 10f64.powf(-max_exp),
+        _ => u * 10f64.powf(rng.next_f64() * max_exp),
+    }
+}
+
 #[test]
 fn extreme_but_finite_entries_never_panic() {
+    // Contract: no panic; Ok with finite values and vectors, or an Err.
     let mut rng = Rng(99);
-    let pick = |rng: &mut Rng| -> f64 {
-        let u = rng.next_f64();
-        let e = (rng.next_f64() * 300.0).round() as i32;
-        match (u * 6.0).abs() as u32 {
-            0 => 0.0,
-            1 => f64::MIN_POSITIVE * u * 1e-5, // subnormal
-            2 => u * 1e300,
-            3 => u * 1e-300,
-            _ => u * 10f64.powi(e),
-        }
-    };
+    let mut ok = [0usize; 2];
     for _ in 0..500 {
-        let a = SMatrix::<f64, 9, 9>::from_fn(|_, _| pick(&mut rng));
+        let a = SMatrix::<f64, 9, 9>::from_fn(|_, _| extreme_entry(&mut rng, 300.0, f64::MIN_POSITIVE));
         if let Ok(d) = decompose(&a, &EigenOptions::default()) {
+            ok[0] += 1;
             assert!(d.values.iter().all(|z| z.re.is_finite() && z.im.is_finite()));
             assert!(d.vectors.iter().all(|z| z.re.is_finite() && z.im.is_finite()));
         }
-        let b = a.map(|v| v as f32);
+        let b = SMatrix::<f32, 9, 9>::from_fn(|_, _| {
+            extreme_entry(&mut rng, 37.0, f64::from(f32::MIN_POSITIVE)) as f32
+        });
         if let Ok(d) = decompose(&b, &EigenOptions::default()) {
+            ok[1] += 1;
             assert!(d.values.iter().all(|z| z.re.is_finite() && z.im.is_finite()));
+            assert!(d.vectors.iter().all(|z| z.re.is_finite() && z.im.is_finite()));
         }
     }
+    std::eprintln!("extreme entries: Ok for {} of 500 (f64), {} of 500 (f32)", ok[0], ok[1]);
     assert_no_out_of_range();
 }
