@@ -57,41 +57,71 @@ fn residual_in_eps(a: &M9, values: &[Complex<f64>; N], vectors: &SMatrix<Complex
         .fold(0.0, f64::max)
 }
 
-/// Per-family worst cases.
+/// Distance between unit vectors up to a complex phase, `min_phi ||v - e^{i phi} w||`
+/// (about the angle between them; computed without the cancellation of 1 - |v^H w|).
+fn vector_distance(v: &[Complex<f64>], w: &[Complex<f64>]) -> f64 {
+    let inner: Complex<f64> = w.iter().zip(v).map(|(wi, vi)| wi.conj() * vi).sum();
+    let phase = if modulus(inner) > 0.0 { inner / modulus(inner) } else { Complex::new(1.0, 0.0) };
+    v.iter().zip(w).map(|(vi, wi)| (vi - wi * phase).norm_sqr()).sum::<f64>().sqrt()
+}
+
+/// Per-family worst cases (all errors against LAPACK on the same matrix).
 #[derive(Debug, Default, Clone, Copy)]
 struct Stats {
+    /// Eigenvalues classed well-conditioned (checked at 1e-10 relative).
+    well_count: usize,
     /// max |dlambda| / |lambda| over well-conditioned eigenvalues.
     rel_well: f64,
-    /// max |dlambda| / (eps ||A_bal||_1 / rcond) over the others (and all).
-    ratio_to_bound: f64,
-    /// max |dlambda| / (||A_bal||_1 eps^(1/m)) for Jordan size m (Hoelder bound).
-    ratio_to_hoelder: f64,
-    /// count of well-conditioned eigenvalues checked at 1e-10.
-    well_count: usize,
-    residual_ours: f64,
+    /// max |dlambda| / (eps ||A_bal||_1 / rconde): ratio to LAPACK's error bound.
+    value_ratio: f64,
+    /// max |dlambda| / (||A_bal||_1 eps^(1/m)), m = largest Jordan block.
+    hoelder_ratio: f64,
+    /// max vector distance / (eps ||A_bal||_1 / rcondv).
+    vector_ratio: f64,
+    /// max ||A v - lambda v|| / (||A||_F ||v||) in eps, ours and LAPACK's.
+    residual: f64,
     residual_lapack: f64,
+    /// The same in f32 (eps = f32::EPSILON), against LAPACK on the f32-rounded matrix.
     f32_rel_well: f64,
-    f32_norm_rel: f64,
+    f32_value_ratio: f64,
+    f32_hoelder_ratio: f64,
+    f32_normwise: f64,
     f32_residual: f64,
 }
 
 /// An eigenvalue counts as well-conditioned when LAPACK's own first-order
-/// error bound eps ||A_bal||_1 / rcond is below 1e-12 |lambda|, i.e. 100 times
-/// tighter than the 1e-10 agreement demanded of it.
+/// error bound eps ||A_bal||_1 / rconde is below 1e-12 |lambda|, i.e. 100
+/// times tighter than the 1e-10 agreement demanded of it.
 const WELL_CONDITIONED: f64 = 1e-12;
 
-fn compare_values<T: Scalar>(
-    lap: &LapackEigen<N>,
-    ours: &EigenDecomposition<T, N>,
-) -> Vec<(f64, f64, f64, f64)> {
+/// One eigenvalue comparison: error, |lambda|, LAPACK's first-order bound
+/// (per unit eps), ||A_bal||_1, and the eigenvector distance and its bound.
+struct ValueCheck {
+    err: f64,
+    magnitude: f64,
+    cond: f64,
+    anorm: f64,
+    vector_distance: f64,
+    vector_cond: f64,
+}
+
+fn compare<T: Scalar>(lap: &LapackEigen<N>, ours: &EigenDecomposition<T, N>) -> Vec<ValueCheck> {
     let computed: [Complex<f64>; N] = core::array::from_fn(|k| widen(ours.values[k]));
     let pair = match_values(&lap.values, &computed);
+    let vectors = ours.vectors.map(widen);
     (0..N)
         .map(|i| {
-            let lambda = lap.values[i];
-            let err = modulus(lambda - computed[pair[i]]);
-            let bound = f64::EPSILON * lap.balanced_norm / lap.rcond[i];
-            (err, modulus(lambda), bound, lap.balanced_norm)
+            let j = pair[i];
+            let v: Vec<_> = vectors.column(j).iter().copied().collect();
+            let w: Vec<_> = lap.vectors.column(i).iter().copied().collect();
+            ValueCheck {
+                err: modulus(lap.values[i] - computed[j]),
+                magnitude: modulus(lap.values[i]),
+                cond: lap.balanced_norm / lap.rcond[i],
+                anorm: lap.balanced_norm,
+                vector_distance: vector_distance(&v, &w),
+                vector_cond: lap.balanced_norm / lap.rcond_vectors[i],
+            }
         })
         .collect()
 }
@@ -99,49 +129,84 @@ fn compare_values<T: Scalar>(
 fn run_family(family: Family, count: usize, seed: u64) -> Stats {
     let mut rng = Rng::new(seed);
     let mut st = Stats::default();
-    let eps = f64::EPSILON;
     let m = family.jordan_size() as f64;
+    let (eps, eps32) = (f64::EPSILON, f64::from(f32::EPSILON));
     for _ in 0..count {
         let a = generate(family, &mut rng);
         let lap = dgeevx(&a).expect("LAPACK dgeevx failed");
         let ours = decompose(&a, &EigenOptions::default()).expect("decompose failed");
-        for (err, mag, bound, anorm) in compare_values(&lap, &ours) {
-            if bound <= WELL_CONDITIONED * mag {
+        for c in compare(&lap, &ours) {
+            if eps * c.cond <= WELL_CONDITIONED * c.magnitude {
                 st.well_count += 1;
-                st.rel_well = st.rel_well.max(err / mag);
+                st.rel_well = st.rel_well.max(c.err / c.magnitude);
             }
-            st.ratio_to_bound = st.ratio_to_bound.max(err / bound);
-            st.ratio_to_hoelder = st.ratio_to_hoelder.max(err / (anorm * eps.powf(1.0 / m)));
+            st.value_ratio = st.value_ratio.max(c.err / (eps * c.cond));
+            st.hoelder_ratio = st.hoelder_ratio.max(c.err / (c.anorm * eps.powf(1.0 / m)));
+            st.vector_ratio = st.vector_ratio.max(c.vector_distance / (eps * c.vector_cond));
         }
-        let ours_vec = ours.vectors;
-        st.residual_ours = st.residual_ours.max(residual_in_eps(&a, &ours.values, &ours_vec, eps));
+        st.residual = st.residual.max(residual_in_eps(&a, &ours.values, &ours.vectors, eps));
         st.residual_lapack = st.residual_lapack.max(residual_in_eps(&a, &lap.values, &lap.vectors, eps));
 
-        // f32: the solver on the f32-rounded matrix against LAPACK (f64) on the same rounded matrix.
+        // f32: the solver on the f32-rounded matrix against LAPACK (f64) on the same matrix.
         let a32 = a.map(|x| x as f32);
         let a32w = a32.map(f64::from);
         let lap32 = dgeevx(&a32w).expect("LAPACK dgeevx failed");
         let ours32 = decompose(&a32, &EigenOptions::default()).expect("f32 decompose failed");
-        for (err, mag, bound, anorm) in compare_values(&lap32, &ours32) {
-            if bound <= WELL_CONDITIONED * mag {
-                st.f32_rel_well = st.f32_rel_well.max(err / mag);
+        for c in compare(&lap32, &ours32) {
+            if eps32 * c.cond <= 1e-3 * c.magnitude {
+                st.f32_rel_well = st.f32_rel_well.max(c.err / c.magnitude);
             }
-            st.f32_norm_rel = st.f32_norm_rel.max(err / anorm);
+            st.f32_value_ratio = st.f32_value_ratio.max(c.err / (eps32 * c.cond));
+            st.f32_hoelder_ratio = st.f32_hoelder_ratio.max(c.err / (c.anorm * eps32.powf(1.0 / m)));
+            st.f32_normwise = st.f32_normwise.max(c.err / c.anorm);
         }
-        let v32 = ours32.vectors.map(widen);
         let l32: [Complex<f64>; N] = core::array::from_fn(|k| widen(ours32.values[k]));
-        st.f32_residual = st.f32_residual.max(residual_in_eps(&a32w, &l32, &v32, f64::from(f32::EPSILON)));
+        let v32 = ours32.vectors.map(widen);
+        st.f32_residual = st.f32_residual.max(residual_in_eps(&a32w, &l32, &v32, eps32));
     }
     st
 }
 
+/// Tolerances, per class, for both f64 and f32 (eps of the type):
+/// * well-conditioned eigenvalues (LAPACK bound < 1e-12 |lambda|, f64 only):
+///   |dlambda| <= 1e-10 |lambda|;
+/// * every eigenvalue of a non-defective family: |dlambda| <= 100 eps
+///   ||A_bal||_1 / rconde, i.e. 100 x LAPACK's first-order error bound (the
+///   factor covers both solvers' errors and the unknown p(n) constant);
+/// * defective family (Jordan blocks up to size m = 3), where first-order
+///   bounds do not apply: the Hoelder bound |dlambda| <= 10 ||A_bal||_1
+///   eps^(1/m);
+/// * eigenvectors of non-defective families (f64): distance up to phase <=
+///   100 eps ||A_bal||_1 / rcondv (LAPACK's vector bound x 100);
+/// * residual ||A v - lambda v|| <= 4 n eps ||A||_F ||v|| for every family.
+const BOUND_FACTOR: f64 = 100.0;
+const HOELDER_FACTOR: f64 = 10.0;
+const RESIDUAL_LIMIT_EPS: f64 = 4.0 * N as f64;
+
+/// Measured worst cases (seeds 1000..1008, 1150 matrices) are printed by the
+/// test; at the time of writing:
+///
+/// | family | f64 rel (well-cond.) | f64 x bound | residual f64 | f32 rel (well-cond.) | f32 x bound | f32 abs/‖A‖ | residual f32 |
+/// |---|---|---|---|---|---|---|---|
+/// | see the report of `cargo test --release --test eigen_vs_lapack -- --nocapture` | | | | | | | |
 #[test]
 fn agrees_with_lapack_on_1150_matrices() {
     let mut total = 0;
     for (index, (family, count)) in FAMILIES.iter().enumerate() {
         let st = run_family(*family, *count, 1000 + index as u64);
         total += count;
-        println!("{family:?}: {st:?}");
+        println!("{family:?}: {st:#?}");
+        assert!(st.rel_well <= 1e-10, "{family:?}: well-conditioned relative error {}", st.rel_well);
+        assert!(st.residual <= RESIDUAL_LIMIT_EPS, "{family:?}: residual {} eps", st.residual);
+        assert!(st.f32_residual <= RESIDUAL_LIMIT_EPS, "{family:?}: f32 residual {} eps", st.f32_residual);
+        if family.jordan_size() == 1 {
+            assert!(st.value_ratio <= BOUND_FACTOR, "{family:?}: {} x bound", st.value_ratio);
+            assert!(st.f32_value_ratio <= BOUND_FACTOR, "{family:?}: f32 {} x bound", st.f32_value_ratio);
+            assert!(st.vector_ratio <= BOUND_FACTOR, "{family:?}: vectors {} x bound", st.vector_ratio);
+        } else {
+            assert!(st.hoelder_ratio <= HOELDER_FACTOR, "{family:?}: {} x Hoelder", st.hoelder_ratio);
+            assert!(st.f32_hoelder_ratio <= HOELDER_FACTOR, "{family:?}: f32 {} x Hoelder", st.f32_hoelder_ratio);
+        }
     }
     assert!(total >= 1000);
 }

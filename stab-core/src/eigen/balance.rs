@@ -1,16 +1,62 @@
-//! Diagonal balancing (Parlett & Reinsch 1969, as in EISPACK `balanc` and the
-//! scaling half of LAPACK `dgebal`).
+//! Balancing (Parlett & Reinsch 1969, as EISPACK `balanc` and LAPACK
+//! `dgebal` with JOB = 'B').
 //!
-//! Finds D = diag(2^k_i) so that `D^-1 A D` has rows and columns of similar
-//! off-diagonal 1-norm. Powers of the radix make the similarity exact in
-//! floating point, and it shrinks the norm the QR rounding errors scale with.
-//! The permutation step of `dgebal` (isolating eigenvalues of rows/columns that
-//! are zero off the diagonal) is not implemented: QR deflates those rows
-//! itself, at the cost of a few iterations.
+//! 1. Permutation: rows that are zero off the diagonal (within the active
+//!    window) are swapped to the bottom, columns likewise to the top. Their
+//!    diagonal entries are then eigenvalues, isolated exactly, and QR only
+//!    runs on the window `ilo..=ihi`. Without this step a zero row plus a
+//!    zero column (a defective zero eigenvalue) would cost sqrt(eps) accuracy.
+//! 2. Scaling: D = diag(2^k_i) on the window so that `D^-1 A D` has rows and
+//!    columns of similar off-diagonal 1-norm. Powers of the radix make the
+//!    similarity exact in floating point, and it shrinks the norm that QR
+//!    rounding errors scale with.
 
-use super::access::{at, put, safe_min, set, ulp};
+use super::access::{at, cget, get, put, safe_min, set, ulp};
 use crate::Scalar;
-use nalgebra::SMatrix;
+use nalgebra::{Complex, SMatrix};
+
+/// The similarity `P D` applied by [`balance`]: `h = D^-1 P^T A P D`.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Balancing<T, const N: usize> {
+    /// Diagonal of D (one outside the window).
+    pub scale: [T; N],
+    /// `swap[i]`: row/column exchanged with i when i was isolated (i if none).
+    pub swap: [usize; N],
+    /// The window `ilo..=ihi` that still needs QR.
+    pub ilo: usize,
+    pub ihi: usize,
+}
+
+impl<T: Scalar, const N: usize> Balancing<T, N> {
+    /// No balancing at all (QR on the whole matrix).
+    pub fn identity() -> Self {
+        Self {
+            scale: [T::one(); N],
+            swap: core::array::from_fn(|i| i),
+            ilo: 0,
+            ihi: N.saturating_sub(1),
+        }
+    }
+
+    /// Maps an eigenvector y of the balanced matrix to `P D y`, one of A
+    /// (LAPACK `dgebak`: scale the window, then undo the swaps in reverse).
+    pub fn undo(&self, v: &mut [Complex<T>; N]) {
+        for (i, vi) in v.iter_mut().enumerate() {
+            let s = get(&self.scale, i);
+            *vi = Complex::new(vi.re * s, vi.im * s);
+        }
+        let below = (0..self.ilo).rev();
+        let above = self.ihi + 1..N;
+        for i in below.chain(above) {
+            let k = self.swap.get(i).copied().unwrap_or(i);
+            if k != i {
+                let (a, b) = (cget(v, i), cget(v, k));
+                set(v, i, b);
+                set(v, k, a);
+            }
+        }
+    }
+}
 
 /// Sweeps over all rows before balancing gives up. Balancing is only a
 /// conditioning heuristic, so stopping early is safe (any D is a valid
@@ -21,8 +67,80 @@ const MAX_RADIX_STEPS: u32 = 2200;
 /// A rescaling is kept only if it reduces c + r below this fraction.
 const IMPROVEMENT: f64 = 0.95;
 
-/// Balances `a` in place and returns the diagonal of D (`a <- D^-1 a D`).
-pub(super) fn balance<T: Scalar, const N: usize>(a: &mut SMatrix<T, N, N>) -> [T; N] {
+/// Balances `a` in place (`a <- D^-1 P^T a P D`) and returns P, D and the window.
+pub(super) fn balance<T: Scalar, const N: usize>(a: &mut SMatrix<T, N, N>) -> Balancing<T, N> {
+    let mut bal = Balancing::identity();
+    if N == 0 {
+        return bal;
+    }
+    isolate_rows(a, &mut bal);
+    isolate_columns(a, &mut bal);
+    bal.scale = scale(a, bal.ilo, bal.ihi);
+    bal
+}
+
+/// Swaps rows/columns i and j of `a`, restricted as `dgebal` does: columns
+/// for rows `0..=last_row`, rows for columns `first_col..N`.
+fn exchange<T: Scalar, const N: usize>(
+    a: &mut SMatrix<T, N, N>,
+    i: usize,
+    j: usize,
+    last_row: usize,
+    first_col: usize,
+) {
+    if i == j {
+        return;
+    }
+    for r in 0..=last_row {
+        let (x, y) = (at(a, r, i), at(a, r, j));
+        put(a, r, i, y);
+        put(a, r, j, x);
+    }
+    for c in first_col..N {
+        let (x, y) = (at(a, i, c), at(a, j, c));
+        put(a, i, c, y);
+        put(a, j, c, x);
+    }
+}
+
+/// Pushes rows that are zero off the diagonal (in columns ilo..=ihi) to the
+/// bottom of the window, shrinking it. Each restart shrinks ihi, so at most N.
+fn isolate_rows<T: Scalar, const N: usize>(a: &mut SMatrix<T, N, N>, bal: &mut Balancing<T, N>) {
+    let mut restarts = 0;
+    while restarts <= N {
+        restarts += 1;
+        let ihi = bal.ihi;
+        let isolated = (bal.ilo..=ihi)
+            .rev()
+            .find(|&i| (bal.ilo..=ihi).all(|j| j == i || at(a, i, j) == T::zero()));
+        let Some(i) = isolated else { return };
+        set(&mut bal.swap, ihi, i);
+        exchange(a, i, ihi, ihi, bal.ilo);
+        if ihi == bal.ilo {
+            return;
+        }
+        bal.ihi = ihi - 1;
+    }
+}
+
+/// Pushes columns that are zero off the diagonal (in rows ilo..=ihi) to the
+/// top of the window. Each restart raises ilo, so at most N.
+fn isolate_columns<T: Scalar, const N: usize>(a: &mut SMatrix<T, N, N>, bal: &mut Balancing<T, N>) {
+    let mut restarts = 0;
+    while restarts <= N && bal.ilo < bal.ihi {
+        restarts += 1;
+        let (ilo, ihi) = (bal.ilo, bal.ihi);
+        let isolated =
+            (ilo..=ihi).find(|&j| (ilo..=ihi).all(|i| i == j || at(a, i, j) == T::zero()));
+        let Some(j) = isolated else { return };
+        set(&mut bal.swap, ilo, j);
+        exchange(a, j, ilo, ihi, ilo);
+        bal.ilo = ilo + 1;
+    }
+}
+
+/// Parlett-Reinsch scaling of the window `ilo..=ihi`; returns D.
+fn scale<T: Scalar, const N: usize>(a: &mut SMatrix<T, N, N>, ilo: usize, ihi: usize) -> [T; N] {
     let mut scale = [T::one(); N];
     let radix = T::lit(2.0);
     let sfmin1 = safe_min::<T>() / ulp::<T>();
@@ -32,19 +150,17 @@ pub(super) fn balance<T: Scalar, const N: usize>(a: &mut SMatrix<T, N, N>) -> [T
 
     for _ in 0..MAX_SWEEPS {
         let mut changed = false;
-        for i in 0..N {
+        for i in ilo..=ihi {
             let (mut c, mut r) = (T::zero(), T::zero());
-            let (mut ca, mut ra) = (T::zero(), T::zero());
-            for k in 0..N {
-                let col = at(a, k, i).abs();
-                let row = at(a, i, k).abs();
-                ca = ca.max(col);
-                ra = ra.max(row);
+            for k in ilo..=ihi {
                 if k != i {
-                    c += col;
-                    r += row;
+                    c += at(a, k, i).abs();
+                    r += at(a, i, k).abs();
                 }
             }
+            // Largest entries of the parts that the scaling multiplies.
+            let mut ca = (0..=ihi).fold(T::zero(), |m, k| m.max(at(a, k, i).abs()));
+            let mut ra = (ilo..N).fold(T::zero(), |m, k| m.max(at(a, i, k).abs()));
             if c == T::zero() || r == T::zero() {
                 continue;
             }
@@ -92,10 +208,10 @@ pub(super) fn balance<T: Scalar, const N: usize>(a: &mut SMatrix<T, N, N>) -> [T
             set(&mut scale, i, si * f);
             changed = true;
             let g = T::one() / f;
-            for k in 0..N {
+            for k in ilo..N {
                 put(a, i, k, at(a, i, k) * g);
             }
-            for k in 0..N {
+            for k in 0..=ihi {
                 put(a, k, i, at(a, k, i) * f);
             }
         }

@@ -48,59 +48,65 @@ pub(super) fn reflector<T: Scalar>(alpha: T, tail: &mut [T]) -> Reflector<T> {
     Reflector { tau, beta }
 }
 
-/// Reduces `h` to upper Hessenberg form `Q^T h Q` in place, multiplying `q`
-/// (if given) on the right by the reflectors.
+/// Reduces the window `ilo..=ihi` of `h` to upper Hessenberg form
+/// `Q^T h Q` in place (the rest is already triangular after balancing),
+/// multiplying `q` (if given) on the right by the reflectors.
 pub(super) fn reduce<T: Scalar, const N: usize>(
     h: &mut SMatrix<T, N, N>,
     mut q: Option<&mut SMatrix<T, N, N>>,
+    ilo: usize,
+    ihi: usize,
 ) {
+    let end = (ihi + 1).min(N);
     let mut v = [T::zero(); N];
-    for k in 0..N.saturating_sub(2) {
-        // v occupies rows k+1..N; v[k+1] = 1 implicitly.
-        for i in k + 2..N {
+    for k in ilo..end.saturating_sub(2) {
+        // v occupies rows k+1..end; v[k+1] = 1 implicitly.
+        for i in k + 2..end {
             set(&mut v, i, at(h, i, k));
         }
         let alpha = at(h, k + 1, k);
-        let Some(tail) = v.get_mut(k + 2..N) else {
+        let Some(tail) = v.get_mut(k + 2..end) else {
             continue;
         };
         let refl = reflector(alpha, tail);
         set(&mut v, k + 1, T::one());
         put(h, k + 1, k, refl.beta);
-        for i in k + 2..N {
+        for i in k + 2..end {
             put(h, i, k, T::zero());
         }
         if refl.tau == T::zero() {
             continue;
         }
+        let window = k + 1..end;
         let tau = refl.tau;
-        // Left: rows k+1..N of columns k+1..N.
+        // Left: rows k+1..end, every column right of k.
         for j in k + 1..N {
-            let s = (k + 1..N).fold(T::zero(), |s, i| s + get(&v, i) * at(h, i, j));
+            let s = window.clone().fold(T::zero(), |s, i| s + get(&v, i) * at(h, i, j));
             let ts = tau * s;
-            for i in k + 1..N {
+            for i in window.clone() {
                 put(h, i, j, at(h, i, j) - ts * get(&v, i));
             }
         }
-        // Right: all rows, columns k+1..N.
-        apply_right(h, &v, k + 1, tau);
+        // Right: rows 0..end (rows below the window are zero there).
+        apply_right(h, &v, end, window.clone(), tau);
         if let Some(q) = q.as_deref_mut() {
-            apply_right(q, &v, k + 1, tau);
+            apply_right(q, &v, N, window, tau);
         }
     }
 }
 
-/// `m <- m (I - tau v v^T)` where v is nonzero only in `first..N`.
+/// `m[0..rows] <- m[0..rows] (I - tau v v^T)` where v lives in `cols`.
 fn apply_right<T: Scalar, const N: usize>(
     m: &mut SMatrix<T, N, N>,
     v: &[T; N],
-    first: usize,
+    rows: usize,
+    cols: core::ops::Range<usize>,
     tau: T,
 ) {
-    for i in 0..N {
-        let s = (first..N).fold(T::zero(), |s, j| s + at(m, i, j) * get(v, j));
+    for i in 0..rows {
+        let s = cols.clone().fold(T::zero(), |s, j| s + at(m, i, j) * get(v, j));
         let ts = tau * s;
-        for j in first..N {
+        for j in cols.clone() {
             put(m, i, j, at(m, i, j) - ts * get(v, j));
         }
     }

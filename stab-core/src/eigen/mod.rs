@@ -6,8 +6,9 @@
 //! 1. input check (NaN/inf -> [`EigenError::NonFiniteInput`]) and exact
 //!    power-of-two scaling of A into `[sqrt(safmin)/eps, eps/sqrt(safmin)]`
 //!    when its largest entry lies outside (as `dgeev`), undone on the values;
-//! 2. optional diagonal balancing, Parlett-Reinsch with powers of two
-//!    ([`balance`](self) module; no permutation step);
+//! 2. optional balancing (`dgebal` 'B'): permutation isolating eigenvalues of
+//!    rows/columns that are zero off the diagonal, then Parlett-Reinsch
+//!    scaling with powers of two on the remaining window;
 //! 3. Householder reduction to Hessenberg form, Q accumulated;
 //! 4. Francis implicit double-shift QR (`dlahqr`): Ahues-Tisseur deflation,
 //!    exceptional shifts after 10 and 20 stalled sweeps, at most
@@ -99,8 +100,10 @@ pub fn decompose<T: Scalar, const N: usize>(
 ) -> Result<EigenDecomposition<T, N>, EigenError> {
     let mut prepared = prepare(a, options)?;
     let mut q = SMatrix::<T, N, N>::identity();
-    hessenberg::reduce(&mut prepared.h, Some(&mut q));
-    let job = schur::SchurJob { want_t: true, budget: options.max_iterations_per_eigenvalue };
+    let (ilo, ihi) = (prepared.balance.ilo, prepared.balance.ihi);
+    hessenberg::reduce(&mut prepared.h, Some(&mut q), ilo, ihi);
+    let budget = options.max_iterations_per_eigenvalue;
+    let job = schur::SchurJob { want_t: true, budget, ilo, ihi };
     let (mut values, iterations) = schur::schur(&mut prepared.h, Some(&mut q), job)?;
     let mut vectors = SMatrix::<Complex<T>, N, N>::from_element(Complex::new(T::zero(), T::zero()));
     vectors::eigenvectors(&prepared.h, &q, &prepared.balance, &mut vectors);
@@ -119,8 +122,10 @@ pub fn eigenvalues<T: Scalar, const N: usize>(
     options: &EigenOptions,
 ) -> Result<[Complex<T>; N], EigenError> {
     let mut prepared = prepare(a, options)?;
-    hessenberg::reduce(&mut prepared.h, None);
-    let job = schur::SchurJob { want_t: false, budget: options.max_iterations_per_eigenvalue };
+    let (ilo, ihi) = (prepared.balance.ilo, prepared.balance.ihi);
+    hessenberg::reduce(&mut prepared.h, None, ilo, ihi);
+    let budget = options.max_iterations_per_eigenvalue;
+    let job = schur::SchurJob { want_t: false, budget, ilo, ihi };
     let (mut values, _) = schur::schur(&mut prepared.h, None, job)?;
     unscale(&mut values, prepared.scale);
     if !values.iter().all(|z| z.re.is_finite_value() && z.im.is_finite_value()) {
@@ -134,8 +139,8 @@ struct Prepared<T: Scalar, const N: usize> {
     h: SMatrix<T, N, N>,
     /// A was multiplied by this power of two.
     scale: T,
-    /// Balancing diagonal D (`h = D^-1 (scale A) D`).
-    balance: [T; N],
+    /// Balancing similarity (`h = D^-1 P^T (scale A) P D`).
+    balance: balance::Balancing<T, N>,
 }
 
 fn prepare<T: Scalar, const N: usize>(
@@ -150,7 +155,11 @@ fn prepare<T: Scalar, const N: usize>(
     if scale != T::one() {
         h.scale_mut(scale);
     }
-    let balance = if options.balance { balance::balance(&mut h) } else { [T::one(); N] };
+    let balance = if options.balance {
+        balance::balance(&mut h)
+    } else {
+        balance::Balancing::identity()
+    };
     Ok(Prepared { h, scale, balance })
 }
 

@@ -42,6 +42,9 @@ pub(super) struct SchurJob {
     pub want_t: bool,
     /// QR sweeps allowed per eigenvalue; the total allowed is N times this.
     pub budget: u32,
+    /// Window still to be reduced (outside it H is already triangular).
+    pub ilo: usize,
+    pub ihi: usize,
 }
 
 /// Runs QR on Hessenberg `h` (in place), accumulating into `z` if given.
@@ -58,20 +61,27 @@ pub(super) fn schur<T: Scalar, const N: usize>(
     }
     let ulp = ulp::<T>();
     let smlnum = safe_min::<T>() * (T::lit(N as f64) / ulp);
+    let (ilo, ihi) = (job.ilo, job.ihi.min(N - 1));
+    // Eigenvalues isolated by balancing are the diagonal outside the window.
+    for (k, v) in values.iter_mut().enumerate() {
+        if k < ilo || k > ihi {
+            *v = Complex::new(at(h, k, k), zero);
+        }
+    }
     let mut total: u32 = 0;
     // Pooled like EISPACK hqr's ITN = 30 N: a hard eigenvalue may use the
     // sweeps that easy ones did not need.
     let budget = job.budget.saturating_mul(u32::try_from(N).unwrap_or(u32::MAX));
     // Active block is rows/columns l..=i; `end` = i + 1 (exclusive).
-    let mut end = N;
-    while end > 0 {
+    let mut end = ihi + 1;
+    while end > ilo {
         let i = end - 1;
-        let mut l = 0;
+        let mut l = ilo;
         let mut stalled: u32 = 0;
         let mut deflated = false;
         loop {
-            l = deflation_point(h, l, i, smlnum, ulp);
-            if l > 0 {
+            l = deflation_point(h, l, i, (ilo, ihi), smlnum, ulp);
+            if l > ilo {
                 put(h, l, l - 1, zero);
             }
             if l + 1 >= i {
@@ -108,12 +118,13 @@ fn deflation_point<T: Scalar, const N: usize>(
     h: &SMatrix<T, N, N>,
     l: usize,
     i: usize,
+    window: (usize, usize),
     smlnum: T,
     ulp: T,
 ) -> usize {
     let mut k = i;
     while k > l {
-        if subdiagonal_negligible(h, k, smlnum, ulp) {
+        if subdiagonal_negligible(h, k, window, smlnum, ulp) {
             return k;
         }
         k -= 1;
@@ -126,6 +137,7 @@ fn deflation_point<T: Scalar, const N: usize>(
 fn subdiagonal_negligible<T: Scalar, const N: usize>(
     h: &SMatrix<T, N, N>,
     k: usize,
+    (ilo, ihi): (usize, usize),
     smlnum: T,
     ulp: T,
 ) -> bool {
@@ -137,10 +149,10 @@ fn subdiagonal_negligible<T: Scalar, const N: usize>(
     let hk1 = at(h, k - 1, k - 1);
     let mut tst = hk1.abs() + hkk.abs();
     if tst == T::zero() {
-        if k >= 2 {
+        if k >= ilo + 2 {
             tst += at(h, k - 1, k - 2).abs();
         }
-        if k + 1 < N {
+        if k + 1 <= ihi {
             tst += at(h, k + 1, k).abs();
         }
     }

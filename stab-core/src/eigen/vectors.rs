@@ -11,13 +11,14 @@
 //!   could overflow (the scale is irrelevant, vectors are normalised at the
 //!   end).
 //!
-//! Then `v = D Q x` (Schur vectors, then balancing), normalised to unit 2-norm
+//! Then `v = P D Q x` (Schur vectors, then balancing), normalised to unit 2-norm
 //! with its largest component real and positive, the normalisation `dgeev`
 //! uses.
 
 use super::access::{
     abs1, at, cadd, cdiv, cget, cmul, cscale, csub, czero, get, hypot, safe_min, set, ulp,
 };
+use super::balance::Balancing;
 use crate::Scalar;
 use nalgebra::{Complex, SMatrix};
 
@@ -29,11 +30,11 @@ struct Limits<T> {
 }
 
 /// Computes all right eigenvectors (columns of `out`) from Schur form `t`,
-/// Schur vectors `q` and balancing diagonal `d`.
+/// Schur vectors `q` and the balancing `d`.
 pub(super) fn eigenvectors<T: Scalar, const N: usize>(
     t: &SMatrix<T, N, N>,
     q: &SMatrix<T, N, N>,
-    d: &[T; N],
+    d: &Balancing<T, N>,
     out: &mut SMatrix<Complex<T>, N, N>,
 ) {
     let ulp = ulp::<T>();
@@ -271,11 +272,11 @@ fn solve_2x2<T: Scalar>(
     (y, scale)
 }
 
-/// `v = D Q x` for x nonzero in `0..=last`, normalised to unit 2-norm with
+/// `v = P D Q x` for x nonzero in `0..=last`, normalised to unit 2-norm with
 /// the largest component real and positive.
 fn back_transform<T: Scalar, const N: usize>(
     q: &SMatrix<T, N, N>,
-    d: &[T; N],
+    d: &Balancing<T, N>,
     x: &[Complex<T>; N],
     last: usize,
 ) -> [Complex<T>; N] {
@@ -292,9 +293,8 @@ fn back_transform<T: Scalar, const N: usize>(
     }
     let vmax = v.iter().fold(T::zero(), |m, e| m.max(abs1(*e)));
     let inv = if vmax > T::zero() { T::one() / vmax } else { T::one() };
-    for (r, vr) in v.iter_mut().enumerate() {
-        *vr = cscale(cscale(*vr, inv), get(d, r));
-    }
+    v.iter_mut().for_each(|vr| *vr = cscale(*vr, inv));
+    d.undo(&mut v);
     normalise(&mut v);
     v
 }

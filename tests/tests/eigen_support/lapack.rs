@@ -65,6 +65,8 @@ pub struct LapackEigen<const N: usize> {
     pub vectors: SMatrix<Complex<f64>, N, N>,
     /// Reciprocal eigenvalue condition numbers (`dgeevx` RCONDE; empty for `dgeev`).
     pub rcond: [f64; N],
+    /// Reciprocal eigenvector condition numbers (`dgeevx` RCONDV).
+    pub rcond_vectors: [f64; N],
     /// 1-norm of the balanced matrix (`dgeevx` ABNRM).
     pub balanced_norm: f64,
 }
@@ -106,11 +108,12 @@ pub fn dgeev<const N: usize>(a: &SMatrix<f64, N, N>) -> Option<LapackEigen<N>> {
         values: core::array::from_fn(|k| Complex::new(wr[k], wi[k])),
         vectors: unpack_vectors(&vr, &wi),
         rcond: [f64::NAN; N],
+        rcond_vectors: [f64::NAN; N],
         balanced_norm: f64::NAN,
     })
 }
 
-/// `dgeevx` with full balancing and eigenvalue condition numbers.
+/// `dgeevx` with full balancing and eigenvalue and eigenvector condition numbers.
 pub fn dgeevx<const N: usize>(a: &SMatrix<f64, N, N>) -> Option<LapackEigen<N>> {
     let n = N as i32;
     let mut m = *a;
@@ -124,14 +127,14 @@ pub fn dgeevx<const N: usize>(a: &SMatrix<f64, N, N>) -> Option<LapackEigen<N>> 
     let mut work = [0.0f64; WORK];
     let mut iwork = [0i32; 64];
     let mut info = 0;
-    // SAFETY: buffers sized for this N (lda = ldvl = ldvr = N); SENSE = 'E'
+    // SAFETY: buffers sized for this N (lda = ldvl = ldvr = N); SENSE = 'B'
     // needs lwork >= N (N + 6), WORK = 1024 covers N <= 28; iwork (2N - 2) covers N <= 33.
     unsafe {
         dgeevx_(
             c"B".as_ptr(),
             c"V".as_ptr(),
             c"V".as_ptr(),
-            c"E".as_ptr(),
+            c"B".as_ptr(),
             &n,
             m.as_mut_ptr(),
             &n,
@@ -161,6 +164,7 @@ pub fn dgeevx<const N: usize>(a: &SMatrix<f64, N, N>) -> Option<LapackEigen<N>> 
         values: core::array::from_fn(|k| Complex::new(wr[k], wi[k])),
         vectors: unpack_vectors(&vr, &wi),
         rcond: rconde,
+        rcond_vectors: rcondv,
         balanced_norm: abnrm,
     })
 }
