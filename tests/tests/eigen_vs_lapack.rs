@@ -2,7 +2,9 @@
 //! (system OpenBLAS/reference LAPACK) on 1150 seeded 9x9 matrices in nine
 //! families (see `eigen_support/matrices.rs`).
 
+// Shared with the benchmark, which uses the plain `dgeev` binding instead.
 #[path = "eigen_support/lapack.rs"]
+#[allow(dead_code)]
 mod lapack;
 #[path = "eigen_support/matrices.rs"]
 mod matrices;
@@ -45,13 +47,18 @@ fn match_values(reference: &[Complex<f64>; N], computed: &[Complex<f64>; N]) -> 
 
 /// max_k ||A v_k - lambda_k v_k|| / (||A||_F ||v_k||) in units of `eps`,
 /// evaluated in f64 on the matrix the solver actually saw.
-fn residual_in_eps(a: &M9, values: &[Complex<f64>; N], vectors: &SMatrix<Complex<f64>, N, N>, eps: f64) -> f64 {
+fn residual_in_eps(
+    a: &M9,
+    values: &[Complex<f64>; N],
+    vectors: &SMatrix<Complex<f64>, N, N>,
+    eps: f64,
+) -> f64 {
     let norm_a = a.norm();
     let ac = a.map(|x| Complex::new(x, 0.0));
     (0..N)
         .map(|k| {
             let v = vectors.column(k);
-            let r = &ac * v - v * values[k];
+            let r = ac * v - v * values[k];
             r.norm() / (norm_a * v.norm()) / eps
         })
         .fold(0.0, f64::max)
@@ -61,8 +68,16 @@ fn residual_in_eps(a: &M9, values: &[Complex<f64>; N], vectors: &SMatrix<Complex
 /// (about the angle between them; computed without the cancellation of 1 - |v^H w|).
 fn vector_distance(v: &[Complex<f64>], w: &[Complex<f64>]) -> f64 {
     let inner: Complex<f64> = w.iter().zip(v).map(|(wi, vi)| wi.conj() * vi).sum();
-    let phase = if modulus(inner) > 0.0 { inner / modulus(inner) } else { Complex::new(1.0, 0.0) };
-    v.iter().zip(w).map(|(vi, wi)| (vi - wi * phase).norm_sqr()).sum::<f64>().sqrt()
+    let phase = if modulus(inner) > 0.0 {
+        inner / modulus(inner)
+    } else {
+        Complex::new(1.0, 0.0)
+    };
+    v.iter()
+        .zip(w)
+        .map(|(vi, wi)| (vi - wi * phase).norm_sqr())
+        .sum::<f64>()
+        .sqrt()
 }
 
 /// Per-family worst cases (all errors against LAPACK on the same matrix).
@@ -142,10 +157,16 @@ fn run_family(family: Family, count: usize, seed: u64) -> Stats {
             }
             st.value_ratio = st.value_ratio.max(c.err / (eps * c.cond));
             st.hoelder_ratio = st.hoelder_ratio.max(c.err / (c.anorm * eps.powf(1.0 / m)));
-            st.vector_ratio = st.vector_ratio.max(c.vector_distance / (eps * c.vector_cond));
+            st.vector_ratio = st
+                .vector_ratio
+                .max(c.vector_distance / (eps * c.vector_cond));
         }
-        st.residual = st.residual.max(residual_in_eps(&a, &ours.values, &ours.vectors, eps));
-        st.residual_lapack = st.residual_lapack.max(residual_in_eps(&a, &lap.values, &lap.vectors, eps));
+        st.residual = st
+            .residual
+            .max(residual_in_eps(&a, &ours.values, &ours.vectors, eps));
+        st.residual_lapack =
+            st.residual_lapack
+                .max(residual_in_eps(&a, &lap.values, &lap.vectors, eps));
 
         // f32: the solver on the f32-rounded matrix against LAPACK (f64) on the same matrix.
         let a32 = a.map(|x| x as f32);
@@ -157,12 +178,16 @@ fn run_family(family: Family, count: usize, seed: u64) -> Stats {
                 st.f32_rel_well = st.f32_rel_well.max(c.err / c.magnitude);
             }
             st.f32_value_ratio = st.f32_value_ratio.max(c.err / (eps32 * c.cond));
-            st.f32_hoelder_ratio = st.f32_hoelder_ratio.max(c.err / (c.anorm * eps32.powf(1.0 / m)));
+            st.f32_hoelder_ratio = st
+                .f32_hoelder_ratio
+                .max(c.err / (c.anorm * eps32.powf(1.0 / m)));
             st.f32_normwise = st.f32_normwise.max(c.err / c.anorm);
         }
         let l32: [Complex<f64>; N] = core::array::from_fn(|k| widen(ours32.values[k]));
         let v32 = ours32.vectors.map(widen);
-        st.f32_residual = st.f32_residual.max(residual_in_eps(&a32w, &l32, &v32, eps32));
+        st.f32_residual = st
+            .f32_residual
+            .max(residual_in_eps(&a32w, &l32, &v32, eps32));
     }
     st
 }
@@ -196,16 +221,48 @@ fn agrees_with_lapack_on_1150_matrices() {
         let st = run_family(*family, *count, 1000 + index as u64);
         total += count;
         println!("{family:?}: {st:#?}");
-        assert!(st.rel_well <= 1e-10, "{family:?}: well-conditioned relative error {}", st.rel_well);
-        assert!(st.residual <= RESIDUAL_LIMIT_EPS, "{family:?}: residual {} eps", st.residual);
-        assert!(st.f32_residual <= RESIDUAL_LIMIT_EPS, "{family:?}: f32 residual {} eps", st.f32_residual);
+        assert!(
+            st.rel_well <= 1e-10,
+            "{family:?}: well-conditioned relative error {}",
+            st.rel_well
+        );
+        assert!(
+            st.residual <= RESIDUAL_LIMIT_EPS,
+            "{family:?}: residual {} eps",
+            st.residual
+        );
+        assert!(
+            st.f32_residual <= RESIDUAL_LIMIT_EPS,
+            "{family:?}: f32 residual {} eps",
+            st.f32_residual
+        );
         if family.jordan_size() == 1 {
-            assert!(st.value_ratio <= BOUND_FACTOR, "{family:?}: {} x bound", st.value_ratio);
-            assert!(st.f32_value_ratio <= BOUND_FACTOR, "{family:?}: f32 {} x bound", st.f32_value_ratio);
-            assert!(st.vector_ratio <= BOUND_FACTOR, "{family:?}: vectors {} x bound", st.vector_ratio);
+            assert!(
+                st.value_ratio <= BOUND_FACTOR,
+                "{family:?}: {} x bound",
+                st.value_ratio
+            );
+            assert!(
+                st.f32_value_ratio <= BOUND_FACTOR,
+                "{family:?}: f32 {} x bound",
+                st.f32_value_ratio
+            );
+            assert!(
+                st.vector_ratio <= BOUND_FACTOR,
+                "{family:?}: vectors {} x bound",
+                st.vector_ratio
+            );
         } else {
-            assert!(st.hoelder_ratio <= HOELDER_FACTOR, "{family:?}: {} x Hoelder", st.hoelder_ratio);
-            assert!(st.f32_hoelder_ratio <= HOELDER_FACTOR, "{family:?}: f32 {} x Hoelder", st.f32_hoelder_ratio);
+            assert!(
+                st.hoelder_ratio <= HOELDER_FACTOR,
+                "{family:?}: {} x Hoelder",
+                st.hoelder_ratio
+            );
+            assert!(
+                st.f32_hoelder_ratio <= HOELDER_FACTOR,
+                "{family:?}: f32 {} x Hoelder",
+                st.f32_hoelder_ratio
+            );
         }
     }
     assert!(total >= 1000);

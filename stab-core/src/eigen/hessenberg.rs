@@ -21,7 +21,10 @@ pub(super) struct Reflector<T> {
 pub(super) fn reflector<T: Scalar>(alpha: T, tail: &mut [T]) -> Reflector<T> {
     let mut xnorm = norm2(tail);
     if xnorm == T::zero() {
-        return Reflector { tau: T::zero(), beta: alpha };
+        return Reflector {
+            tau: T::zero(),
+            beta: alpha,
+        };
     }
     let mut alpha = alpha;
     let mut beta = -sign(hypot(alpha, xnorm), alpha);
@@ -81,7 +84,9 @@ pub(super) fn reduce<T: Scalar, const N: usize>(
         let tau = refl.tau;
         // Left: rows k+1..end, every column right of k.
         for j in k + 1..N {
-            let s = window.clone().fold(T::zero(), |s, i| s + get(&v, i) * at(h, i, j));
+            let s = window
+                .clone()
+                .fold(T::zero(), |s, i| s + get(&v, i) * at(h, i, j));
             let ts = tau * s;
             for i in window.clone() {
                 put(h, i, j, at(h, i, j) - ts * get(&v, i));
@@ -104,7 +109,9 @@ fn apply_right<T: Scalar, const N: usize>(
     tau: T,
 ) {
     for i in 0..rows {
-        let s = cols.clone().fold(T::zero(), |s, j| s + at(m, i, j) * get(v, j));
+        let s = cols
+            .clone()
+            .fold(T::zero(), |s, j| s + at(m, i, j) * get(v, j));
         let ts = tau * s;
         for j in cols.clone() {
             put(m, i, j, at(m, i, j) - ts * get(v, j));

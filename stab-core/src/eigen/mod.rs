@@ -73,7 +73,10 @@ pub struct EigenOptions {
 
 impl Default for EigenOptions {
     fn default() -> Self {
-        Self { max_iterations_per_eigenvalue: 30, balance: true }
+        Self {
+            max_iterations_per_eigenvalue: 30,
+            balance: true,
+        }
     }
 }
 
@@ -103,7 +106,12 @@ pub fn decompose<T: Scalar, const N: usize>(
     let (ilo, ihi) = (prepared.balance.ilo, prepared.balance.ihi);
     hessenberg::reduce(&mut prepared.h, Some(&mut q), ilo, ihi);
     let budget = options.max_iterations_per_eigenvalue;
-    let job = schur::SchurJob { want_t: true, budget, ilo, ihi };
+    let job = schur::SchurJob {
+        want_t: true,
+        budget,
+        ilo,
+        ihi,
+    };
     let (mut values, iterations) = schur::schur(&mut prepared.h, Some(&mut q), job)?;
     let mut vectors = SMatrix::<Complex<T>, N, N>::from_element(Complex::new(T::zero(), T::zero()));
     vectors::eigenvectors(&prepared.h, &q, &prepared.balance, &mut vectors);
@@ -112,7 +120,11 @@ pub fn decompose<T: Scalar, const N: usize>(
     if !values.iter().all(finite) || !vectors.iter().all(finite) {
         return Err(EigenError::NonFiniteResult);
     }
-    Ok(EigenDecomposition { values, vectors, iterations })
+    Ok(EigenDecomposition {
+        values,
+        vectors,
+        iterations,
+    })
 }
 
 /// Eigenvalues of `a` only (no Schur vectors, no full T: about half the work
@@ -125,10 +137,18 @@ pub fn eigenvalues<T: Scalar, const N: usize>(
     let (ilo, ihi) = (prepared.balance.ilo, prepared.balance.ihi);
     hessenberg::reduce(&mut prepared.h, None, ilo, ihi);
     let budget = options.max_iterations_per_eigenvalue;
-    let job = schur::SchurJob { want_t: false, budget, ilo, ihi };
+    let job = schur::SchurJob {
+        want_t: false,
+        budget,
+        ilo,
+        ihi,
+    };
     let (mut values, _) = schur::schur(&mut prepared.h, None, job)?;
     unscale(&mut values, prepared.scale);
-    if !values.iter().all(|z| z.re.is_finite_value() && z.im.is_finite_value()) {
+    if !values
+        .iter()
+        .all(|z| z.re.is_finite_value() && z.im.is_finite_value())
+    {
         return Err(EigenError::NonFiniteResult);
     }
     Ok(values)
@@ -185,6 +205,8 @@ fn range_scale<T: Scalar, const N: usize>(a: &SMatrix<T, N, N>) -> T {
 fn unscale<T: Scalar, const N: usize>(values: &mut [Complex<T>; N], scale: T) {
     if scale != T::one() {
         let inv = T::one() / scale;
-        values.iter_mut().for_each(|z| *z = Complex::new(z.re * inv, z.im * inv));
+        values
+            .iter_mut()
+            .for_each(|z| *z = Complex::new(z.re * inv, z.im * inv));
     }
 }

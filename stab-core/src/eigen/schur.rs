@@ -71,7 +71,9 @@ pub(super) fn schur<T: Scalar, const N: usize>(
     let mut total: u32 = 0;
     // Pooled like EISPACK hqr's ITN = 30 N: a hard eigenvalue may use the
     // sweeps that easy ones did not need.
-    let budget = job.budget.saturating_mul(u32::try_from(N).unwrap_or(u32::MAX));
+    let budget = job
+        .budget
+        .saturating_mul(u32::try_from(N).unwrap_or(u32::MAX));
     // Active block is rows/columns l..=i; `end` = i + 1 (exclusive).
     let mut end = ihi + 1;
     while end > ilo {
@@ -99,7 +101,10 @@ pub(super) fn schur<T: Scalar, const N: usize>(
             sweep_bulge(h, z.as_deref_mut(), l, m, i, (i1, i2), start);
         }
         if !deflated {
-            return Err(EigenError::NoConvergence { index: i, iterations: total });
+            return Err(EigenError::NoConvergence {
+                index: i,
+                iterations: total,
+            });
         }
         if l == i {
             if let Some(v) = values.get_mut(i) {
@@ -152,7 +157,7 @@ fn subdiagonal_negligible<T: Scalar, const N: usize>(
         if k >= ilo + 2 {
             tst += at(h, k - 1, k - 2).abs();
         }
-        if k + 1 <= ihi {
+        if k < ihi {
             tst += at(h, k + 1, k).abs();
         }
     }
@@ -187,13 +192,13 @@ fn choose_shifts<T: Scalar, const N: usize>(
 ) -> Shifts<T> {
     let zero = T::zero();
     let (h11, h12, h21, h22);
-    if stalled % (2 * EXCEPTIONAL_SHIFT_PERIOD) == 0 {
+    if stalled.is_multiple_of(2 * EXCEPTIONAL_SHIFT_PERIOD) {
         let s = at(h, i, i - 1).abs() + at(h, i - 1, i - 2).abs();
         h11 = T::lit(DAT1) * s + at(h, i, i);
         h12 = T::lit(DAT2) * s;
         h21 = s;
         h22 = h11;
-    } else if stalled % EXCEPTIONAL_SHIFT_PERIOD == 0 {
+    } else if stalled.is_multiple_of(EXCEPTIONAL_SHIFT_PERIOD) {
         let s = at(h, l + 1, l).abs() + at(h, l + 2, l + 1).abs();
         h11 = T::lit(DAT1) * s + at(h, l, l);
         h12 = T::lit(DAT2) * s;
@@ -227,14 +232,23 @@ fn choose_shifts<T: Scalar, const N: usize>(
             // Real shifts: use the one closer to h22 twice.
             let a = tr + rtdisc;
             let b = tr - rtdisc;
-            let closer = if (a - h22).abs() <= (b - h22).abs() { a } else { b };
+            let closer = if (a - h22).abs() <= (b - h22).abs() {
+                a
+            } else {
+                b
+            };
             rt1r = closer * s;
             rt2r = rt1r;
             rt1i = zero;
             rt2i = zero;
         }
     }
-    Shifts { rt1r, rt1i, rt2r, rt2i }
+    Shifts {
+        rt1r,
+        rt1i,
+        rt2r,
+        rt2i,
+    }
 }
 
 /// Finds the bulge start m in [l, i-2] (lowest row where two consecutive
@@ -293,7 +307,11 @@ fn sweep_bulge<T: Scalar, const N: usize>(
     for k in m..i {
         let nr = (i - k + 1).min(3);
         if k > m {
-            let third = if nr == 3 { at(h, k + 2, k - 1) } else { T::zero() };
+            let third = if nr == 3 {
+                at(h, k + 2, k - 1)
+            } else {
+                T::zero()
+            };
             v = [at(h, k, k - 1), at(h, k + 1, k - 1), third];
         }
         let (head, tail) = v.split_at_mut(1);

@@ -135,7 +135,18 @@ pub(super) fn standardize<T: Scalar>(a: T, b: T, c: T, d: T) -> Standard2x2<T> {
         let im = b.abs().sqrt() * c.abs().sqrt();
         (im, -im)
     };
-    Standard2x2 { a, b, c, d, rt1r: a, rt2r: d, rt1i, rt2i, cs, sn }
+    Standard2x2 {
+        a,
+        b,
+        c,
+        d,
+        rt1r: a,
+        rt2r: d,
+        rt1i,
+        rt2i,
+        cs,
+        sn,
+    }
 }
 
 /// dlanv2's SAFMN2 = base^int(log_base(safmin / eps) / 2) and its inverse.

@@ -13,7 +13,11 @@ fn modulus(z: Complex<f64>) -> f64 {
 }
 
 fn assert_no_out_of_range() {
-    assert_eq!(OUT_OF_RANGE.load(Ordering::Relaxed), 0, "an accessor was called out of range");
+    assert_eq!(
+        OUT_OF_RANGE.load(Ordering::Relaxed),
+        0,
+        "an accessor was called out of range"
+    );
 }
 
 /// max_k ||A v_k - lambda_k v_k||_2 / (||A||_F ||v_k||_2), in units of eps.
@@ -22,9 +26,16 @@ fn residual_in_eps<T: Scalar, const N: usize>(
     d: &EigenDecomposition<T, N>,
 ) -> f64 {
     // Everything is divided by max|a_ij| so extreme matrices do not overflow here.
-    let s = a.iter().fold(f64::MIN_POSITIVE, |m, v| m.max(v.widen().abs()));
+    let s = a
+        .iter()
+        .fold(f64::MIN_POSITIVE, |m, v| m.max(v.widen().abs()));
     let a = a.map(|v| v.widen() / s);
-    let norm_a = a.iter().map(|v| v * v).sum::<f64>().sqrt().max(f64::MIN_POSITIVE);
+    let norm_a = a
+        .iter()
+        .map(|v| v * v)
+        .sum::<f64>()
+        .sqrt()
+        .max(f64::MIN_POSITIVE);
     let mut worst: f64 = 0.0;
     for k in 0..N {
         let lambda = d.values[k];
@@ -65,7 +76,11 @@ fn unit_norms<T: Scalar, const N: usize>(d: &EigenDecomposition<T, N>) {
             })
             .sum();
         // Contract: unit 2-norm, to rounding.
-        assert!((n.sqrt() - 1.0).abs() < 10.0 * T::EPS.widen(), "column {k} norm {}", n.sqrt());
+        assert!(
+            (n.sqrt() - 1.0).abs() < 10.0 * T::EPS.widen(),
+            "column {k} norm {}",
+            n.sqrt()
+        );
     }
 }
 
@@ -133,7 +148,10 @@ fn companion_of_known_polynomial_has_its_roots() {
     let expect = [(0.0, -1.0), (0.0, 1.0), (1.0, 0.0), (2.0, 0.0), (3.0, 0.0)];
     for (got, want) in sorted(&d.values).iter().zip(expect) {
         // Simple roots of a well-scaled polynomial: backward-stable QR gives ~1e-14.
-        assert!((got.0 - want.0).abs() < 1e-12 && (got.1 - want.1).abs() < 1e-12, "{got:?}");
+        assert!(
+            (got.0 - want.0).abs() < 1e-12 && (got.1 - want.1).abs() < 1e-12,
+            "{got:?}"
+        );
     }
     assert!(residual_in_eps(&a, &d) < 20.0);
     unit_norms(&d);
@@ -160,11 +178,20 @@ fn zero_and_one_by_one_matrices() {
 fn non_finite_input_is_rejected() {
     let mut a = Matrix3::<f64>::identity();
     a[(1, 2)] = f64::NAN;
-    assert_eq!(decompose(&a, &EigenOptions::default()).unwrap_err(), EigenError::NonFiniteInput);
+    assert_eq!(
+        decompose(&a, &EigenOptions::default()).unwrap_err(),
+        EigenError::NonFiniteInput
+    );
     a[(1, 2)] = f64::INFINITY;
-    assert_eq!(eigenvalues(&a, &EigenOptions::default()).unwrap_err(), EigenError::NonFiniteInput);
+    assert_eq!(
+        eigenvalues(&a, &EigenOptions::default()).unwrap_err(),
+        EigenError::NonFiniteInput
+    );
     let b = Matrix2::new(1.0f32, f32::NEG_INFINITY, 0.0, 1.0);
-    assert_eq!(decompose(&b, &EigenOptions::default()).unwrap_err(), EigenError::NonFiniteInput);
+    assert_eq!(
+        decompose(&b, &EigenOptions::default()).unwrap_err(),
+        EigenError::NonFiniteInput
+    );
 }
 
 /// Cyclic shift: eigenvalues are the 6th roots of unity, all of modulus one,
@@ -180,7 +207,10 @@ fn cyclic_shift<T: Scalar, const N: usize>() -> SMatrix<T, N, N> {
 #[test]
 fn iteration_bound_returns_err_instead_of_hanging() {
     let a = cyclic_shift::<f64, 6>();
-    let tight = EigenOptions { max_iterations_per_eigenvalue: 1, balance: true };
+    let tight = EigenOptions {
+        max_iterations_per_eigenvalue: 1,
+        balance: true,
+    };
     match decompose(&a, &tight) {
         Err(EigenError::NoConvergence { index, iterations }) => {
             assert!(index < 6);
@@ -189,7 +219,10 @@ fn iteration_bound_returns_err_instead_of_hanging() {
         }
         other => panic!("expected NoConvergence, got {other:?}"),
     }
-    assert!(matches!(eigenvalues(&a, &tight), Err(EigenError::NoConvergence { .. })));
+    assert!(matches!(
+        eigenvalues(&a, &tight),
+        Err(EigenError::NoConvergence { .. })
+    ));
     // With the default budget the exceptional shifts break the stall.
     let d = decompose(&a, &EigenOptions::default()).unwrap();
     for z in &d.values {
@@ -277,7 +310,10 @@ fn pairs_are_adjacent_and_conjugate() {
 #[test]
 fn unbalanced_option_still_converges() {
     let mut rng = Rng(5);
-    let opts = EigenOptions { balance: false, ..EigenOptions::default() };
+    let opts = EigenOptions {
+        balance: false,
+        ..EigenOptions::default()
+    };
     for _ in 0..50 {
         let a = random_matrix::<f64, 9>(&mut rng);
         let d = decompose(&a, &opts).unwrap();
@@ -305,21 +341,74 @@ fn extreme_but_finite_entries_never_panic() {
     let mut rng = Rng(99);
     let mut ok = [0usize; 2];
     for _ in 0..500 {
-        let a = SMatrix::<f64, 9, 9>::from_fn(|_, _| extreme_entry(&mut rng, 300.0, f64::MIN_POSITIVE));
+        let a =
+            SMatrix::<f64, 9, 9>::from_fn(|_, _| extreme_entry(&mut rng, 300.0, f64::MIN_POSITIVE));
         if let Ok(d) = decompose(&a, &EigenOptions::default()) {
             ok[0] += 1;
-            assert!(d.values.iter().all(|z| z.re.is_finite() && z.im.is_finite()));
-            assert!(d.vectors.iter().all(|z| z.re.is_finite() && z.im.is_finite()));
+            assert!(d
+                .values
+                .iter()
+                .all(|z| z.re.is_finite() && z.im.is_finite()));
+            assert!(d
+                .vectors
+                .iter()
+                .all(|z| z.re.is_finite() && z.im.is_finite()));
         }
         let b = SMatrix::<f32, 9, 9>::from_fn(|_, _| {
             extreme_entry(&mut rng, 37.0, f64::from(f32::MIN_POSITIVE)) as f32
         });
         if let Ok(d) = decompose(&b, &EigenOptions::default()) {
             ok[1] += 1;
-            assert!(d.values.iter().all(|z| z.re.is_finite() && z.im.is_finite()));
-            assert!(d.vectors.iter().all(|z| z.re.is_finite() && z.im.is_finite()));
+            assert!(d
+                .values
+                .iter()
+                .all(|z| z.re.is_finite() && z.im.is_finite()));
+            assert!(d
+                .vectors
+                .iter()
+                .all(|z| z.re.is_finite() && z.im.is_finite()));
         }
     }
-    std::eprintln!("extreme entries: Ok for {} of 500 (f64), {} of 500 (f32)", ok[0], ok[1]);
+    std::eprintln!(
+        "extreme entries: Ok for {} of 500 (f64), {} of 500 (f32)",
+        ok[0],
+        ok[1]
+    );
+    assert_no_out_of_range();
+}
+
+#[test]
+fn permutation_isolates_zero_rows_and_columns_exactly() {
+    // Row 1 and column 3 are zero off the diagonal: eigenvalues a11 = 5 and
+    // a33 = -2 are isolated by the dgebal permutation, so they come out exact,
+    // and 0 from the zero row/column pair is exact too.
+    let mut rng = Rng(21);
+    let mut a = random_matrix::<f64, 6>(&mut rng);
+    for j in 0..6 {
+        a[(1, j)] = 0.0;
+        a[(j, 3)] = 0.0;
+    }
+    a[(1, 1)] = 5.0;
+    a[(3, 3)] = -2.0;
+    let d = decompose(&a, &EigenOptions::default()).unwrap();
+    // Exact: isolated diagonal entries are copied, not computed.
+    assert!(d.values.contains(&Complex::new(5.0, 0.0)));
+    assert!(d.values.contains(&Complex::new(-2.0, 0.0)));
+    assert!(residual_in_eps(&a, &d) < 24.0);
+    unit_norms(&d);
+    // Upper triangular: everything isolated, no QR sweep at all.
+    let t = SMatrix::<f64, 5, 5>::from_fn(|r, c| if r <= c { (r + 2 * c + 1) as f64 } else { 0.0 });
+    let dt = decompose(&t, &EigenOptions::default()).unwrap();
+    assert_eq!(dt.iterations, 0);
+    let mut got: Vec<f64> = dt.values.iter().map(|z| z.re).collect();
+    got.sort_by(f64::total_cmp);
+    // Exact: the diagonal 1, 4, 7, 10, 13.
+    assert_eq!(got, [1.0, 4.0, 7.0, 10.0, 13.0]);
+    assert!(residual_in_eps(&t, &dt) < 8.0);
+    // A lower triangular matrix is isolated by the column sweep.
+    let lt = t.transpose();
+    let dl = decompose(&lt, &EigenOptions::default()).unwrap();
+    assert_eq!(dl.iterations, 0);
+    assert!(residual_in_eps(&lt, &dl) < 8.0);
     assert_no_out_of_range();
 }

@@ -39,7 +39,10 @@ pub(super) fn eigenvectors<T: Scalar, const N: usize>(
 ) {
     let ulp = ulp::<T>();
     let smlnum = safe_min::<T>() * (T::lit(N as f64) / ulp);
-    let limits = Limits { smlnum, bignum: (T::one() - ulp) / smlnum };
+    let limits = Limits {
+        smlnum,
+        bignum: (T::one() - ulp) / smlnum,
+    };
     // 1-norms of the strictly upper part of each column, for overflow checks.
     let mut col_norm = [T::zero(); N];
     for (j, cn) in col_norm.iter_mut().enumerate() {
@@ -112,9 +115,15 @@ fn solve_pair<T: Scalar, const N: usize>(
     // Null vector of the block [wr b; c wr] - lambda I, built from the larger
     // off-diagonal entry for accuracy.
     let (xp, xq) = if upper.abs() >= lower.abs() {
-        (Complex::new(T::one(), T::zero()), Complex::new(T::zero(), wi / upper))
+        (
+            Complex::new(T::one(), T::zero()),
+            Complex::new(T::zero(), wi / upper),
+        )
     } else {
-        (Complex::new(-wi / lower, T::zero()), Complex::new(T::zero(), T::one()))
+        (
+            Complex::new(-wi / lower, T::zero()),
+            Complex::new(T::zero(), T::one()),
+        )
     };
     set(x, p, xp);
     set(x, q, xq);
@@ -150,7 +159,10 @@ fn back_substitute<T: Scalar, const N: usize>(
             let ynorm = abs1(y[0]).max(abs1(y[1]));
             let cn = get(col_norm, top).max(get(col_norm, jj));
             if ynorm > T::one() && cn > limits.bignum / ynorm {
-                y = [cscale(y[0], T::one() / ynorm), cscale(y[1], T::one() / ynorm)];
+                y = [
+                    cscale(y[0], T::one() / ynorm),
+                    cscale(y[1], T::one() / ynorm),
+                ];
                 scale /= ynorm;
             }
             rescale(x, scale);
@@ -162,8 +174,12 @@ fn back_substitute<T: Scalar, const N: usize>(
             }
             j -= 2;
         } else {
-            let (mut y, mut scale) =
-                solve_1x1(sub_diag(at(t, jj, jj), lambda), cget(x, jj), smin, limits.bignum);
+            let (mut y, mut scale) = solve_1x1(
+                sub_diag(at(t, jj, jj), lambda),
+                cget(x, jj),
+                smin,
+                limits.bignum,
+            );
             let ynorm = abs1(y);
             if ynorm > T::one() && get(col_norm, jj) > limits.bignum / ynorm {
                 y = cscale(y, T::one() / ynorm);
@@ -235,7 +251,10 @@ fn solve_2x2<T: Scalar>(
         let (b0, s0) = protect(smin, b[0], bignum);
         let (b1, s1) = protect(smin, cscale(b[1], s0), bignum);
         let b0 = cscale(b0, s1);
-        return ([cscale(b0, T::one() / smin), cscale(b1, T::one() / smin)], s0 * s1);
+        return (
+            [cscale(b0, T::one() / smin), cscale(b1, T::one() / smin)],
+            s0 * s1,
+        );
     }
     // Pivot at (pr, pc); the other row/column are (or, oc).
     let (pr, pc) = (best / 2, best % 2);
@@ -282,7 +301,11 @@ fn back_transform<T: Scalar, const N: usize>(
 ) -> [Complex<T>; N] {
     // Normalise x first so Q x and D (Q x) cannot overflow.
     let xmax = x.iter().fold(T::zero(), |m, v| m.max(abs1(*v)));
-    let inv = if xmax > T::zero() { T::one() / xmax } else { T::one() };
+    let inv = if xmax > T::zero() {
+        T::one() / xmax
+    } else {
+        T::one()
+    };
     let mut v = [czero::<T>(); N];
     for (r, vr) in v.iter_mut().enumerate() {
         let mut acc = czero::<T>();
@@ -292,7 +315,11 @@ fn back_transform<T: Scalar, const N: usize>(
         *vr = acc;
     }
     let vmax = v.iter().fold(T::zero(), |m, e| m.max(abs1(*e)));
-    let inv = if vmax > T::zero() { T::one() / vmax } else { T::one() };
+    let inv = if vmax > T::zero() {
+        T::one() / vmax
+    } else {
+        T::one()
+    };
     v.iter_mut().for_each(|vr| *vr = cscale(*vr, inv));
     d.undo(&mut v);
     normalise(&mut v);

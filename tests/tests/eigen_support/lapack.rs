@@ -170,7 +170,10 @@ pub fn dgeevx<const N: usize>(a: &SMatrix<f64, N, N>) -> Option<LapackEigen<N>> 
 }
 
 /// LAPACK stores a complex pair's vector as (re, im) in columns k, k+1.
-fn unpack_vectors<const N: usize>(vr: &SMatrix<f64, N, N>, wi: &[f64; N]) -> SMatrix<Complex<f64>, N, N> {
+fn unpack_vectors<const N: usize>(
+    vr: &SMatrix<f64, N, N>,
+    wi: &[f64; N],
+) -> SMatrix<Complex<f64>, N, N> {
     let mut out = SMatrix::<Complex<f64>, N, N>::zeros();
     let mut k = 0;
     while k < N {
