@@ -6,12 +6,16 @@
 //!    diagonal entries are then eigenvalues, isolated exactly, and QR only
 //!    runs on the window `ilo..=ihi`. Without this step a zero row plus a
 //!    zero column (a defective zero eigenvalue) would cost sqrt(eps) accuracy.
-//! 2. Scaling: D = diag(2^k_i) on the window so that `D^-1 A D` has rows and
-//!    columns of similar off-diagonal 1-norm. Powers of the radix make the
-//!    similarity exact in floating point, and it shrinks the norm that QR
-//!    rounding errors scale with.
+//! 2. Scaling: the Parlett-Reinsch iteration for D = diag(2^k_i) on the
+//!    window so that row i and column i of `D^-1 A D` have similar norms.
+//!    Powers of the radix make the similarity exact in floating point, and it
+//!    shrinks the norm that QR rounding errors scale with. The norms are 2-norms
+//!    including the diagonal, as LAPACK >= 3.5 `dgebal` (after James, Langou &
+//!    Lowery 2014): the classical off-diagonal 1-norms over-scale matrices
+//!    with extreme entry ratios and ruin their eigenvector residuals (measured:
+//!    254 vs 230 of 300 such matrices with residual > 100 eps; LAPACK 229).
 
-use super::access::{at, cget, get, put, safe_min, set, ulp};
+use super::access::{at, cget, get, norm2, put, safe_min, set, ulp};
 use crate::Scalar;
 use nalgebra::{Complex, SMatrix};
 
@@ -64,7 +68,7 @@ impl<T: Scalar, const N: usize> Balancing<T, N> {
 const MAX_SWEEPS: u32 = 64;
 /// Bound on the radix steps for one row; far above the exponent range.
 const MAX_RADIX_STEPS: u32 = 2200;
-/// A rescaling is kept only if it reduces c + r below this fraction.
+/// A rescaling is kept only if it reduces c + r below this fraction (dgebal).
 const IMPROVEMENT: f64 = 0.95;
 
 /// Balances `a` in place (`a <- D^-1 P^T a P D`) and returns P, D and the window.
@@ -151,13 +155,13 @@ fn scale<T: Scalar, const N: usize>(a: &mut SMatrix<T, N, N>, ilo: usize, ihi: u
     for _ in 0..MAX_SWEEPS {
         let mut changed = false;
         for i in ilo..=ihi {
-            let (mut c, mut r) = (T::zero(), T::zero());
+            let mut col = [T::zero(); N];
+            let mut row = [T::zero(); N];
             for k in ilo..=ihi {
-                if k != i {
-                    c += at(a, k, i).abs();
-                    r += at(a, i, k).abs();
-                }
+                set(&mut col, k, at(a, k, i));
+                set(&mut row, k, at(a, i, k));
             }
+            let (mut c, mut r) = (norm2(&col), norm2(&row));
             // Largest entries of the parts that the scaling multiplies.
             let mut ca = (0..=ihi).fold(T::zero(), |m, k| m.max(at(a, k, i).abs()));
             let mut ra = (ilo..N).fold(T::zero(), |m, k| m.max(at(a, i, k).abs()));
