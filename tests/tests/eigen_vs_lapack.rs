@@ -64,6 +64,11 @@ fn residual_in_eps(
         .fold(0.0, f64::max)
 }
 
+fn normalise(v: &mut [Complex<f64>]) {
+    let n = v.iter().map(|z| z.norm_sqr()).sum::<f64>().sqrt();
+    v.iter_mut().for_each(|z| *z /= n);
+}
+
 /// Distance between unit vectors up to a complex phase, `min_phi ||v - e^{i phi} w||`
 /// (about the angle between them; computed without the cancellation of 1 - |v^H w|).
 fn vector_distance(v: &[Complex<f64>], w: &[Complex<f64>]) -> f64 {
@@ -127,8 +132,13 @@ fn compare<T: Scalar>(lap: &LapackEigen<N>, ours: &EigenDecomposition<T, N>) -> 
     (0..N)
         .map(|i| {
             let j = pair[i];
-            let v: Vec<_> = vectors.column(j).iter().copied().collect();
-            let w: Vec<_> = lap.vectors.column(i).iter().copied().collect();
+            // Compared in LAPACK's balanced coordinates, where rcondv bounds the error.
+            let mut v: Vec<_> = vectors.column(j).iter().copied().collect();
+            let mut w: Vec<_> = lap.vectors.column(i).iter().copied().collect();
+            lap.to_balanced(&mut v);
+            lap.to_balanced(&mut w);
+            normalise(&mut v);
+            normalise(&mut w);
             ValueCheck {
                 err: modulus(lap.values[i] - computed[j]),
                 magnitude: modulus(lap.values[i]),
@@ -201,26 +211,62 @@ fn run_family(family: Family, count: usize, seed: u64) -> Stats {
 /// * defective family (Jordan blocks up to size m = 3), where first-order
 ///   bounds do not apply: the Hoelder bound |dlambda| <= 10 ||A_bal||_1
 ///   eps^(1/m);
-/// * eigenvectors of non-defective families (f64): distance up to phase <=
-///   100 eps ||A_bal||_1 / rcondv (LAPACK's vector bound x 100);
-/// * residual ||A v - lambda v|| <= 4 n eps ||A||_F ||v|| for every family.
+/// * eigenvectors of non-defective families (f64): distance up to phase, in
+///   LAPACK's balanced coordinates `D^-1 P^T v` (where its bound holds),
+///   <= 100 eps ||A_bal||_1 / rcondv (LAPACK's vector bound x 100);
+/// * residual ||A v - lambda v|| <= 10 n eps ||A||_F ||v|| for every family
+///   (LAPACK's own residuals reach 40 eps = 4.4 n eps on these matrices; its
+///   test suite accepts 30 n ulp).
 const BOUND_FACTOR: f64 = 100.0;
 const HOELDER_FACTOR: f64 = 10.0;
-const RESIDUAL_LIMIT_EPS: f64 = 4.0 * N as f64;
+const RESIDUAL_LIMIT_EPS: f64 = 10.0 * N as f64;
 
-/// Measured worst cases (seeds 1000..1008, 1150 matrices) are printed by the
-/// test; at the time of writing:
+/// Measured worst cases, default run (1150 matrices, seeds 1000..=1008) and
+/// in brackets the ignored sweep (23 000 matrices, seeds 5000..=5008).
+/// "x bound" is |dlambda| / (eps ||A_bal||_1 / rconde), the error in units of
+/// LAPACK's first-order bound (Hoelder bound for the defective family);
+/// "rel" is |dlambda| / |lambda| over well-conditioned eigenvalues (LAPACK
+/// bound <= 1e-12 |lambda| for f64, f32-eps bound <= 1e-3 |lambda| for f32);
+/// residuals in eps of the type.
 ///
-/// | family | f64 rel (well-cond.) | f64 x bound | residual f64 | f32 rel (well-cond.) | f32 x bound | f32 abs/‖A‖ | residual f32 |
-/// |---|---|---|---|---|---|---|---|
-/// | see the report of `cargo test --release --test eigen_vs_lapack -- --nocapture` | | | | | | | |
+/// | family          | f64 rel         | f64 x bound | f64 vec x bound | f64 resid | f32 rel       | f32 x bound | f32 resid  |
+/// |-----------------|-----------------|-------------|-----------------|-----------|---------------|-------------|------------|
+/// | Uniform         | 4.4e-14 (5.3e-13) | 5.5 (7.3) | 1.7 (2.3)       | 6.9 (8.9) | 1.7e-4 (1.7e-4) | 4.0 (7.3) | 5.6 (8.7)  |
+/// | Normal          | 8.9e-14 (1.7e-13) | 4.5 (5.7) | 2.6 (3.1)       | 6.9 (8.9) | 4.5e-5 (2.1e-4) | 5.6 (5.1) | 6.7 (6.7)  |
+/// | LogUniform      | 1.6e-13 (3.8e-13) | 4.9 (11)  | 4.5 (3.9)       | 8.0 (26)  | 4.1e-5 (2.2e-4) | 6.3 (11)  | 14 (26)    |
+/// | Defective       | 9.2e-14 (3.5e-13) | 0.26 (0.49) Hoelder | -     | 6.9 (8.8) | 1.7e-4 (1.5e-4) | 0.23 (0.29) Hoelder | 3.3 (4.4) |
+/// | Clustered       | 1.3e-13 (3.9e-13) | 0.91 (2.3) | 0.62 (2.1)     | 2.8 (5.5) | 8.4e-5 (2.3e-4) | 0.62 (1.2) | 2.3 (3.0) |
+/// | BadlyScaled     | 1.2e-13 (4.4e-13) | 4.4 (8.9) | 1.5 (2.4)       | <0.01     | 6.1e-5 (1.2e-4) | 3.4 (4.4) | <0.01      |
+/// | Companion       | 4.3e-15 (2.4e-14) | 6.8 (11)  | 2.9 (5.6)       | 8.3 (10)  | 1.5e-6 (7.3e-6) | 4.7 (11)  | 5.0 (8.4)  |
+/// | ZeroRowsColumns | 1.9e-14 (4.3e-14) | 3.5 (7.0) | 1.6 (3.2)       | 3.9 (5.7) | 5.0e-6 (2.8e-5) | 3.4 (5.3) | 4.9 (5.9)  |
+/// | ReEntryPattern  | 7.9e-14 (2.0e-13) | 3.5 (7.9) | 1.1 (2.1)       | 0.07 (1.4) | 1.5e-4 (9.1e-5) | 5.2 (6.4) | 0.05 (0.37) |
+///
+/// f32 in absolute terms: |dlambda| <= 1e-5 ||A_bal||_1 for every non-defective
+/// family (max 1.0e-5, Normal sweep) and 1.4e-3 ||A_bal||_1 for 3x3 Jordan
+/// blocks (eps_f32^(1/3) = 4.9e-3). The defective family's vectors are not
+/// compared (they are not unique); their residuals are.
 #[test]
 fn agrees_with_lapack_on_1150_matrices() {
+    assert!(check_all_families(1, 1000) >= 1000);
+}
+
+/// The same checks on 20 x as many matrices (23 000, other seeds).
+/// Run: `cargo test -p integration-tests --release --test eigen_vs_lapack -- --ignored --nocapture`.
+#[test]
+#[ignore = "production-size sweep, ~10 s"]
+fn agrees_with_lapack_on_23000_matrices() {
+    assert!(check_all_families(20, 5000) >= 20_000);
+}
+
+/// Runs every family `multiplier` times its base count, asserting the
+/// tolerances above; returns the number of matrices checked.
+fn check_all_families(multiplier: usize, seed_base: u64) -> usize {
     let mut total = 0;
     for (index, (family, count)) in FAMILIES.iter().enumerate() {
-        let st = run_family(*family, *count, 1000 + index as u64);
+        let count = count * multiplier;
+        let st = run_family(*family, count, seed_base + index as u64);
         total += count;
-        println!("{family:?}: {st:#?}");
+        println!("{family:?} ({count}): {st:?}");
         assert!(
             st.rel_well <= 1e-10,
             "{family:?}: well-conditioned relative error {}",
@@ -265,7 +311,7 @@ fn agrees_with_lapack_on_1150_matrices() {
             );
         }
     }
-    assert!(total >= 1000);
+    total
 }
 
 /// Residual in eps after dividing A (and lambda) by max |a_ij|, so matrices

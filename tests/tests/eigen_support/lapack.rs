@@ -69,6 +69,27 @@ pub struct LapackEigen<const N: usize> {
     pub rcond_vectors: [f64; N],
     /// 1-norm of the balanced matrix (`dgeevx` ABNRM).
     pub balanced_norm: f64,
+    /// Balancing as `dgebal` reports it: window ilo..=ihi (0-based) and
+    /// SCALE (swap partners, 1-based, outside the window; D inside).
+    pub ilo: usize,
+    pub ihi: usize,
+    pub scale: [f64; N],
+}
+
+impl<const N: usize> LapackEigen<N> {
+    /// Maps a vector v of A to LAPACK's balanced coordinates `D^-1 P^T v`
+    /// (the inverse of `dgebak`), where LAPACK's condition numbers apply.
+    pub fn to_balanced(&self, v: &mut [Complex<f64>]) {
+        let swaps_above = (self.ihi + 1..N).rev();
+        let swaps_below = 0..self.ilo;
+        for i in swaps_above.chain(swaps_below) {
+            let k = self.scale[i] as usize - 1;
+            v.swap(i, k);
+        }
+        for i in self.ilo..=self.ihi {
+            v[i] /= self.scale[i];
+        }
+    }
 }
 
 const WORK: usize = 1024;
@@ -110,6 +131,9 @@ pub fn dgeev<const N: usize>(a: &SMatrix<f64, N, N>) -> Option<LapackEigen<N>> {
         rcond: [f64::NAN; N],
         rcond_vectors: [f64::NAN; N],
         balanced_norm: f64::NAN,
+        ilo: 0,
+        ihi: N - 1,
+        scale: [1.0; N],
     })
 }
 
@@ -166,6 +190,9 @@ pub fn dgeevx<const N: usize>(a: &SMatrix<f64, N, N>) -> Option<LapackEigen<N>> 
         rcond: rconde,
         rcond_vectors: rcondv,
         balanced_norm: abnrm,
+        ilo: ilo as usize - 1,
+        ihi: ihi as usize - 1,
+        scale,
     })
 }
 
