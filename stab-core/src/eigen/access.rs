@@ -116,6 +116,10 @@ pub(super) fn sign<T: Scalar>(a: T, b: T) -> T {
 pub(super) fn hypot<T: Scalar>(x: T, y: T) -> T {
     let (xa, ya) = (x.abs(), y.abs());
     let w = xa.max(ya);
+    if w >= square_safe_min::<T>() && w <= square_safe_max::<T>() {
+        // Squares can neither overflow nor lose the larger term: direct formula.
+        return (xa * xa + ya * ya).sqrt();
+    }
     let z = xa.min(ya);
     if z == T::zero() || w > safe_max::<T>() {
         w
@@ -125,20 +129,49 @@ pub(super) fn hypot<T: Scalar>(x: T, y: T) -> T {
     }
 }
 
+/// Below this magnitude a square may underflow (`sqrt(safmin)`, a power of two).
+#[inline(always)]
+fn square_safe_min<T: Scalar>() -> T {
+    // 2^-63 (f32) and 2^-511 (f64), exact.
+    if T::EPS.widen() > 1e-10 {
+        T::lit(1.0842021724855044e-19)
+    } else {
+        T::lit(1.4916681462400413e-154)
+    }
+}
+
+/// Above this magnitude a sum of up to 1024 squares may overflow
+/// (`sqrt(safmax) / 32`, a power of two).
+#[inline(always)]
+fn square_safe_max<T: Scalar>() -> T {
+    // 2^59 (f32) and 2^507 (f64), exact.
+    if T::EPS.widen() > 1e-10 {
+        T::lit(5.764607523034235e17)
+    } else {
+        T::lit(4.189939978107062e152)
+    }
+}
+
 /// Largest finite value.
 #[inline(always)]
 pub(super) fn safe_max<T: Scalar>() -> T {
     T::max_value().unwrap_or_else(|| T::one() / safe_min::<T>())
 }
 
-/// Euclidean norm of a slice, scaled so it neither overflows nor underflows.
+/// Euclidean norm of a slice (up to 1024 entries), scaled so it neither
+/// overflows nor underflows; the direct sum of squares is used whenever the
+/// largest entry makes that safe.
 pub(super) fn norm2<T: Scalar>(x: &[T]) -> T {
     let scale = x.iter().fold(T::zero(), |m, v| m.max(v.abs()));
     if scale == T::zero() || !scale.is_finite_value() {
         return scale;
     }
+    if scale >= square_safe_min::<T>() && scale <= square_safe_max::<T>() {
+        return x.iter().fold(T::zero(), |s, v| s + *v * *v).sqrt();
+    }
+    let inv = T::one() / scale;
     let sum = x.iter().fold(T::zero(), |s, v| {
-        let r = *v / scale;
+        let r = *v * inv;
         s + r * r
     });
     scale * sum.sqrt()

@@ -412,3 +412,21 @@ fn permutation_isolates_zero_rows_and_columns_exactly() {
     assert!(residual_in_eps(&lt, &dl) < 8.0);
     assert_no_out_of_range();
 }
+
+#[test]
+fn norms_survive_extreme_magnitudes() {
+    use super::access::{hypot, norm2};
+    // Exact references: scaling by powers of ten of a 3-4-5 triangle.
+    for s in [1e-320, 1e-300, 1e-160, 1.0, 1e160, 1e300] {
+        let h = hypot(3.0 * s, 4.0 * s);
+        assert!((h / (5.0 * s) - 1.0).abs() < 1e-3, "hypot at {s}: {h}"); // subnormal s keeps ~3 digits
+        let n = norm2(&[3.0 * s, 0.0, 4.0 * s]);
+        assert!((n / (5.0 * s) - 1.0).abs() < 1e-3, "norm2 at {s}: {n}");
+    }
+    // Normal range: full precision, within 2 eps.
+    for s in [1e-300, 1.0, 1e300] {
+        assert!((norm2(&[3.0 * s, 4.0 * s]) / (5.0 * s) - 1.0).abs() <= 2.0 * f64::EPSILON);
+    }
+    assert!((hypot(3e30f32, 4e30f32) / 5e30 - 1.0).abs() <= 2.0 * f32::EPSILON);
+    assert_no_out_of_range();
+}
