@@ -169,9 +169,10 @@ pub(super) fn norm2<T: Scalar>(x: &[T]) -> T {
     if scale >= square_safe_min::<T>() && scale <= square_safe_max::<T>() {
         return x.iter().fold(T::zero(), |s, v| s + *v * *v).sqrt();
     }
-    let inv = T::one() / scale;
+    // Divide rather than multiply by 1/scale: for a subnormal scale the
+    // reciprocal overflows.
     let sum = x.iter().fold(T::zero(), |s, v| {
-        let r = *v * inv;
+        let r = *v / scale;
         s + r * r
     });
     scale * sum.sqrt()

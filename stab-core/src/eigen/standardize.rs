@@ -4,7 +4,7 @@
 //! result is upper triangular (real eigenvalues) or has `aa = dd` and
 //! `bb * cc < 0` (complex pair `aa +- sqrt(-bb cc) i`).
 
-use super::access::{hypot, pow2, safe_min, sign, ulp};
+use super::access::{hypot, sign, ulp};
 use crate::Scalar;
 
 /// Bound on the rescaling loop (LAPACK uses 20).
@@ -149,11 +149,13 @@ pub(super) fn standardize<T: Scalar>(a: T, b: T, c: T, d: T) -> Standard2x2<T> {
     }
 }
 
-/// dlanv2's SAFMN2 = base^int(log_base(safmin / eps) / 2) and its inverse.
+/// dlanv2's SAFMN2 = base^int(log_base(safmin / eps) / 2) and its inverse:
+/// 2^int(-103 / 2) = 2^-51 for f32, 2^int(-970 / 2) = 2^-485 for f64.
 fn rescale_bounds<T: Scalar>() -> (T, T) {
-    let ratio = (safe_min::<T>() / ulp::<T>()).widen();
-    // Truncation toward zero, as Fortran INT.
-    let exponent = (libm::log2(ratio) / 2.0) as i32;
-    let safmn2 = pow2::<T>(exponent);
+    let safmn2 = if T::EPS.widen() > 1e-10 {
+        T::lit(4.440892098500626e-16)
+    } else {
+        T::lit(1.0010415475915505e-146)
+    };
     (safmn2, T::one() / safmn2)
 }

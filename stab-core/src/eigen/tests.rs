@@ -417,16 +417,79 @@ fn permutation_isolates_zero_rows_and_columns_exactly() {
 fn norms_survive_extreme_magnitudes() {
     use super::access::{hypot, norm2};
     // Exact references: scaling by powers of ten of a 3-4-5 triangle.
-    for s in [1e-320, 1e-300, 1e-160, 1.0, 1e160, 1e300] {
+    for s in [1e-320f64, 1e-300, 1e-160, 1.0, 1e160, 1e300] {
         let h = hypot(3.0 * s, 4.0 * s);
         assert!((h / (5.0 * s) - 1.0).abs() < 1e-3, "hypot at {s}: {h}"); // subnormal s keeps ~3 digits
         let n = norm2(&[3.0 * s, 0.0, 4.0 * s]);
         assert!((n / (5.0 * s) - 1.0).abs() < 1e-3, "norm2 at {s}: {n}");
     }
     // Normal range: full precision, within 2 eps.
-    for s in [1e-300, 1.0, 1e300] {
+    for s in [1e-300f64, 1.0, 1e300] {
         assert!((norm2(&[3.0 * s, 4.0 * s]) / (5.0 * s) - 1.0).abs() <= 2.0 * f64::EPSILON);
     }
     assert!((hypot(3e30f32, 4e30f32) / 5e30 - 1.0).abs() <= 2.0 * f32::EPSILON);
+    assert_no_out_of_range();
+}
+
+#[test]
+fn standardized_2x2_blocks_are_similar_and_standard() {
+    use super::standardize::standardize;
+    let mut rng = Rng(17);
+    for case in 0..2000 {
+        let (a, b, c, d) = if case % 4 == 0 {
+            // Equal diagonals and opposite-sign off-diagonals: already standard or nearly.
+            let x = rng.next_f64();
+            (x, rng.next_f64(), rng.next_f64(), x)
+        } else {
+            (
+                rng.next_f64(),
+                rng.next_f64(),
+                rng.next_f64(),
+                rng.next_f64(),
+            )
+        };
+        let s = standardize(a, b, c, d);
+        // Orthogonal rotation, to rounding.
+        assert!((s.cs * s.cs + s.sn * s.sn - 1.0).abs() < 4.0 * f64::EPSILON);
+        // [a b; c d] = [cs -sn; sn cs] [aa bb; cc dd] [cs sn; -sn cs], to rounding of ||A|| <= 2.
+        let m = Matrix2::new(s.a, s.b, s.c, s.d);
+        let r = Matrix2::new(s.cs, -s.sn, s.sn, s.cs);
+        let back = r * m * r.transpose();
+        let orig = Matrix2::new(a, b, c, d);
+        assert!(
+            (back - orig).abs().max() < 16.0 * f64::EPSILON,
+            "case {case}: {back} vs {orig}"
+        );
+        // Standard form: triangular with real eigenvalues, or equal diagonal with b c < 0.
+        if s.c == 0.0 {
+            assert_eq!((s.rt1i, s.rt2i), (0.0, 0.0));
+            assert_eq!((s.rt1r, s.rt2r), (s.a, s.d));
+        } else {
+            assert_eq!(s.a, s.d);
+            assert!(s.b * s.c < 0.0);
+            assert!(s.rt1i > 0.0 && s.rt2i == -s.rt1i);
+        }
+    }
+}
+
+#[test]
+fn range_scaling_keeps_tiny_and_huge_matrices_accurate() {
+    // A random matrix scaled into the subnormal range and to near overflow:
+    // the power-of-two range scaling makes both exact copies of a normal
+    // problem, so residuals stay at rounding level (backward stability).
+    let mut rng = Rng(31);
+    for factor in [1e-310, 1e-300, 1e300, 1e307] {
+        let a = random_matrix::<f64, 9>(&mut rng).map(|v| v * factor);
+        let d = decompose(&a, &EigenOptions::default()).unwrap();
+        let r = residual_in_eps(&a, &d);
+        // Subnormal inputs carry only ~14 significant bits of the random entries,
+        // but the residual is measured on the stored (exact) matrix.
+        assert!(r < 36.0, "factor {factor}: residual {r} eps");
+        let vals = eigenvalues(&a, &EigenOptions::default()).unwrap();
+        assert!(vals.iter().all(|z| z.re.is_finite() && z.im.is_finite()));
+    }
+    let a = random_matrix::<f32, 9>(&mut rng).map(|v| v * 1e-40);
+    let d = decompose(&a, &EigenOptions::default()).unwrap();
+    assert!(residual_in_eps(&a, &d) < 36.0);
     assert_no_out_of_range();
 }

@@ -196,6 +196,11 @@ fn back_substitute<T: Scalar, const N: usize>(
 }
 
 #[inline(always)]
+fn cdiv_real<T: Scalar>(z: Complex<T>, d: T) -> Complex<T> {
+    Complex::new(z.re / d, z.im / d)
+}
+
+#[inline(always)]
 fn real<T: Scalar>(v: T) -> Complex<T> {
     Complex::new(v, T::zero())
 }
@@ -299,28 +304,21 @@ fn back_transform<T: Scalar, const N: usize>(
     x: &[Complex<T>; N],
     last: usize,
 ) -> [Complex<T>; N] {
-    // Normalise x first so Q x and D (Q x) cannot overflow.
+    // Normalise x first so Q x and D (Q x) cannot overflow. Divisions, not
+    // reciprocals: a subnormal maximum has no finite reciprocal.
     let xmax = x.iter().fold(T::zero(), |m, v| m.max(abs1(*v)));
-    let inv = if xmax > T::zero() {
-        T::one() / xmax
-    } else {
-        T::one()
-    };
+    let xmax = if xmax > T::zero() { xmax } else { T::one() };
     let mut v = [czero::<T>(); N];
     for (r, vr) in v.iter_mut().enumerate() {
         let mut acc = czero::<T>();
         for c in 0..=last {
-            acc = cadd(acc, cscale(cscale(cget(x, c), inv), at(q, r, c)));
+            acc = cadd(acc, cscale(cdiv_real(cget(x, c), xmax), at(q, r, c)));
         }
         *vr = acc;
     }
     let vmax = v.iter().fold(T::zero(), |m, e| m.max(abs1(*e)));
-    let inv = if vmax > T::zero() {
-        T::one() / vmax
-    } else {
-        T::one()
-    };
-    v.iter_mut().for_each(|vr| *vr = cscale(*vr, inv));
+    let vmax = if vmax > T::zero() { vmax } else { T::one() };
+    v.iter_mut().for_each(|vr| *vr = cdiv_real(*vr, vmax));
     d.undo(&mut v);
     normalise(&mut v);
     v
@@ -351,7 +349,7 @@ fn normalise<T: Scalar, const N: usize>(v: &mut [Complex<T>; N]) {
     // conj(lead) / |lead| rotates the lead onto the positive real axis.
     let phase = Complex::new(lead.re / lead_abs, -lead.im / lead_abs);
     for e in v.iter_mut() {
-        *e = cscale(cmul(*e, phase), T::one() / norm);
+        *e = cdiv_real(cmul(*e, phase), norm);
     }
     if let Some(e) = v.get_mut(big) {
         e.im = T::zero();
