@@ -86,8 +86,9 @@ impl<const N: usize> LapackEigen<N> {
             let k = self.scale[i] as usize - 1;
             v.swap(i, k);
         }
-        for i in self.ilo..=self.ihi {
-            v[i] /= self.scale[i];
+        let window = self.ilo..=self.ihi;
+        for (vi, d) in v[window.clone()].iter_mut().zip(&self.scale[window]) {
+            *vi /= *d;
         }
     }
 }
