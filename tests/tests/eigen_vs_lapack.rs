@@ -229,22 +229,25 @@ const RESIDUAL_LIMIT_EPS: f64 = 10.0 * N as f64;
 /// bound <= 1e-12 |lambda| for f64, f32-eps bound <= 1e-3 |lambda| for f32);
 /// residuals in eps of the type.
 ///
-/// | family          | f64 rel         | f64 x bound | f64 vec x bound | f64 resid | f32 rel       | f32 x bound | f32 resid  |
-/// |-----------------|-----------------|-------------|-----------------|-----------|---------------|-------------|------------|
-/// | Uniform         | 4.4e-14 (5.3e-13) | 5.5 (7.3) | 1.7 (2.3)       | 6.9 (8.9) | 1.7e-4 (1.7e-4) | 4.0 (7.3) | 5.6 (8.7)  |
-/// | Normal          | 8.9e-14 (1.7e-13) | 4.5 (5.7) | 2.6 (3.1)       | 6.9 (8.9) | 4.5e-5 (2.1e-4) | 5.6 (5.1) | 6.7 (6.7)  |
-/// | LogUniform      | 1.6e-13 (3.8e-13) | 4.9 (11)  | 4.5 (3.9)       | 8.0 (26)  | 4.1e-5 (2.2e-4) | 6.3 (11)  | 14 (26)    |
-/// | Defective       | 9.2e-14 (3.5e-13) | 0.26 (0.49) Hoelder | -     | 6.9 (8.8) | 1.7e-4 (1.5e-4) | 0.23 (0.29) Hoelder | 3.3 (4.4) |
-/// | Clustered       | 1.3e-13 (3.9e-13) | 0.91 (2.3) | 0.62 (2.1)     | 2.8 (5.5) | 8.4e-5 (2.3e-4) | 0.62 (1.2) | 2.3 (3.0) |
-/// | BadlyScaled     | 1.2e-13 (4.4e-13) | 4.4 (8.9) | 1.5 (2.4)       | <0.01     | 6.1e-5 (1.2e-4) | 3.4 (4.4) | <0.01      |
-/// | Companion       | 4.3e-15 (2.4e-14) | 6.8 (11)  | 2.9 (5.6)       | 8.3 (10)  | 1.5e-6 (7.3e-6) | 4.7 (11)  | 5.0 (8.4)  |
-/// | ZeroRowsColumns | 1.9e-14 (4.3e-14) | 3.5 (7.0) | 1.6 (3.2)       | 3.9 (5.7) | 5.0e-6 (2.8e-5) | 3.4 (5.3) | 4.9 (5.9)  |
-/// | ReEntryPattern  | 7.9e-14 (2.0e-13) | 3.5 (7.9) | 1.1 (2.1)       | 0.07 (1.4) | 1.5e-4 (9.1e-5) | 5.2 (6.4) | 0.05 (0.37) |
+/// | family          | f64 rel           | f64 x bound | f64 vec x bound | f64 resid   | f32 rel           | f32 x bound | f32 resid    |
+/// |-----------------|-------------------|-------------|-----------------|-------------|-------------------|-------------|--------------|
+/// | Uniform         | 3.7e-13 (3.6e-13) | 6.6 (7.2)   | 1.4 (2.5)       | 6.8 (8.8)   | 9.3e-5 (1.7e-4)   | 4.0 (5.6)   | 5.8 (7.0)    |
+/// | Normal          | 8.1e-14 (3.2e-13) | 7.4 (6.8)   | 2.3 (2.8)       | 4.5 (9.6)   | 3.7e-5 (2.1e-4)   | 3.7 (5.8)   | 5.3 (6.9)    |
+/// | LogUniform      | 8.7e-14 (4.2e-13) | 13 (14)     | 5.4 (5.2)       | 8.2 (25)    | 5.4e-5 (2.2e-4)   | 7.2 (10)    | 13 (27)      |
+/// | Defective       | 1.3e-13 (4.0e-13) | H 0.25 (0.47) | -             | 4.0 (5.3)   | 1.1e-4 (2.2e-4)   | H 0.25 (0.35) | 3.3 (5.0)  |
+/// | Clustered       | 1.5e-13 (5.1e-13) | 0.75 (2.0)  | 0.87 (2.0)      | 3.2 (4.9)   | 1.1e-4 (2.3e-4)   | 0.43 (1.4)  | 3.1 (3.8)    |
+/// | BadlyScaled     | 7.0e-14 (2.6e-13) | 4.3 (5.5)   | 1.7 (2.6)       | <0.01       | 5.9e-5 (1.2e-4)   | 3.2 (5.2)   | <0.01        |
+/// | Companion       | 4.2e-15 (3.4e-14) | 9.2 (15)    | 4.4 (5.4)       | 6.1 (10)    | 1.6e-6 (8.9e-6)   | 6.8 (8.9)   | 6.5 (7.5)    |
+/// | ZeroRowsColumns | 7.3e-15 (6.0e-14) | 3.1 (6.2)   | 1.7 (2.8)       | 3.6 (5.8)   | 5.6e-6 (2.3e-5)   | 3.5 (3.6)   | 4.8 (4.6)    |
+/// | ReEntryPattern  | 7.8e-14 (2.0e-13) | 6.1 (8.8)   | 1.4 (2.3)       | 0.06 (0.95) | 6.9e-5 (1.5e-4)   | 3.6 (4.2)   | 0.05 (0.16)  |
 ///
-/// f32 in absolute terms: |dlambda| <= 1e-5 ||A_bal||_1 for every non-defective
-/// family (max 1.0e-5, Normal sweep) and 1.4e-3 ||A_bal||_1 for 3x3 Jordan
-/// blocks (eps_f32^(1/3) = 4.9e-3). The defective family's vectors are not
-/// compared (they are not unique); their residuals are.
+/// "H" = ratio to the Hoelder bound ||A_bal||_1 eps^(1/3). LAPACK's own
+/// residuals on the same matrices reach 40 eps (LogUniform sweep).
+/// f32 in absolute terms: |dlambda| <= 4.2e-5 ||A_bal||_1 for every
+/// non-defective family (worst: ReEntryPattern sweep, ill-conditioned
+/// eigenvalues) and 1.7e-3 ||A_bal||_1 for 3x3 Jordan blocks
+/// (eps_f32^(1/3) = 4.9e-3). The defective family's vectors are not compared
+/// (they are not unique); their residuals are.
 #[test]
 fn agrees_with_lapack_on_1150_matrices() {
     assert!(check_all_families(1, 1000) >= 1000);

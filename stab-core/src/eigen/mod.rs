@@ -23,10 +23,24 @@
 //! result ([`EigenError::NonFiniteResult`], not observed in testing).
 //!
 //! # Accuracy (measured against LAPACK `dgeevx`, see `tests/tests/eigen_vs_lapack.rs`)
-//! f64 agrees with LAPACK to 1e-10 relative for well-conditioned eigenvalues
-//! and within LAPACK's own first-order error bound otherwise; residuals
-//! `||A v - lambda v|| / (||A||_F ||v||)` are a few eps. f32 figures per
-//! matrix class are listed in that test file.
+//! On 1150 (and, ignored test, 23 000) seeded 9x9 matrices in nine families
+//! (random, log-uniform, defective, clustered, badly scaled, companion, zero
+//! rows/columns, re-entry sparsity pattern):
+//! * f64: well-conditioned eigenvalues agree with LAPACK to <= 5.1e-13
+//!   relative (required 1e-10); all others of non-defective families within
+//!   15 x LAPACK's first-order bound `eps ||A_bal||_1 / rconde`; eigenvalues
+//!   of 3x3 Jordan blocks within 0.5 x `||A_bal||_1 eps^(1/3)`; eigenvectors
+//!   within 5.4 x LAPACK's `rcondv` bound; residuals
+//!   `||A v - lambda v|| / (||A||_F ||v||)` <= 25 eps (LAPACK: 40 eps).
+//! * f32: well-conditioned eigenvalues (f32 bound <= 1e-3 |lambda|) <= 2.3e-4
+//!   relative, all eigenvalues of non-defective families <= 4.2e-5
+//!   `||A_bal||_1` absolute and within 10 x the f32 first-order bound, 3x3
+//!   Jordan blocks <= 1.7e-3 `||A_bal||_1`; residuals <= 27 f32-eps.
+//! * Matrices with entries spanning 1e-300..1e300 never panic and give finite
+//!   results, but with balancing (as with LAPACK's) their normwise residual
+//!   can be O(1): balancing trades normwise residuals for accuracy of the
+//!   balanced problem there. `balance: false` restores rounding-level
+//!   residuals on such inputs but may then exhaust the sweep budget (`Err`).
 
 mod access;
 mod balance;
