@@ -95,6 +95,13 @@ pub(super) fn safe_min<T: Scalar>() -> T {
     }
 }
 
+/// LAPACK's SMLNUM = safmin (n / ulp) for an n x n problem: below it a
+/// subdiagonal or pivot is indistinguishable from zero.
+#[inline(always)]
+pub(super) fn small_number<T: Scalar>(n: usize) -> T {
+    safe_min::<T>() * (T::lit(n as f64) / ulp::<T>())
+}
+
 /// Exact power of two `2^k` (k within the exponent range of `T`).
 #[inline(always)]
 pub(super) fn pow2<T: Scalar>(k: i32) -> T {

@@ -21,7 +21,7 @@
 //! allows `30 max(10, N)` per deflation instead); when it runs out the routine
 //! returns [`EigenError::NoConvergence`] instead of looping on.
 
-use super::access::{at, put, safe_min, ulp};
+use super::access::{at, put, small_number, ulp};
 use super::hessenberg::reflector;
 use super::standardize::standardize;
 use super::EigenError;
@@ -60,7 +60,7 @@ pub(super) fn schur<T: Scalar, const N: usize>(
         return Ok((values, 0));
     }
     let ulp = ulp::<T>();
-    let smlnum = safe_min::<T>() * (T::lit(N as f64) / ulp);
+    let smlnum = small_number::<T>(N);
     let (ilo, ihi) = (job.ilo, job.ihi.min(N - 1));
     // Eigenvalues isolated by balancing are the diagonal outside the window.
     for (k, v) in values.iter_mut().enumerate() {

@@ -16,7 +16,7 @@
 //! uses.
 
 use super::access::{
-    abs1, at, cadd, cdiv, cget, cmul, cscale, csub, czero, get, hypot, safe_min, set, ulp,
+    abs1, at, cadd, cdiv, cget, cmul, cscale, csub, czero, get, hypot, set, small_number, ulp,
 };
 use super::balance::Balancing;
 use crate::Scalar;
@@ -38,7 +38,7 @@ pub(super) fn eigenvectors<T: Scalar, const N: usize>(
     out: &mut SMatrix<Complex<T>, N, N>,
 ) {
     let ulp = ulp::<T>();
-    let smlnum = safe_min::<T>() * (T::lit(N as f64) / ulp);
+    let smlnum = small_number::<T>(N);
     let limits = Limits {
         smlnum,
         bignum: (T::one() - ulp) / smlnum,
