@@ -2,7 +2,9 @@
 //! with the sweep, the writer.
 
 use crate::point::PointFile;
-use stab_core::coefficients::{evaluate_derivatives, trim_elevon as trim_elevon_fn, MomentReference};
+use stab_core::coefficients::{
+    evaluate_derivatives, trim_elevon as trim_elevon_fn, MomentReference,
+};
 use stab_core::model::{AeroDerivatives, ReferenceState};
 use stab_core::table::{ControlSurface, Deflections, DomainPolicy, Query, Table};
 
@@ -45,7 +47,11 @@ pub struct LookupRequest {
 }
 
 /// Looks up model derivatives for one request.
-pub fn lookup(table: &Table<'_>, request: &LookupRequest, policy: DomainPolicy) -> Result<LookedUp, String> {
+pub fn lookup(
+    table: &Table<'_>,
+    request: &LookupRequest,
+    policy: DomainPolicy,
+) -> Result<LookedUp, String> {
     let aileron = request.aileron;
     let mut query = Query {
         mach: request.mach,
@@ -66,8 +72,14 @@ pub fn lookup(table: &Table<'_>, request: &LookupRequest, policy: DomainPolicy) 
             None => elevon_range(table)
                 .ok_or("trim_elevon: the table has no elevon grids; give elevon limits")?,
         };
-        let trim = trim_elevon_fn(table, &query, policy, request.moments, limits, 1e-6)
-            .map_err(|e| format!("no elevon trim within {:.1}..{:.1} deg: {e:?}", limits.0.to_degrees(), limits.1.to_degrees()))?;
+        let trim =
+            trim_elevon_fn(table, &query, policy, request.moments, limits, 1e-6).map_err(|e| {
+                format!(
+                    "no elevon trim within {:.1}..{:.1} deg: {e:?}",
+                    limits.0.to_degrees(),
+                    limits.1.to_degrees()
+                )
+            })?;
         query.deflections.elevon_left = trim.value - aileron;
         query.deflections.elevon_right = trim.value + aileron;
         trim_elevon = Some(trim.value);
@@ -93,7 +105,12 @@ pub fn lookup(table: &Table<'_>, request: &LookupRequest, policy: DomainPolicy) 
     if out_of_domain {
         note.push_str(&format!("; OUT OF DOMAIN: {:?}", evaluation.flags));
     }
-    Ok(LookedUp { derivatives, note, trim_elevon, out_of_domain })
+    Ok(LookedUp {
+        derivatives,
+        note,
+        trim_elevon,
+        out_of_domain,
+    })
 }
 
 /// Evaluates `table_bytes` at the point's condition and controls, trimming
@@ -115,7 +132,9 @@ pub fn derivatives_at_point(
         aileron: controls.aileron_deg.to_radians(),
         rudder: controls.rudder_deg.to_radians(),
         trim_elevon: controls.trim_elevon,
-        elevon_limits: controls.elevon_limits_deg.map(|[lo, hi]| (lo.to_radians(), hi.to_radians())),
+        elevon_limits: controls
+            .elevon_limits_deg
+            .map(|[lo, hi]| (lo.to_radians(), hi.to_radians())),
         moments: match point.vehicle.center_of_mass {
             Some(com) => MomentReference::CenterOfMass(com),
             None => MomentReference::Table,

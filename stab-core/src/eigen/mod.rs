@@ -6,12 +6,13 @@
 //! 1. input check (NaN/inf -> [`EigenError::NonFiniteInput`]) and exact
 //!    power-of-two scaling of A into `[sqrt(safmin)/eps, eps/sqrt(safmin)]`
 //!    when its largest entry lies outside (as `dgeev`), undone on the values;
-//! 2. optional diagonal balancing, Parlett-Reinsch with powers of two
-//!    ([`balance`](self) module; no permutation step);
+//! 2. optional balancing (`dgebal` 'B'): permutation isolating eigenvalues of
+//!    rows/columns that are zero off the diagonal, then Parlett-Reinsch
+//!    scaling with powers of two on the remaining window;
 //! 3. Householder reduction to Hessenberg form, Q accumulated;
 //! 4. Francis implicit double-shift QR (`dlahqr`): Ahues-Tisseur deflation,
 //!    exceptional shifts after 10 and 20 stalled sweeps, at most
-//!    `max_iterations_per_eigenvalue` sweeps per deflation, 2x2 blocks
+//!    `N * max_iterations_per_eigenvalue` sweeps in total, 2x2 blocks
 //!    standardised (`dlanv2`) to real Schur form `A = Q T Q^T`;
 //! 5. right eigenvectors of T by back-substitution (`dtrevc`: tiny pivots
 //!    perturbed to `eps |lambda|`, overflow-safe rescaling), back-transformed
@@ -22,10 +23,24 @@
 //! result ([`EigenError::NonFiniteResult`], not observed in testing).
 //!
 //! # Accuracy (measured against LAPACK `dgeevx`, see `tests/tests/eigen_vs_lapack.rs`)
-//! f64 agrees with LAPACK to 1e-10 relative for well-conditioned eigenvalues
-//! and within LAPACK's own first-order error bound otherwise; residuals
-//! `||A v - lambda v|| / (||A||_F ||v||)` are a few eps. f32 figures per
-//! matrix class are listed in that test file.
+//! On 1150 (and, ignored test, 23 000) seeded 9x9 matrices in nine families
+//! (random, log-uniform, defective, clustered, badly scaled, companion, zero
+//! rows/columns, re-entry sparsity pattern):
+//! * f64: well-conditioned eigenvalues agree with LAPACK to <= 5.1e-13
+//!   relative (required 1e-10); all others of non-defective families within
+//!   15 x LAPACK's first-order bound `eps ||A_bal||_1 / rconde`; eigenvalues
+//!   of 3x3 Jordan blocks within 0.5 x `||A_bal||_1 eps^(1/3)`; eigenvectors
+//!   within 5.4 x LAPACK's `rcondv` bound; residuals
+//!   `||A v - lambda v|| / (||A||_F ||v||)` <= 25 eps (LAPACK: 40 eps).
+//! * f32: well-conditioned eigenvalues (f32 bound <= 1e-3 |lambda|) <= 2.3e-4
+//!   relative, all eigenvalues of non-defective families <= 4.2e-5
+//!   `||A_bal||_1` absolute and within 10 x the f32 first-order bound, 3x3
+//!   Jordan blocks <= 1.7e-3 `||A_bal||_1`; residuals <= 27 f32-eps.
+//! * Matrices with entries spanning 1e-300..1e300 never panic and give finite
+//!   results, but with balancing (as with LAPACK's) their normwise residual
+//!   can be O(1): balancing trades normwise residuals for accuracy of the
+//!   balanced problem there. `balance: false` restores rounding-level
+//!   residuals on such inputs but may then exhaust the sweep budget (`Err`).
 
 mod access;
 mod balance;
@@ -63,8 +78,8 @@ pub enum EigenError {
 #[derive(Debug, Clone, Copy)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct EigenOptions {
-    /// Maximum QR sweeps per deflation of one or two eigenvalues (EISPACK
-    /// and LAPACK use 30).
+    /// QR sweep budget per eigenvalue; the `N` times larger total is shared
+    /// by all eigenvalues (as EISPACK `hqr`'s 30 N).
     pub max_iterations_per_eigenvalue: u32,
     /// Apply diagonal balancing first.
     pub balance: bool,
@@ -102,10 +117,14 @@ pub fn decompose<T: Scalar, const N: usize>(
 ) -> Result<EigenDecomposition<T, N>, EigenError> {
     let mut prepared = prepare(a, options)?;
     let mut q = SMatrix::<T, N, N>::identity();
-    hessenberg::reduce(&mut prepared.h, Some(&mut q));
+    let (ilo, ihi) = (prepared.balance.ilo, prepared.balance.ihi);
+    hessenberg::reduce(&mut prepared.h, Some(&mut q), ilo, ihi);
+    let budget = options.max_iterations_per_eigenvalue;
     let job = schur::SchurJob {
         want_t: true,
-        budget: options.max_iterations_per_eigenvalue,
+        budget,
+        ilo,
+        ihi,
     };
     let (mut values, iterations) = schur::schur(&mut prepared.h, Some(&mut q), job)?;
     let mut vectors = SMatrix::<Complex<T>, N, N>::from_element(Complex::new(T::zero(), T::zero()));
@@ -129,10 +148,14 @@ pub fn eigenvalues<T: Scalar, const N: usize>(
     options: &EigenOptions,
 ) -> Result<[Complex<T>; N], EigenError> {
     let mut prepared = prepare(a, options)?;
-    hessenberg::reduce(&mut prepared.h, None);
+    let (ilo, ihi) = (prepared.balance.ilo, prepared.balance.ihi);
+    hessenberg::reduce(&mut prepared.h, None, ilo, ihi);
+    let budget = options.max_iterations_per_eigenvalue;
     let job = schur::SchurJob {
         want_t: false,
-        budget: options.max_iterations_per_eigenvalue,
+        budget,
+        ilo,
+        ihi,
     };
     let (mut values, _) = schur::schur(&mut prepared.h, None, job)?;
     unscale(&mut values, prepared.scale);
@@ -150,8 +173,8 @@ struct Prepared<T: Scalar, const N: usize> {
     h: SMatrix<T, N, N>,
     /// A was multiplied by this power of two.
     scale: T,
-    /// Balancing diagonal D (`h = D^-1 (scale A) D`).
-    balance: [T; N],
+    /// Balancing similarity (`h = D^-1 P^T (scale A) P D`).
+    balance: balance::Balancing<T, N>,
 }
 
 fn prepare<T: Scalar, const N: usize>(
@@ -169,7 +192,7 @@ fn prepare<T: Scalar, const N: usize>(
     let balance = if options.balance {
         balance::balance(&mut h)
     } else {
-        [T::one(); N]
+        balance::Balancing::identity()
     };
     Ok(Prepared { h, scale, balance })
 }

@@ -16,11 +16,12 @@
 //!   real pairs are split, and the rotation is applied to the rest of T and
 //!   to Z.
 //!
-//! The iteration budget is `max_iterations_per_eigenvalue` QR sweeps per
-//! deflation (of one or two eigenvalues); when it runs out the routine returns
-//! [`EigenError::NoConvergence`] instead of looping on.
+//! The iteration budget is `max_iterations_per_eigenvalue * N` QR sweeps in
+//! total, shared by all eigenvalues as in EISPACK `hqr` (LAPACK `dlahqr`
+//! allows `30 max(10, N)` per deflation instead); when it runs out the routine
+//! returns [`EigenError::NoConvergence`] instead of looping on.
 
-use super::access::{at, put, safe_min, ulp};
+use super::access::{at, put, small_number, ulp};
 use super::hessenberg::reflector;
 use super::standardize::standardize;
 use super::EigenError;
@@ -39,8 +40,11 @@ pub(super) struct SchurJob {
     /// Compute the full quasi-triangular T (otherwise only eigenvalues are
     /// valid and the parts of `h` outside the active block are stale).
     pub want_t: bool,
-    /// QR sweeps allowed per deflation.
+    /// QR sweeps allowed per eigenvalue; the total allowed is N times this.
     pub budget: u32,
+    /// Window still to be reduced (outside it H is already triangular).
+    pub ilo: usize,
+    pub ihi: usize,
 }
 
 /// Runs QR on Hessenberg `h` (in place), accumulating into `z` if given.
@@ -56,29 +60,41 @@ pub(super) fn schur<T: Scalar, const N: usize>(
         return Ok((values, 0));
     }
     let ulp = ulp::<T>();
-    let smlnum = safe_min::<T>() * (T::lit(N as f64) / ulp);
+    let smlnum = small_number::<T>(N);
+    let (ilo, ihi) = (job.ilo, job.ihi.min(N - 1));
+    // Eigenvalues isolated by balancing are the diagonal outside the window.
+    for (k, v) in values.iter_mut().enumerate() {
+        if k < ilo || k > ihi {
+            *v = Complex::new(at(h, k, k), zero);
+        }
+    }
     let mut total: u32 = 0;
+    // Pooled like EISPACK hqr's ITN = 30 N: a hard eigenvalue may use the
+    // sweeps that easy ones did not need.
+    let budget = job
+        .budget
+        .saturating_mul(u32::try_from(N).unwrap_or(u32::MAX));
     // Active block is rows/columns l..=i; `end` = i + 1 (exclusive).
-    let mut end = N;
-    while end > 0 {
+    let mut end = ihi + 1;
+    while end > ilo {
         let i = end - 1;
-        let mut l = 0;
+        let mut l = ilo;
         let mut stalled: u32 = 0;
         let mut deflated = false;
-        for sweep in 0..=job.budget {
-            l = deflation_point(h, l, i, smlnum, ulp);
-            if l > 0 {
+        loop {
+            l = deflation_point(h, l, i, (ilo, ihi), smlnum, ulp);
+            if l > ilo {
                 put(h, l, l - 1, zero);
             }
             if l + 1 >= i {
                 deflated = true;
                 break;
             }
-            if sweep == job.budget {
+            if total >= budget {
                 break;
             }
             stalled += 1;
-            total = total.saturating_add(1);
+            total += 1;
             let (i1, i2) = if job.want_t { (0, N - 1) } else { (l, i) };
             let shifts = choose_shifts(h, l, i, stalled);
             let (m, start) = bulge_start(h, l, i, &shifts, ulp);
@@ -107,12 +123,13 @@ fn deflation_point<T: Scalar, const N: usize>(
     h: &SMatrix<T, N, N>,
     l: usize,
     i: usize,
+    window: (usize, usize),
     smlnum: T,
     ulp: T,
 ) -> usize {
     let mut k = i;
     while k > l {
-        if subdiagonal_negligible(h, k, smlnum, ulp) {
+        if subdiagonal_negligible(h, k, window, smlnum, ulp) {
             return k;
         }
         k -= 1;
@@ -125,6 +142,7 @@ fn deflation_point<T: Scalar, const N: usize>(
 fn subdiagonal_negligible<T: Scalar, const N: usize>(
     h: &SMatrix<T, N, N>,
     k: usize,
+    (ilo, ihi): (usize, usize),
     smlnum: T,
     ulp: T,
 ) -> bool {
@@ -136,10 +154,10 @@ fn subdiagonal_negligible<T: Scalar, const N: usize>(
     let hk1 = at(h, k - 1, k - 1);
     let mut tst = hk1.abs() + hkk.abs();
     if tst == T::zero() {
-        if k >= 2 {
+        if k >= ilo + 2 {
             tst += at(h, k - 1, k - 2).abs();
         }
-        if k + 1 < N {
+        if k < ihi {
             tst += at(h, k + 1, k).abs();
         }
     }
@@ -174,13 +192,13 @@ fn choose_shifts<T: Scalar, const N: usize>(
 ) -> Shifts<T> {
     let zero = T::zero();
     let (h11, h12, h21, h22);
-    if stalled % (2 * EXCEPTIONAL_SHIFT_PERIOD) == 0 {
+    if stalled.is_multiple_of(2 * EXCEPTIONAL_SHIFT_PERIOD) {
         let s = at(h, i, i - 1).abs() + at(h, i - 1, i - 2).abs();
         h11 = T::lit(DAT1) * s + at(h, i, i);
         h12 = T::lit(DAT2) * s;
         h21 = s;
         h22 = h11;
-    } else if stalled % EXCEPTIONAL_SHIFT_PERIOD == 0 {
+    } else if stalled.is_multiple_of(EXCEPTIONAL_SHIFT_PERIOD) {
         let s = at(h, l + 1, l).abs() + at(h, l + 2, l + 1).abs();
         h11 = T::lit(DAT1) * s + at(h, l, l);
         h12 = T::lit(DAT2) * s;

@@ -25,24 +25,29 @@ fn residual_in_eps<T: Scalar, const N: usize>(
     a: &SMatrix<T, N, N>,
     d: &EigenDecomposition<T, N>,
 ) -> f64 {
+    // Everything is divided by max|a_ij| so extreme matrices do not overflow here.
+    let s = a
+        .iter()
+        .fold(f64::MIN_POSITIVE, |m, v| m.max(v.widen().abs()));
+    let a = a.map(|v| v.widen() / s);
     let norm_a = a
         .iter()
-        .map(|v| v.widen() * v.widen())
+        .map(|v| v * v)
         .sum::<f64>()
         .sqrt()
         .max(f64::MIN_POSITIVE);
     let mut worst: f64 = 0.0;
     for k in 0..N {
         let lambda = d.values[k];
-        let (lr, li) = (lambda.re.widen(), lambda.im.widen());
+        let (lr, li) = (lambda.re.widen() / s, lambda.im.widen() / s);
         let mut res = 0.0;
         let mut vnorm = 0.0;
         for r in 0..N {
             let (mut sr, mut si) = (0.0, 0.0);
             for c in 0..N {
                 let v = d.vectors[(c, k)];
-                sr += a[(r, c)].widen() * v.re.widen();
-                si += a[(r, c)].widen() * v.im.widen();
+                sr += a[(r, c)] * v.re.widen();
+                si += a[(r, c)] * v.im.widen();
             }
             let v = d.vectors[(r, k)];
             let (vr, vi) = (v.re.widen(), v.im.widen());
@@ -209,7 +214,8 @@ fn iteration_bound_returns_err_instead_of_hanging() {
     match decompose(&a, &tight) {
         Err(EigenError::NoConvergence { index, iterations }) => {
             assert!(index < 6);
-            assert_eq!(iterations, 1, "one sweep allowed before giving up");
+            // Budget is 1 sweep per eigenvalue, pooled: 6 sweeps for N = 6.
+            assert_eq!(iterations, 6);
         }
         other => panic!("expected NoConvergence, got {other:?}"),
     }
@@ -315,23 +321,30 @@ fn unbalanced_option_still_converges() {
     }
 }
 
+/// An entry for the fuzz test: zero, subnormal, near-overflow, near-underflow
+/// or random magnitude over the whole exponent range of a type whose largest
+/// decimal exponent is `max_exp` and whose smallest normal is `min_normal`.
+fn extreme_entry(rng: &mut Rng, max_exp: f64, min_normal: f64) -> f64 {
+    let u = rng.next_f64();
+    match (rng.next_f64().abs() * 6.0) as u32 {
+        0 => 0.0,
+        1 => min_normal * u * 1e-3, // subnormal
+        2 => u * 10f64.powf(max_exp),
+        3 => u * 10f64.powf(-max_exp),
+        _ => u * 10f64.powf(rng.next_f64() * max_exp),
+    }
+}
+
 #[test]
 fn extreme_but_finite_entries_never_panic() {
+    // Contract: no panic; Ok with finite values and vectors, or an Err.
     let mut rng = Rng(99);
-    let pick = |rng: &mut Rng| -> f64 {
-        let u = rng.next_f64();
-        let e = (rng.next_f64() * 300.0).round() as i32;
-        match (u * 6.0).abs() as u32 {
-            0 => 0.0,
-            1 => f64::MIN_POSITIVE * u * 1e-5, // subnormal
-            2 => u * 1e300,
-            3 => u * 1e-300,
-            _ => u * 10f64.powi(e),
-        }
-    };
+    let mut ok = [0usize; 2];
     for _ in 0..500 {
-        let a = SMatrix::<f64, 9, 9>::from_fn(|_, _| pick(&mut rng));
+        let a =
+            SMatrix::<f64, 9, 9>::from_fn(|_, _| extreme_entry(&mut rng, 300.0, f64::MIN_POSITIVE));
         if let Ok(d) = decompose(&a, &EigenOptions::default()) {
+            ok[0] += 1;
             assert!(d
                 .values
                 .iter()
@@ -341,13 +354,142 @@ fn extreme_but_finite_entries_never_panic() {
                 .iter()
                 .all(|z| z.re.is_finite() && z.im.is_finite()));
         }
-        let b = a.map(|v| v as f32);
+        let b = SMatrix::<f32, 9, 9>::from_fn(|_, _| {
+            extreme_entry(&mut rng, 37.0, f64::from(f32::MIN_POSITIVE)) as f32
+        });
         if let Ok(d) = decompose(&b, &EigenOptions::default()) {
+            ok[1] += 1;
             assert!(d
                 .values
                 .iter()
                 .all(|z| z.re.is_finite() && z.im.is_finite()));
+            assert!(d
+                .vectors
+                .iter()
+                .all(|z| z.re.is_finite() && z.im.is_finite()));
         }
     }
+    std::eprintln!(
+        "extreme entries: Ok for {} of 500 (f64), {} of 500 (f32)",
+        ok[0],
+        ok[1]
+    );
+    assert_no_out_of_range();
+}
+
+#[test]
+fn permutation_isolates_zero_rows_and_columns_exactly() {
+    // Row 1 and column 3 are zero off the diagonal: eigenvalues a11 = 5 and
+    // a33 = -2 are isolated by the dgebal permutation, so they come out exact,
+    // and 0 from the zero row/column pair is exact too.
+    let mut rng = Rng(21);
+    let mut a = random_matrix::<f64, 6>(&mut rng);
+    for j in 0..6 {
+        a[(1, j)] = 0.0;
+        a[(j, 3)] = 0.0;
+    }
+    a[(1, 1)] = 5.0;
+    a[(3, 3)] = -2.0;
+    let d = decompose(&a, &EigenOptions::default()).unwrap();
+    // Exact: isolated diagonal entries are copied, not computed.
+    assert!(d.values.contains(&Complex::new(5.0, 0.0)));
+    assert!(d.values.contains(&Complex::new(-2.0, 0.0)));
+    assert!(residual_in_eps(&a, &d) < 24.0);
+    unit_norms(&d);
+    // Upper triangular: everything isolated, no QR sweep at all.
+    let t = SMatrix::<f64, 5, 5>::from_fn(|r, c| if r <= c { (r + 2 * c + 1) as f64 } else { 0.0 });
+    let dt = decompose(&t, &EigenOptions::default()).unwrap();
+    assert_eq!(dt.iterations, 0);
+    let mut got: Vec<f64> = dt.values.iter().map(|z| z.re).collect();
+    got.sort_by(f64::total_cmp);
+    // Exact: the diagonal 1, 4, 7, 10, 13.
+    assert_eq!(got, [1.0, 4.0, 7.0, 10.0, 13.0]);
+    assert!(residual_in_eps(&t, &dt) < 8.0);
+    // A lower triangular matrix is isolated by the column sweep.
+    let lt = t.transpose();
+    let dl = decompose(&lt, &EigenOptions::default()).unwrap();
+    assert_eq!(dl.iterations, 0);
+    assert!(residual_in_eps(&lt, &dl) < 8.0);
+    assert_no_out_of_range();
+}
+
+#[test]
+fn norms_survive_extreme_magnitudes() {
+    use super::access::{hypot, norm2};
+    // Exact references: scaling by powers of ten of a 3-4-5 triangle.
+    for s in [1e-320f64, 1e-300, 1e-160, 1.0, 1e160, 1e300] {
+        let h = hypot(3.0 * s, 4.0 * s);
+        assert!((h / (5.0 * s) - 1.0).abs() < 1e-3, "hypot at {s}: {h}"); // subnormal s keeps ~3 digits
+        let n = norm2(&[3.0 * s, 0.0, 4.0 * s]);
+        assert!((n / (5.0 * s) - 1.0).abs() < 1e-3, "norm2 at {s}: {n}");
+    }
+    // Normal range: full precision, within 2 eps.
+    for s in [1e-300f64, 1.0, 1e300] {
+        assert!((norm2(&[3.0 * s, 4.0 * s]) / (5.0 * s) - 1.0).abs() <= 2.0 * f64::EPSILON);
+    }
+    assert!((hypot(3e30f32, 4e30f32) / 5e30 - 1.0).abs() <= 2.0 * f32::EPSILON);
+    assert_no_out_of_range();
+}
+
+#[test]
+fn standardized_2x2_blocks_are_similar_and_standard() {
+    use super::standardize::standardize;
+    let mut rng = Rng(17);
+    for case in 0..2000 {
+        let (a, b, c, d) = if case % 4 == 0 {
+            // Equal diagonals and opposite-sign off-diagonals: already standard or nearly.
+            let x = rng.next_f64();
+            (x, rng.next_f64(), rng.next_f64(), x)
+        } else {
+            (
+                rng.next_f64(),
+                rng.next_f64(),
+                rng.next_f64(),
+                rng.next_f64(),
+            )
+        };
+        let s = standardize(a, b, c, d);
+        // Orthogonal rotation, to rounding.
+        assert!((s.cs * s.cs + s.sn * s.sn - 1.0).abs() < 4.0 * f64::EPSILON);
+        // [a b; c d] = [cs -sn; sn cs] [aa bb; cc dd] [cs sn; -sn cs], to rounding of ||A|| <= 2.
+        let m = Matrix2::new(s.a, s.b, s.c, s.d);
+        let r = Matrix2::new(s.cs, -s.sn, s.sn, s.cs);
+        let back = r * m * r.transpose();
+        let orig = Matrix2::new(a, b, c, d);
+        assert!(
+            (back - orig).abs().max() < 16.0 * f64::EPSILON,
+            "case {case}: {back} vs {orig}"
+        );
+        // Standard form: triangular with real eigenvalues, or equal diagonal with b c < 0.
+        if s.c == 0.0 {
+            assert_eq!((s.rt1i, s.rt2i), (0.0, 0.0));
+            assert_eq!((s.rt1r, s.rt2r), (s.a, s.d));
+        } else {
+            assert_eq!(s.a, s.d);
+            assert!(s.b * s.c < 0.0);
+            assert!(s.rt1i > 0.0 && s.rt2i == -s.rt1i);
+        }
+    }
+}
+
+#[test]
+fn range_scaling_keeps_tiny_and_huge_matrices_accurate() {
+    // A random matrix scaled into the subnormal range and to near overflow:
+    // the power-of-two range scaling makes both exact copies of a normal
+    // problem, so residuals stay at rounding level (backward stability).
+    let mut rng = Rng(31);
+    for factor in [1e-310, 1e-300, 1e300, 1e307] {
+        let a = random_matrix::<f64, 9>(&mut rng).map(|v| v * factor);
+        let d = decompose(&a, &EigenOptions::default()).unwrap();
+        let r = residual_in_eps(&a, &d);
+        // Subnormal inputs carry only ~14 significant bits of the random entries,
+        // but the residual is measured on the stored (exact) matrix.
+        assert!(r < 36.0, "factor {factor}: residual {r} eps");
+        let vals = eigenvalues(&a, &EigenOptions::default()).unwrap();
+        assert!(vals.iter().all(|z| z.re.is_finite() && z.im.is_finite()));
+    }
+    let a = random_matrix::<f32, 9>(&mut rng).map(|v| v * 1e-40);
+    let d = decompose(&a, &EigenOptions::default()).unwrap();
+    assert!(residual_in_eps(&a, &d) < 36.0);
     assert_no_out_of_range();
 }
