@@ -23,6 +23,40 @@ pub struct Cli {
 pub enum Command {
     /// Analyse the dynamic and static stability of one flight condition.
     Modes(ModesArgs),
+    /// Analyse stability along a TAEM trajectory from a coefficient table.
+    Analyze(AnalyzeArgs),
+}
+
+/// `aero-host analyze`.
+#[derive(Debug, Args)]
+pub struct AnalyzeArgs {
+    /// stab-core coefficient table.
+    #[arg(long)]
+    pub table: PathBuf,
+    /// Trajectory CSV (mach,altitude_m,alpha_deg,gamma_deg,sigma_deg); default: built-in TAEM.
+    #[arg(long)]
+    pub trajectory: Option<PathBuf>,
+    /// Centre of mass x,y,z in the mesh frame, m (default: the table's moment reference).
+    #[arg(long, value_delimiter = ',', num_args = 3)]
+    pub center_of_mass: Option<Vec<f64>>,
+    /// Body-flap deflection, deg.
+    #[arg(long, default_value_t = -20.0, allow_hyphen_values = true)]
+    pub body_flap_deg: f64,
+    /// Do not trim the elevon (use zero deflection).
+    #[arg(long)]
+    pub no_trim: bool,
+    /// Zero the Mach derivatives (thesis 7.3.4).
+    #[arg(long)]
+    pub neglect_mach: bool,
+    /// Altitude offset applied to every point, m.
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    pub altitude_offset: f64,
+    /// Out-of-domain policy for table queries.
+    #[arg(long, value_enum, default_value_t = DomainArg::Clamp)]
+    pub domain: DomainArg,
+    /// Print JSON instead of the table.
+    #[arg(long)]
+    pub json: bool,
 }
 
 /// `aero-host modes`.
@@ -138,9 +172,59 @@ pub fn run_modes(args: &ModesArgs) -> Result<String, CliError> {
     })
 }
 
+/// Runs `analyze` and returns the text to print.
+pub fn run_analyze(args: &AnalyzeArgs) -> Result<String, CliError> {
+    use crate::trajectory::{
+        analyse_trajectory, parse_trajectory, TrajectorySettings, BUILTIN_TAEM,
+    };
+    let table_name = args.table.display().to_string();
+    let bytes = std::fs::read(&args.table).map_err(|source| PointError::Io {
+        path: table_name.clone(),
+        source,
+    })?;
+    let table = stab_core::table::Table::parse(&bytes).map_err(|e| CliError::Analysis {
+        path: table_name.clone(),
+        message: format!("table rejected: {e}"),
+    })?;
+    let (text, file) = match &args.trajectory {
+        Some(path) => (
+            std::fs::read_to_string(path).map_err(|source| PointError::Io {
+                path: path.display().to_string(),
+                source,
+            })?,
+            path.display().to_string(),
+        ),
+        None => (
+            BUILTIN_TAEM.to_string(),
+            "builtin:taem-trajectory.csv".to_string(),
+        ),
+    };
+    let points = parse_trajectory(&text, &file).map_err(|e| CliError::Analysis {
+        path: file.clone(),
+        message: e.to_string(),
+    })?;
+    let mut settings = TrajectorySettings::horus();
+    if let Some(com) = &args.center_of_mass {
+        settings.moments =
+            stab_core::coefficients::MomentReference::CenterOfMass([com[0], com[1], com[2]]);
+    }
+    settings.body_flap_deg = args.body_flap_deg;
+    settings.trim_elevon = !args.no_trim;
+    settings.neglect_mach = args.neglect_mach;
+    settings.altitude_offset = args.altitude_offset;
+    settings.policy = args.domain.into();
+    let report = analyse_trajectory(&table, &points, &settings);
+    Ok(if args.json {
+        serde_json::to_string_pretty(&crate::report::trajectory_json(&report)).unwrap_or_default()
+    } else {
+        crate::report::trajectory_text(&report)
+    })
+}
+
 /// Dispatches a parsed command line.
 pub fn run(cli: &Cli) -> Result<String, CliError> {
     match &cli.command {
         Command::Modes(args) => run_modes(args),
+        Command::Analyze(args) => run_analyze(args),
     }
 }

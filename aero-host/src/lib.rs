@@ -22,3 +22,4 @@ pub mod report;
 pub mod surface;
 pub mod sweep;
 pub mod tables;
+pub mod trajectory;

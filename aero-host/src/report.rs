@@ -172,3 +172,98 @@ pub fn modes_text(analysis: &PointAnalysis<f64>) -> String {
     }
     out
 }
+
+/// Readable summary of a trajectory analysis: one block per point with trim,
+/// static verdicts and the tracked modes.
+pub fn trajectory_text(report: &crate::trajectory::TrajectoryReport) -> String {
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "{:>5} {:>8} {:>7} {:>9} {:>9} {:>9} | modes: label(track) Re+Im i [rating]",
+        "Mach", "h [km]", "trim", "Cm_a/rad", "Cl_b/rad", "Cn_b/rad"
+    );
+    for point in &report.points {
+        match point {
+            Err(message) => {
+                let _ = writeln!(out, "  point failed: {message}");
+            }
+            Ok(p) => {
+                let s = &p.analysis.static_stability;
+                let trim = p
+                    .lookup
+                    .trim_elevon
+                    .map(|t| format!("{:.1}", t.to_degrees()))
+                    .unwrap_or_else(|| "-".into());
+                let flag = if p.lookup.out_of_domain {
+                    " (table edge: clamped)"
+                } else {
+                    ""
+                };
+                let modes: Vec<String> = p
+                    .analysis
+                    .modes
+                    .iter()
+                    .zip(&p.tracks)
+                    .map(|(m, t)| {
+                        let c = &m.characteristics;
+                        format!(
+                            "{}({t}) {:.3e}{:+.3e}i [{}]",
+                            m.label.abbreviation(),
+                            c.re,
+                            c.im,
+                            m.rating.name()
+                        )
+                    })
+                    .collect();
+                let _ = writeln!(
+                    out,
+                    "{:>5.2} {:>8.1} {:>7} {:>9.4} {:>9.4} {:>9.4} | {}{flag}",
+                    p.point.mach,
+                    p.point.altitude / 1000.0,
+                    trim,
+                    s.pitch_alpha.value,
+                    s.roll_beta.value,
+                    s.yaw_beta.value,
+                    modes.join("; ")
+                );
+            }
+        }
+    }
+    if !report.corrected_swaps.is_empty() {
+        let _ = writeln!(
+            out,
+            "label swaps corrected by tracking: {:?}",
+            report.corrected_swaps
+        );
+    }
+    out
+}
+
+/// JSON of a trajectory analysis.
+pub fn trajectory_json(report: &crate::trajectory::TrajectoryReport) -> Value {
+    let points: Vec<Value> = report
+        .points
+        .iter()
+        .map(|p| match p {
+            Err(message) => json!({ "error": message }),
+            Ok(p) => {
+                let mut doc = modes_json(&p.analysis);
+                if let Some(object) = doc.as_object_mut() {
+                    object.insert("point".into(), json!(p.point));
+                    object.insert(
+                        "trim_elevon_deg".into(),
+                        p.lookup
+                            .trim_elevon
+                            .map(|t| json!(t.to_degrees()))
+                            .unwrap_or(Value::Null),
+                    );
+                    object.insert("out_of_domain".into(), json!(p.lookup.out_of_domain));
+                    object.insert("table_lookup".into(), json!(p.lookup.note));
+                    object.insert("mode_tracks".into(), json!(p.tracks));
+                }
+                doc
+            }
+        })
+        .collect();
+    json!({ "points": points, "track_count": report.track_count, "corrected_label_swaps": report.corrected_swaps })
+}

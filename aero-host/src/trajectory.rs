@@ -1,0 +1,314 @@
+//! Stability along a TAEM reference trajectory from a coefficient table:
+//! trim, static verdicts, named modes tracked continuously across Mach, and
+//! the sensitivity to centre of mass, altitude and the Mach derivatives
+//! (thesis 7.3).
+//!
+//! ## Mode tracking
+//! Neighbouring points are matched mode to mode by the cost
+//! |l_a - l_b| / max(|l_a|, |l_b|) + (1 - cos) where cos is the cosine
+//! similarity of the two modes' dominance vectors; pairs are taken greedily
+//! in increasing cost up to [`TRACK_COST_LIMIT`]; unmatched modes start new
+//! tracks. Two tracks whose labels are exchanged between neighbouring points
+//! (a label swap: the naming rules flipped while the motions stayed
+//! continuous) keep their previous labels, and the swap is reported.
+
+use crate::tables::{lookup, LookedUp, LookupRequest};
+use serde::Serialize;
+use stab_core::analysis::{analyse_point, PointAnalysis};
+use stab_core::atmosphere::{us76, GAMMA_AIR, GAS_CONSTANT_AIR};
+use stab_core::coefficients::MomentReference;
+use stab_core::earth::Planet;
+use stab_core::eigen::EigenOptions;
+use stab_core::model::{FlightPathRate, ReferenceState, Vehicle};
+use stab_core::modes::{Mode, ModeLabel};
+use stab_core::table::{DomainPolicy, Table};
+
+/// The built-in illustrative TAEM trajectory (CSV).
+pub const BUILTIN_TAEM: &str = include_str!("../data/taem-trajectory.csv");
+/// Largest matching cost accepted between neighbouring modes.
+pub const TRACK_COST_LIMIT: f64 = 1.5;
+
+/// One reference point.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct TrajectoryPoint {
+    /// Mach number.
+    pub mach: f64,
+    /// Geometric altitude, m.
+    pub altitude: f64,
+    /// Angle of attack, deg.
+    pub alpha_deg: f64,
+    /// Flight-path angle, deg.
+    pub gamma_deg: f64,
+    /// Bank angle, deg.
+    pub sigma_deg: f64,
+}
+
+/// A malformed trajectory file.
+#[derive(Debug, thiserror::Error)]
+#[error("{file}:{line}: {message}")]
+pub struct TrajectoryError {
+    /// File name.
+    pub file: String,
+    /// 1-based line.
+    pub line: usize,
+    /// What is wrong.
+    pub message: String,
+}
+
+/// Parses `mach,altitude_m,alpha_deg,gamma_deg,sigma_deg` lines; `#`
+/// comments and the header line are skipped.
+pub fn parse_trajectory(text: &str, file: &str) -> Result<Vec<TrajectoryPoint>, TrajectoryError> {
+    let mut points = Vec::new();
+    for (i, raw) in text.lines().enumerate() {
+        let line = raw.trim();
+        if line.is_empty() || line.starts_with('#') || line.starts_with("mach") {
+            continue;
+        }
+        let error = |message: String| TrajectoryError {
+            file: file.to_string(),
+            line: i + 1,
+            message,
+        };
+        let fields: Vec<&str> = line.split(',').map(str::trim).collect();
+        if fields.len() != 5 {
+            return Err(error(format!(
+                "expected 5 fields (mach,altitude_m,alpha_deg,gamma_deg,sigma_deg), found {}",
+                fields.len()
+            )));
+        }
+        let names = ["mach", "altitude_m", "alpha_deg", "gamma_deg", "sigma_deg"];
+        let mut v = [0.0; 5];
+        for ((slot, text), name) in v.iter_mut().zip(&fields).zip(names) {
+            *slot = text
+                .parse::<f64>()
+                .ok()
+                .filter(|x| x.is_finite())
+                .ok_or_else(|| error(format!("{name}: `{text}` is not a number")))?;
+        }
+        if v[0] <= 0.0 {
+            return Err(error(format!("mach must be positive, got {}", v[0])));
+        }
+        points.push(TrajectoryPoint {
+            mach: v[0],
+            altitude: v[1],
+            alpha_deg: v[2],
+            gamma_deg: v[3],
+            sigma_deg: v[4],
+        });
+    }
+    Ok(points)
+}
+
+/// Settings of a trajectory analysis.
+#[derive(Debug, Clone, Copy)]
+pub struct TrajectorySettings {
+    /// Vehicle mass and reference data.
+    pub vehicle: Vehicle<f64>,
+    /// Where moments are taken.
+    pub moments: MomentReference,
+    /// Body flap, deg (TAEM schedule -20).
+    pub body_flap_deg: f64,
+    /// Trim the elevon at every point.
+    pub trim_elevon: bool,
+    /// Out-of-domain policy.
+    pub policy: DomainPolicy,
+    /// Zero the Mach derivatives (thesis 7.3.4 "neglecting Mach effects").
+    pub neglect_mach: bool,
+    /// Altitude offset applied to every point, m.
+    pub altitude_offset: f64,
+}
+
+impl TrajectorySettings {
+    /// HORUS-2B defaults: CoM from the table, flap -20 deg, trimmed, clamp and flag.
+    pub fn horus() -> Self {
+        Self {
+            vehicle: Vehicle::HORUS_2B,
+            moments: MomentReference::Table,
+            body_flap_deg: -20.0,
+            trim_elevon: true,
+            policy: DomainPolicy::ClampAndFlag,
+            neglect_mach: false,
+            altitude_offset: 0.0,
+        }
+    }
+}
+
+/// The analysis of one point.
+#[derive(Debug, Clone)]
+pub struct PointReport {
+    /// The point.
+    pub point: TrajectoryPoint,
+    /// Table look-up (trim, flags).
+    pub lookup: LookedUp,
+    /// Model, eigenpairs, modes, static verdicts.
+    pub analysis: PointAnalysis<f64>,
+    /// Track id of each mode, in `analysis.modes` order.
+    pub tracks: Vec<usize>,
+}
+
+/// A whole trajectory.
+#[derive(Debug, Clone, Default)]
+pub struct TrajectoryReport {
+    /// Per point: the report or why it failed.
+    pub points: Vec<Result<PointReport, String>>,
+    /// Label swaps that tracking corrected: (point index, track a, track b).
+    pub corrected_swaps: Vec<(usize, usize, usize)>,
+    /// Number of tracks.
+    pub track_count: usize,
+}
+
+fn reference_state(
+    point: &TrajectoryPoint,
+    altitude_offset: f64,
+) -> Result<ReferenceState<f64>, String> {
+    let altitude = point.altitude + altitude_offset;
+    let atmosphere = us76(altitude).map_err(|e| format!("altitude: {e}"))?;
+    let speed_of_sound = (GAMMA_AIR * GAS_CONSTANT_AIR * atmosphere.temperature).sqrt();
+    Ok(ReferenceState {
+        velocity: point.mach * speed_of_sound,
+        altitude,
+        density: atmosphere.density,
+        speed_of_sound,
+        flight_path_angle: point.gamma_deg.to_radians(),
+        alpha: point.alpha_deg.to_radians(),
+        beta: 0.0,
+        bank_angle: point.sigma_deg.to_radians(),
+        flight_path_rate: FlightPathRate::Equilibrium,
+    })
+}
+
+/// Analyses one point.
+pub fn analyse_trajectory_point(
+    table: &Table<'_>,
+    point: &TrajectoryPoint,
+    settings: &TrajectorySettings,
+) -> Result<PointReport, String> {
+    let reference = reference_state(point, settings.altitude_offset)?;
+    let request = LookupRequest {
+        mach: point.mach,
+        alpha: reference.alpha,
+        beta: 0.0,
+        body_flap: settings.body_flap_deg.to_radians(),
+        elevon: 0.0,
+        aileron: 0.0,
+        rudder: 0.0,
+        trim_elevon: settings.trim_elevon,
+        elevon_limits: None,
+        moments: settings.moments,
+    };
+    let mut looked_up = lookup(table, &request, settings.policy)?;
+    if settings.neglect_mach {
+        looked_up.derivatives.drag_mach = 0.0;
+        looked_up.derivatives.lift_mach = 0.0;
+        looked_up.derivatives.pitch_mach = 0.0;
+    }
+    let analysis = analyse_point(
+        &settings.vehicle,
+        &reference,
+        &looked_up.derivatives,
+        &Planet::earth(),
+        &EigenOptions::default(),
+    )
+    .map_err(|e| e.to_string())?;
+    Ok(PointReport {
+        point: *point,
+        lookup: looked_up,
+        analysis,
+        tracks: Vec::new(),
+    })
+}
+
+fn dominance(mode: &Mode<f64>) -> [f64; 9] {
+    std::array::from_fn(|k| mode.shape[k].dominance)
+}
+
+fn match_cost(a: &Mode<f64>, b: &Mode<f64>) -> f64 {
+    let (ca, cb) = (a.characteristics, b.characteristics);
+    let distance = (ca.re - cb.re).hypot(ca.im - cb.im);
+    let scale = ca.natural_frequency.max(cb.natural_frequency).max(1e-9);
+    let (da, db) = (dominance(a), dominance(b));
+    let dot: f64 = da.iter().zip(&db).map(|(x, y)| x * y).sum();
+    let norm = |d: &[f64; 9]| d.iter().map(|x| x * x).sum::<f64>().sqrt().max(1e-300);
+    distance / scale + (1.0 - dot / (norm(&da) * norm(&db)))
+}
+
+/// Assigns track ids to every mode and corrects label swaps.
+pub fn track_modes(report: &mut TrajectoryReport) {
+    let mut next_track = 0usize;
+    let mut previous: Option<usize> = None;
+    for index in 0..report.points.len() {
+        let Ok(current) = &report.points[index] else {
+            previous = None;
+            continue;
+        };
+        let count = current.analysis.modes.len();
+        let mut tracks = vec![usize::MAX; count];
+        let mut labels: Vec<ModeLabel> = current.analysis.modes.iter().map(|m| m.label).collect();
+        if let Some(Ok(before)) = previous.map(|p| &report.points[p]) {
+            let mut pairs: Vec<(f64, usize, usize)> = Vec::new();
+            for (i, a) in before.analysis.modes.iter().enumerate() {
+                for (j, b) in current.analysis.modes.iter().enumerate() {
+                    pairs.push((match_cost(a, b), i, j));
+                }
+            }
+            pairs.sort_by(|x, y| x.0.total_cmp(&y.0));
+            let mut used_before = vec![false; before.analysis.modes.len()];
+            let mut matched_from = vec![None; count];
+            for (cost, i, j) in pairs {
+                if cost > TRACK_COST_LIMIT || used_before[i] || tracks[j] != usize::MAX {
+                    continue;
+                }
+                used_before[i] = true;
+                tracks[j] = before.tracks[i];
+                matched_from[j] = Some(i);
+            }
+            // Swap correction: two matched modes whose labels crossed over.
+            for j in 0..count {
+                for k in (j + 1)..count {
+                    if let (Some(i), Some(l)) = (matched_from[j], matched_from[k]) {
+                        let (pj, pk) = (
+                            before.analysis.modes[i].label,
+                            before.analysis.modes[l].label,
+                        );
+                        if labels[j] == pk && labels[k] == pj && pj != pk {
+                            labels[j] = pj;
+                            labels[k] = pk;
+                            report.corrected_swaps.push((index, tracks[j], tracks[k]));
+                        }
+                    }
+                }
+            }
+        }
+        for t in tracks.iter_mut().filter(|t| **t == usize::MAX) {
+            *t = next_track;
+            next_track += 1;
+        }
+        if let Ok(current) = &mut report.points[index] {
+            for (mode, label) in current.analysis.modes.iter_mut().zip(labels) {
+                mode.label = label;
+            }
+            current.tracks = tracks;
+        }
+        previous = Some(index);
+    }
+    report.track_count = next_track;
+}
+
+/// Analyses every point (sorted by decreasing Mach, as flown) and tracks the modes.
+pub fn analyse_trajectory(
+    table: &Table<'_>,
+    points: &[TrajectoryPoint],
+    settings: &TrajectorySettings,
+) -> TrajectoryReport {
+    let mut ordered = points.to_vec();
+    ordered.sort_by(|a, b| b.mach.total_cmp(&a.mach));
+    let mut report = TrajectoryReport {
+        points: ordered
+            .iter()
+            .map(|p| analyse_trajectory_point(table, p, settings))
+            .collect(),
+        ..TrajectoryReport::default()
+    };
+    track_modes(&mut report);
+    report
+}

@@ -1,0 +1,88 @@
+//! `analyze` along the built-in TAEM trajectory on the linear fixture table
+//! (exact interpolant): every point trims and analyses, and mode tracking
+//! is continuous.
+
+use aero_host::cli::{run_analyze, AnalyzeArgs, DomainArg};
+use aero_host::trajectory::{
+    analyse_trajectory, parse_trajectory, TrajectorySettings, BUILTIN_TAEM,
+};
+use integration_tests::fixtures::{linear_table, LinearAero};
+use stab_core::table::Table;
+
+#[test]
+fn builtin_taem_trajectory_on_linear_table() {
+    let aero = LinearAero::horus_like();
+    let bytes = linear_table(&aero, [14.0, 0.0, 0.0]);
+    let table = Table::parse(&bytes).unwrap();
+    let points = parse_trajectory(BUILTIN_TAEM, "builtin").unwrap();
+    assert_eq!(points.len(), 12);
+    let report = analyse_trajectory(&table, &points, &TrajectorySettings::horus());
+    for p in &report.points {
+        let p = p.as_ref().unwrap();
+        // Linear fixture: C_m = 0.004 - 0.05 a + 0.01 M - 0.02 d_bf - 0.06 d_e (per rad);
+        // the trim is its exact root (thesis trim condition C_m = 0).
+        let (m, a, bf) = (
+            p.point.mach,
+            p.point.alpha_deg.to_radians(),
+            -20f64.to_radians(),
+        );
+        let cm0 =
+            aero.base[4] + aero.d_mach[4] * m + aero.d_alpha[4] * a + aero.d_deflection[0][4] * bf;
+        let expected = -cm0 / (aero.d_deflection[1][4] + aero.d_deflection[2][4]);
+        assert!(
+            (p.lookup.trim_elevon.unwrap() - expected).abs() < 1e-5,
+            "trim at Mach {m}"
+        );
+        assert_eq!(p.analysis.modes.len(), p.tracks.len());
+    }
+    // Tracks are continuous: every point has distinct track ids.
+    for p in report.points.iter().flatten() {
+        let mut ids = p.tracks.clone();
+        ids.sort();
+        ids.dedup();
+        assert_eq!(ids.len(), p.tracks.len());
+    }
+    // Smooth linear aerodynamics: the modes continue from point to point, so
+    // no track is dropped and restarted (the first point's modes are all).
+    let first = report.points[0].as_ref().unwrap().analysis.modes.len();
+    assert_eq!(report.track_count, first, "tracks restarted");
+    assert!(
+        report.corrected_swaps.is_empty(),
+        "{:?}",
+        report.corrected_swaps
+    );
+}
+
+#[test]
+fn analyze_command_reports_json_and_bad_files() {
+    let dir = std::env::temp_dir().join(format!("stab-analyze-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let table = dir.join("linear.stab");
+    std::fs::write(
+        &table,
+        linear_table(&LinearAero::horus_like(), [14.0, 0.0, 0.0]),
+    )
+    .unwrap();
+    let args = |trajectory| AnalyzeArgs {
+        table: table.clone(),
+        trajectory,
+        center_of_mass: None,
+        body_flap_deg: -20.0,
+        no_trim: false,
+        neglect_mach: false,
+        altitude_offset: 0.0,
+        domain: DomainArg::Clamp,
+        json: true,
+    };
+    let out = run_analyze(&args(None)).unwrap();
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["points"].as_array().unwrap().len(), 12);
+    let bad = dir.join("bad.csv");
+    std::fs::write(
+        &bad,
+        "mach,altitude_m,alpha_deg,gamma_deg,sigma_deg\n2.0,20000,ten,-6,0\n",
+    )
+    .unwrap();
+    let err = run_analyze(&args(Some(bad))).unwrap_err().to_string();
+    assert!(err.contains(":2:") && err.contains("alpha_deg"), "{err}");
+}
