@@ -99,7 +99,8 @@ impl RigidState {
         let frames = TrajectoryFrame::at(&position, &velocity);
         let wind = frames.wind_axes(-sigma);
         let body = body_axes_from_wind(&wind, alpha, beta);
-        let attitude = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(body));
+        let attitude =
+            UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(body));
         Self {
             position,
             velocity,
@@ -141,17 +142,7 @@ impl TrajectoryFrame {
 fn wind_in_body(alpha: f64, beta: f64) -> Matrix3<f64> {
     let (sa, ca) = alpha.sin_cos();
     let (sb, cb) = beta.sin_cos();
-    Matrix3::new(
-        ca * cb,
-        sb,
-        sa * cb,
-        -ca * sb,
-        cb,
-        -sa * sb,
-        -sa,
-        0.0,
-        ca,
-    )
+    Matrix3::new(ca * cb, sb, sa * cb, -ca * sb, cb, -sa * sb, -sa, 0.0, ca)
 }
 
 /// Body axes (columns, inertial coordinates) from wind axes.
@@ -169,7 +160,9 @@ impl FlightState {
     pub fn from_rigid(s: &RigidState) -> FlightVector {
         let v = s.velocity.norm();
         let r = s.position.norm();
-        let gamma = (s.position.dot(&s.velocity) / (r * v)).clamp(-1.0, 1.0).asin();
+        let gamma = (s.position.dot(&s.velocity) / (r * v))
+            .clamp(-1.0, 1.0)
+            .asin();
         let body_velocity = s.attitude.inverse_transform_vector(&s.velocity);
         let alpha = body_velocity.z.atan2(body_velocity.x);
         let beta = (body_velocity.y / v).clamp(-1.0, 1.0).asin();
