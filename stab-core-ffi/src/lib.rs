@@ -48,8 +48,8 @@ use stab_core::coefficients::{evaluate_derivatives, MomentReference};
 use stab_core::earth::Planet;
 use stab_core::eigen::{EigenError, EigenOptions};
 use stab_core::model::{
-    AeroDerivatives, FlightPathRate, MassProperties, ModelError, ReferenceGeometry,
-    ReferenceState, Vehicle,
+    AeroDerivatives, FlightPathRate, MassProperties, ModelError, ReferenceGeometry, ReferenceState,
+    Vehicle,
 };
 use stab_core::modes::{HandlingRating, Mode, ModeLabel};
 use stab_core::table::{
@@ -677,8 +677,7 @@ fn empty_analysis() -> StabAnalysis {
 fn analysis_to(result: &PointAnalysis<f64>) -> StabAnalysis {
     let mut out = empty_analysis();
     for (k, z) in result.decomposition.values.iter().enumerate() {
-        if let (Some(re), Some(im)) = (out.eigenvalue_re.get_mut(k), out.eigenvalue_im.get_mut(k))
-        {
+        if let (Some(re), Some(im)) = (out.eigenvalue_re.get_mut(k), out.eigenvalue_im.get_mut(k)) {
             *re = z.re;
             *im = z.im;
         }
