@@ -404,6 +404,31 @@ fn every_separated_mode_matches_the_nonlinear_simulation() {
             case.analysis.model.reference_rates.q,
             case.analysis.model.reference_rates.r,
         );
+        // Thesis (3.12)-(3.16) against the rates that hold alpha, beta and
+        // sigma constant in the simulator. Both are exact for gamma_dot = 0
+        // (the velocity turns in inertial space only under forces), so the
+        // bound is the difference step of the simulator's rate probe:
+        // 1e-7 of the largest rate (measured: below 1e-9).
+        let thesis_rates = &case.analysis.model.reference_rates;
+        let simulated_rates = [
+            case.reference.state[state::P],
+            case.reference.state[state::Q],
+            case.reference.state[state::YAW_RATE],
+        ];
+        let largest_rate = simulated_rates.iter().fold(1e-12f64, |m, r| m.max(r.abs()));
+        for (thesis, simulated) in [thesis_rates.p, thesis_rates.q, thesis_rates.r]
+            .into_iter()
+            .zip(simulated_rates)
+        {
+            let relative_gap = (thesis - simulated).abs() / largest_rate;
+            println!("  reference rate gap (3.12)-(3.14) vs simulator: {relative_gap:.1e}");
+            if relative_gap > 1e-7 {
+                failures.push(format!(
+                    "{}: reference rates off by {relative_gap:.1e}",
+                    point.name
+                ));
+            }
+        }
         println!("  entries where the simulator's Jacobian differs from stab-core's A:");
         report_jacobian_differences(&case.analysis.model.a, &j);
         let simulated = simulated_eigenvalues(&case);
