@@ -33,6 +33,18 @@
 //! - the thesis bank angle is sigma = -mu, where mu is the usual
 //!   wind-axis bank angle (positive right wing down).
 //!
+//! The simulator's equilibrium body rates reproduce thesis (3.12)-(3.14)
+//! to 1e-8 (asserted in `tests/modes_vs_nonlinear.rs`), which confirms the
+//! bank-angle sign. The side-force sign has a consequence the simulator
+//! cannot check (it uses the equations' convention): thesis section 3.3.1
+//! states C_S_beta < 0 ("lateral force negative for positive sideslip") and
+//! Table 6.7 gives -0.017556 /deg, but with S along -y that is a side force
+//! pushing *into* the sideslip, and it makes a_beta-beta = -C_S_beta qS/(mV)
+//! positive (+0.048 /s at Table 6.7). A physical side force (C_Y_beta < 0,
+//! i.e. C_S_beta > 0 in these equations) turns the Table 6.7 lateral
+//! oscillation from 0.0392+1.364i (unstable, as thesis Table 6.8 prints) to
+//! -0.0088+1.364i (stable); the other modes change by < 0.2 %.
+//!
 //! # Holding the reference
 //! For the eigenvalue comparison the reference must be an equilibrium of
 //! these equations. [`Reference::trimmed`] makes it one: C_L0 is the lift

@@ -226,7 +226,10 @@ fn skip_reason(case: &Case, index: usize) -> Option<&'static str> {
     let values = &case.analysis.decomposition.values;
     let lambda = values[index];
     if lambda.norm() < 1e-3 {
-        return Some("|lambda| < 1e-3: needs minutes, over which R drifts by km");
+        return Some(
+            "|lambda| < 1e-3 (height mode, neutral root): time scale > 1000 s, far beyond \
+             the frozen-density reference (R drifts by tens of km)",
+        );
     }
     let nearest = values
         .iter()
