@@ -32,6 +32,8 @@ fn build_static_library(target_dir: &Path) -> PathBuf {
         .args(["build", "-p", "stab-core-ffi", "--release"])
         .current_dir(workspace_root())
         .env("CARGO_TARGET_DIR", target_dir)
+        // No debug info: a quicker first build of the nested target directory.
+        .env("CARGO_PROFILE_RELEASE_DEBUG", "0")
         .status()
         .expect("cargo runs");
     assert!(status.success(), "cargo build of stab-core-ffi failed");

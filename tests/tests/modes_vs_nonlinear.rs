@@ -17,7 +17,8 @@
 //! # Result (measured, printed by `cargo test -p integration-tests --release
 //! # --test modes_vs_nonlinear -- --nocapture`)
 //! - Wings level (sigma = 0): every separated mode of stab-core matches the
-//!   simulation within 0.14 % (worst: ARM at Mach 1.2).
+//!   simulation within 0.71 % (worst: ARM at Mach 2.5, from the same omitted
+//!   terms at the small q0 = -1.2e-4 /s; the completed model: 0.002 %).
 //! - Banked: FSPO within 0.01 %. The other modes differ because thesis
 //!   (3.6)-(3.11) leave out first-order terms that are proportional to the
 //!   reference body rates p0, q0, r0 (non-zero only with bank) - see
