@@ -490,6 +490,66 @@ mod tests {
         }
     }
 
+    /// No air, no hold, no trim: only gravity and free rotation.
+    fn vacuum(x: FlightVector) -> Reference {
+        Reference {
+            vehicle: Vehicle::HORUS_2B,
+            planet: Planet::earth(),
+            aero: AeroDerivatives::default(),
+            density: 0.0,
+            speed_of_sound: 300.0,
+            state: x,
+            speed_hold: 0.0,
+            trim_moment: Vector3::zeros(),
+        }
+    }
+
+    /// Exact solution: a circular orbit at V = sqrt(mu/R) keeps V, R and
+    /// gamma = 0 and covers a quarter turn in T/4 = (pi/2) sqrt(R^3/mu).
+    /// RK4 with 1 s steps over 1.4e3 s: errors ~1e-9 relative.
+    #[test]
+    fn circular_orbit_is_exact() {
+        let r = 6.5e6;
+        let mu = Planet::<f64>::earth().mu;
+        let v = (mu / r).sqrt();
+        let x = [v, 0.0, r, 0.0, 0.0, 0.0, 0.1, 0.0, 0.0];
+        let reference = vacuum(x);
+        let quarter = 0.5 * std::f64::consts::PI * (r * r * r / mu).sqrt();
+        let steps = quarter.round() as usize;
+        let dt = quarter / steps as f64;
+        let mut s = RigidState::from_flight(&x);
+        for _ in 0..steps {
+            s = reference.rk4_step(&s, dt);
+        }
+        let end = FlightState::from_rigid(&s);
+        assert!((end[state::V] - v).abs() < 1e-8 * v);
+        assert!((end[state::R] - r).abs() < 1e-8 * r);
+        assert!(end[state::GAMMA].abs() < 1e-8);
+        // Started on the x axis heading +y: a quarter turn ends on the y axis.
+        assert!(s.position.x.abs() < 1e-7 * r && (s.position.y - r).abs() < 1e-7 * r);
+    }
+
+    /// Torque-free rotation conserves the inertial angular momentum vector
+    /// and the rotational energy exactly (Euler's equations); RK4 with 1 ms
+    /// steps over 20 s of tumbling keeps both to 1e-9 relative.
+    #[test]
+    fn torque_free_rotation_conserves_momentum_and_energy() {
+        let x = [7000.0, 0.0, 6.5e6, 0.3, 0.5, -0.2, 0.1, 0.0, 0.0];
+        let reference = vacuum(x);
+        let inertia = reference.inertia();
+        let momentum = |s: &RigidState| s.attitude.transform_vector(&(inertia * s.body_rates));
+        let energy = |s: &RigidState| 0.5 * s.body_rates.dot(&(inertia * s.body_rates));
+        let mut s = RigidState::from_flight(&x);
+        let (h0, e0) = (momentum(&s), energy(&s));
+        for _ in 0..20_000 {
+            s = reference.rk4_step(&s, 1e-3);
+        }
+        assert!((momentum(&s) - h0).norm() < 1e-9 * h0.norm());
+        assert!((energy(&s) - e0).abs() < 1e-9 * e0);
+        // The motion is not trivial: the body rates changed.
+        assert!((s.body_rates - Vector3::new(0.3, 0.5, -0.2)).norm() > 0.05);
+    }
+
     /// A pure exponential is fitted exactly.
     #[test]
     fn fit_recovers_an_exponential() {
