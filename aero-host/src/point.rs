@@ -12,7 +12,9 @@
 //!                 # unless derivatives_per = "degree"
 //! ```
 //! `cl` is the lift coefficient C_L, `cl_beta` the rolling-moment derivative
-//! C_l_beta (the usual lower-case spelling of both).
+//! C_l_beta (the usual lower-case spelling of both). `cs_beta` follows the
+//! thesis equations' convention (side force positive to the left, see
+//! `stab_core::model::AeroDerivatives::side_beta`), as in thesis Table 6.7.
 
 use serde::Deserialize;
 use stab_core::atmosphere::{us76, GAMMA_AIR, GAS_CONSTANT_AIR};

@@ -3,7 +3,9 @@
 
 use crate::earth::Planet;
 use crate::eigen::{self, EigenDecomposition, EigenError, EigenOptions};
-use crate::model::{self, AeroDerivatives, LinearModel, ModelError, ReferenceState, Vehicle};
+use crate::model::{
+    self, AeroDerivatives, LinearModel, ModelError, ModelFidelity, ReferenceState, Vehicle,
+};
 use crate::modes::{analyse_modes, ModeSet};
 use crate::stability::{static_stability, StaticStability};
 use crate::Scalar;
@@ -52,7 +54,7 @@ pub struct PointAnalysis<T: Scalar> {
     pub static_stability: StaticStability<T>,
 }
 
-/// Runs the full analysis of one reference state.
+/// Runs the full analysis of one reference state (thesis fidelity).
 pub fn analyse_point<T: Scalar>(
     vehicle: &Vehicle<T>,
     reference: &ReferenceState<T>,
@@ -60,7 +62,26 @@ pub fn analyse_point<T: Scalar>(
     planet: &Planet<T>,
     options: &EigenOptions,
 ) -> Result<PointAnalysis<T>, AnalysisError> {
-    let model = model::linearise(vehicle, reference, aero, planet)?;
+    analyse_point_with(
+        vehicle,
+        reference,
+        aero,
+        planet,
+        options,
+        ModelFidelity::Thesis,
+    )
+}
+
+/// Runs the full analysis of one reference state at the chosen model fidelity.
+pub fn analyse_point_with<T: Scalar>(
+    vehicle: &Vehicle<T>,
+    reference: &ReferenceState<T>,
+    aero: &AeroDerivatives<T>,
+    planet: &Planet<T>,
+    options: &EigenOptions,
+    fidelity: ModelFidelity,
+) -> Result<PointAnalysis<T>, AnalysisError> {
+    let model = model::linearise_with(vehicle, reference, aero, planet, fidelity)?;
     let decomposition = eigen::decompose(&model.a, options)?;
     let modes = analyse_modes(&decomposition, reference.velocity);
     Ok(PointAnalysis {

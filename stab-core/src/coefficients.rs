@@ -11,6 +11,13 @@
 //! C_Y = -C_D sin(b) + C_S cos(b),
 //! C_Z = -C_D sin(a) cos(b) - C_S sin(a) sin(b) - C_L cos(a).
 //!
+//! ## Side force
+//! Tables (and aero-host's force integration) give C_S along +y_a, to the
+//! right. The thesis equations (3.4), (3.10) and (3.11) are only consistent
+//! with a side force along -y_a (the nonlinear-simulation check in
+//! `tests/tests/modes_vs_nonlinear.rs` confirms it), so the conversion to
+//! model derivatives flips the sign of C_S_beta.
+//!
 //! ## Elevon mixing
 //! delta_e = (left + right) / 2 and delta_a = (right - left) / 2, i.e.
 //! left = delta_e - delta_a and right = delta_e + delta_a, so that
@@ -159,7 +166,10 @@ pub fn derivatives_from_evaluation<T: Scalar>(e: &Evaluation<T>) -> AeroDerivati
         lift: e.value.lift,
         drag_alpha: e.d_alpha.drag,
         lift_alpha: e.d_alpha.lift,
-        side_beta: e.d_beta.side,
+        // Tables store C_S along +y_a (to the right); the thesis equations
+        // (3.4), (3.10), (3.11) use a side force along -y_a (see
+        // `AeroDerivatives::side_beta`).
+        side_beta: -e.d_beta.side,
         pitch_alpha: e.d_alpha.pitch,
         roll_beta: e.d_beta.roll,
         yaw_beta: e.d_beta.yaw,

@@ -190,7 +190,13 @@ pub struct AeroDerivatives<T> {
     pub drag_alpha: T,
     /// dC_L/dalpha.
     pub lift_alpha: T,
-    /// dC_S/dbeta.
+    /// dC_S/dbeta in the convention of the thesis equations: the side force
+    /// S of (3.4), (3.10), (3.11) points along -y_a (to the left), so a
+    /// side force that opposes the sideslip has C_S_beta > 0 here. Thesis
+    /// Table 6.7 gives -0.017556 /deg, which in these equations makes
+    /// a_beta-beta positive (sideslip-divergent); reproducing Table 6.8
+    /// needs that value as printed. Tables store C_S along +y_a, and
+    /// `coefficients::derivatives_from_evaluation` flips the sign.
     pub side_beta: T,
     /// dC_m/dalpha.
     pub pitch_alpha: T,
@@ -393,12 +399,41 @@ fn validate<T: Scalar>(
     Ok(())
 }
 
-/// Builds A, B and the reference rates.
+/// Which first-order terms the system matrix carries.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub enum ModelFidelity {
+    /// Exactly thesis (3.3)-(3.11) and Appendix A (with the errata fixed).
+    #[default]
+    Thesis,
+    /// Thesis plus the first-order terms in the reference body rates that
+    /// (3.6)-(3.11) drop, which are non-zero only in banked flight:
+    /// gyroscopic coupling (I_yy - I_zz) r0 / I_xx ... in the rate
+    /// equations, a_alpha-beta = -c2, a_beta-alpha = +c2, an extra +c1 in
+    /// a_sigma-alpha and the exact 1/cos^2(gamma0) in a_sigma-gamma (c1, c2
+    /// of (3.15), (3.16)). The nonlinear-simulation check in
+    /// `tests/tests/modes_vs_nonlinear.rs` finds every mode within 0.011 %
+    /// with these terms, and the banked slow modes off by up to 71 % without.
+    WithReferenceRateTerms,
+}
+
+/// Builds A, B and the reference rates (thesis fidelity).
 pub fn linearise<T: Scalar>(
     vehicle: &Vehicle<T>,
     reference: &ReferenceState<T>,
     aero: &AeroDerivatives<T>,
     planet: &Planet<T>,
+) -> Result<LinearModel<T>, ModelError> {
+    linearise_with(vehicle, reference, aero, planet, ModelFidelity::Thesis)
+}
+
+/// Builds A, B and the reference rates at the chosen fidelity.
+pub fn linearise_with<T: Scalar>(
+    vehicle: &Vehicle<T>,
+    reference: &ReferenceState<T>,
+    aero: &AeroDerivatives<T>,
+    planet: &Planet<T>,
+    fidelity: ModelFidelity,
 ) -> Result<LinearModel<T>, ModelError> {
     use state::*;
     validate(vehicle, reference, aero)?;
@@ -501,6 +536,24 @@ pub fn linearise<T: Scalar>(
         q: lift_over_mv - g0 / v0 * cos_g * cos_s,
         r: -c1 * cos_a + c2 * sin_a,
     };
+    if fidelity == ModelFidelity::WithReferenceRateTerms {
+        let (ixx, iyy, izz) = (vehicle.mass.ixx, vehicle.mass.iyy, vehicle.mass.izz);
+        let ReferenceRates {
+            p: p0,
+            q: q0,
+            r: r0,
+        } = reference_rates;
+        a[P][Q] += (iyy - izz) * r0 / ixx;
+        a[P][YAW_RATE] += (iyy - izz) * q0 / ixx;
+        a[Q][P] += (izz - ixx) * r0 / iyy;
+        a[Q][YAW_RATE] += (izz - ixx) * p0 / iyy;
+        a[YAW_RATE][P] += (ixx - iyy) * q0 / izz;
+        a[YAW_RATE][Q] += (ixx - iyy) * p0 / izz;
+        a[ALPHA][BETA] -= c2;
+        a[BETA][ALPHA] += c2;
+        a[SIGMA][ALPHA] += c1;
+        a[SIGMA][GAMMA] /= cos_g * cos_g;
+    }
 
     Ok(LinearModel {
         a: rows_to_matrix(&a),

@@ -343,31 +343,31 @@ fn simulated_eigenvalues(case: &Case) -> Vec<Complex<f64>> {
 ///   carries 1 / cos^2(gamma0); (3.11) prints it without.
 ///
 /// c1, c2 are thesis (3.15), (3.16); the identities use (3.12), (3.14).
+/// stab-core's model with the reference-rate terms
+/// (`ModelFidelity::WithReferenceRateTerms`) at the case's reference.
 fn completed_model(case: &Case) -> SMatrix<f64, 9, 9> {
-    use state::*;
     let model = &case.analysis.model;
-    let m = &case.reference.vehicle.mass;
-    let (p0, q0, r0) = (
-        model.reference_rates.p,
-        model.reference_rates.q,
-        model.reference_rates.r,
-    );
     let x = case.reference.state;
-    let (gamma, sigma, v) = (x[GAMMA], x[SIGMA], x[V]);
-    let c1 = model.gravity / v * gamma.cos() * sigma.sin();
-    let c2 = model.lift / (m.mass * v) * gamma.tan() * sigma.sin();
-    let mut a = model.a;
-    a[(P, Q)] += (m.iyy - m.izz) * r0 / m.ixx;
-    a[(P, YAW_RATE)] += (m.iyy - m.izz) * q0 / m.ixx;
-    a[(Q, P)] += (m.izz - m.ixx) * r0 / m.iyy;
-    a[(Q, YAW_RATE)] += (m.izz - m.ixx) * p0 / m.iyy;
-    a[(YAW_RATE, P)] += (m.ixx - m.iyy) * q0 / m.izz;
-    a[(YAW_RATE, Q)] += (m.ixx - m.iyy) * p0 / m.izz;
-    a[(ALPHA, BETA)] -= c2;
-    a[(BETA, ALPHA)] += c2;
-    a[(SIGMA, ALPHA)] += c1;
-    a[(SIGMA, GAMMA)] /= gamma.cos().powi(2);
-    a
+    let reference = stab_core::model::ReferenceState {
+        velocity: x[state::V],
+        altitude: model.radial_distance - case.reference.planet.radius,
+        density: case.reference.density,
+        speed_of_sound: case.reference.speed_of_sound,
+        flight_path_angle: x[state::GAMMA],
+        alpha: x[state::ALPHA],
+        beta: x[state::BETA],
+        bank_angle: x[state::SIGMA],
+        flight_path_rate: stab_core::model::FlightPathRate::Equilibrium,
+    };
+    stab_core::model::linearise_with(
+        &case.reference.vehicle,
+        &reference,
+        &case.reference.aero,
+        &case.reference.planet,
+        stab_core::model::ModelFidelity::WithReferenceRateTerms,
+    )
+    .expect("valid reference")
+    .a
 }
 
 fn nearest(values: &[Complex<f64>], target: Complex<f64>) -> Complex<f64> {

@@ -65,7 +65,8 @@ fn table_lookup_matches_direct_coefficients() {
     };
     let direct_text = format!(
         "{POINT}\n[coefficients]\ncd = {}\ncl = {}\ncd_alpha = {}\ncl_alpha = {}\ncs_beta = {}\ncm_alpha = {}\ncl_beta = {}\ncn_beta = {}\ncd_mach = {}\ncl_mach = {}\ncm_mach = {}\n",
-        value(0), value(1), aero.d_alpha[0], aero.d_alpha[1], aero.d_beta[2], aero.d_alpha[4],
+        value(0), value(1), aero.d_alpha[0], aero.d_alpha[1], -aero.d_beta[2], // model convention: side force to the left (see AeroDerivatives::side_beta)
+         aero.d_alpha[4],
         aero.d_beta[3], aero.d_beta[5], aero.d_mach[0], aero.d_mach[1], aero.d_mach[4]
     );
     let direct_point = write_temp("direct.toml", direct_text.as_bytes());
