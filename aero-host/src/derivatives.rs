@@ -15,6 +15,7 @@
 //!   d/d(delta_e) = (dC_left + dC_right)/delta,
 //!   d/d(delta_a) = (dC_right - dC_left)/delta (stab-core's mixing: right =
 //!   delta_e + delta_a, left = delta_e - delta_a).
+//!
 //! Moments are transferred from the plan's moment reference point to the
 //! requested centre of mass before differencing.
 
@@ -402,7 +403,7 @@ pub(crate) mod tests {
         let mut c = [
             0.05 + 0.9 * a - 0.03 * m,
             -0.05 + 1.9 * a - 0.08 * m,
-            -1.0 * b,
+            -b,
             -0.08 * b,
             0.004 - 0.05 * a + 0.01 * m,
             0.03 * b,

@@ -18,6 +18,7 @@
 //! 6. Mach step: the clean alpha and sideslip cases at M - mach_step, for
 //!    the backward Mach derivatives of thesis 5.6 (sideslip too, so that the
 //!    clean table grid stays rectilinear and every cell can be evaluated).
+//!
 //! Extra altitudes and centres of mass reuse the Euler solutions: Euler
 //! results are independent of the free-stream density scale, only the
 //! boundary layer is recomputed (thesis 7.1 reused 20 km at 19 km).
