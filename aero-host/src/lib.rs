@@ -22,3 +22,4 @@ pub mod tables;
 pub mod report;
 pub mod point;
 pub mod surface;
+pub mod vtu;
