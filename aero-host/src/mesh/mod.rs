@@ -1,5 +1,6 @@
 //! Volume meshes: the plain data passed from the mesher to the solvers, plus
 //! generation (gmsh), reading (MSH 4.1), checks and ParaView output.
 
+pub mod checks;
 pub mod types;
 pub use types::*;

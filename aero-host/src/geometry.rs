@@ -1,1 +1,0 @@
-//! geometry (in progress).

@@ -1,0 +1,457 @@
+//! Wall geometry: verification bodies, the parametric HORUS-2B, user
+//! surfaces, control-surface deflection. Everything ends as a
+//! [`surface::SurfaceMesh`] with named parts that the mesher turns into a
+//! volume mesh.
+
+pub mod bodies;
+pub mod deflection;
+pub mod horus;
+pub mod surface;
+pub mod user;
+
+pub use bodies::Symmetry;
+pub use deflection::{ControlSurface, Deflections};
+pub use horus::{HorusParams, ReferenceQuantities};
+pub use surface::SurfaceMesh;
+
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+
+/// Errors of geometry construction and input parsing.
+#[derive(Debug, thiserror::Error)]
+pub enum GeometryError {
+    /// A geometry file could not be parsed.
+    #[error("{origin}: {message}")]
+    Parse {
+        /// File or source name.
+        origin: String,
+        /// Parser message (with line/column where available).
+        message: String,
+    },
+    /// A parameter violates a constraint of the construction.
+    #[error("geometry parameter {field}: {reason}")]
+    Invalid {
+        /// Parameter name (TOML path).
+        field: String,
+        /// What is wrong.
+        reason: String,
+    },
+    /// A `--deflect` token is malformed.
+    #[error("deflection '{token}': {reason}")]
+    BadDeflection {
+        /// The offending token.
+        token: String,
+        /// What is wrong.
+        reason: String,
+    },
+    /// A deflection names a part that is not a control surface.
+    #[error("'{part}' is not a control surface of this geometry (known: {known})")]
+    UnknownControlSurface {
+        /// Requested name.
+        part: String,
+        /// Available control surfaces.
+        known: String,
+    },
+    /// An asymmetric deflection was requested on a half model.
+    #[error(
+        "'{part}' differs from its right-hand twin: asymmetric deflections need the full model"
+    )]
+    AsymmetricOnHalfModel {
+        /// The left-hand part.
+        part: String,
+    },
+    /// Reading a file failed.
+    #[error("reading {path}: {source}")]
+    Io {
+        /// File path.
+        path: PathBuf,
+        /// Underlying error.
+        source: std::io::Error,
+    },
+}
+
+/// A verification or user body (the `body = "..."` key of a geometry file).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "body", rename_all = "snake_case", deny_unknown_fields)]
+pub enum BodySpec {
+    /// Sphere, leading point at the origin.
+    Sphere {
+        /// Radius, m.
+        radius: f64,
+    },
+    /// Sharp cone with a flat base.
+    Cone {
+        /// Half angle, deg.
+        half_angle_deg: f64,
+        /// Length, m.
+        length: f64,
+    },
+    /// Spherically blunted cone with a flat base.
+    SphereCone {
+        /// Nose radius, m.
+        nose_radius: f64,
+        /// Cone half angle, deg.
+        half_angle_deg: f64,
+        /// Base radius, m.
+        base_radius: f64,
+    },
+    /// Tangent ogive with a spherical tip, cylinder and flat base.
+    OgiveCylinder {
+        /// Cylinder radius, m.
+        radius: f64,
+        /// Ogive length, m.
+        ogive_length: f64,
+        /// Tip radius, m.
+        tip_radius: f64,
+        /// Cylinder length, m.
+        cylinder_length: f64,
+    },
+    /// Thin flat plate with bevelled edges.
+    FlatPlate {
+        /// Chord, m.
+        chord: f64,
+        /// Span, m.
+        span: f64,
+        /// Thickness, m.
+        thickness: f64,
+    },
+    /// 2-D symmetric wedge: a slab between symmetry planes y = 0 and y = width.
+    Wedge {
+        /// Half angle, deg.
+        half_angle_deg: f64,
+        /// Length, m.
+        length: f64,
+        /// Slab width, m.
+        width: f64,
+    },
+    /// 2-D compression ramp slab between symmetry planes y = 0 and y = width.
+    Ramp {
+        /// Flat plate ahead of the ramp, m.
+        plate_length: f64,
+        /// Ramp angle, deg.
+        ramp_angle_deg: f64,
+        /// Ramp length, m.
+        ramp_length: f64,
+        /// Body thickness, m.
+        thickness: f64,
+        /// Slab width, m.
+        width: f64,
+    },
+    /// A user surface: STL (ASCII `solid <part>` blocks name parts) or a gmsh
+    /// MSH 4.1 surface mesh whose physical surface groups name the parts.
+    User {
+        /// Path, relative to the geometry file.
+        path: PathBuf,
+    },
+}
+
+/// What to build.
+#[derive(Debug, Clone, PartialEq)]
+pub enum GeometryKind {
+    /// Parametric HORUS-2B.
+    Horus(Box<HorusParams>),
+    /// A verification or user body.
+    Body(BodySpec),
+}
+
+/// A geometry request: the body plus half or full model.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GeometrySpec {
+    /// The body.
+    pub kind: GeometryKind,
+    /// Half model (symmetry plane y = 0) or full model. 2-D slabs ignore it.
+    pub symmetry: Symmetry,
+}
+
+impl GeometrySpec {
+    /// Built-in HORUS-2B.
+    pub fn default_horus(symmetry: Symmetry) -> Self {
+        Self {
+            kind: GeometryKind::Horus(Box::new(HorusParams::default_horus())),
+            symmetry,
+        }
+    }
+
+    /// Parses a geometry file: a HORUS parameter file, or a file with a
+    /// `body = "sphere" | "cone" | ... | "user"` key. An optional top-level
+    /// `symmetry = "half" | "full"` overrides `default_symmetry`.
+    pub fn from_toml(
+        text: &str,
+        origin: &Path,
+        default_symmetry: Symmetry,
+    ) -> Result<Self, GeometryError> {
+        let origin_name = origin.display().to_string();
+        let parse_err = |e: toml::de::Error| GeometryError::Parse {
+            origin: origin_name.clone(),
+            message: e.to_string(),
+        };
+        let mut table: toml::Table = toml::from_str(text).map_err(parse_err)?;
+        let symmetry = match table.remove("symmetry") {
+            None => default_symmetry,
+            Some(v) => v.try_into::<Symmetry>().map_err(|e| GeometryError::Parse {
+                origin: origin_name.clone(),
+                message: format!("symmetry: {e}"),
+            })?,
+        };
+        let kind = if table.contains_key("body") {
+            let mut body: BodySpec = toml::Value::Table(table).try_into().map_err(parse_err)?;
+            if let BodySpec::User { path } = &mut body {
+                if path.is_relative() {
+                    if let Some(dir) = origin.parent() {
+                        *path = dir.join(&*path);
+                    }
+                }
+            }
+            GeometryKind::Body(body)
+        } else {
+            let params: HorusParams = toml::Value::Table(table).try_into().map_err(parse_err)?;
+            params.validate()?;
+            GeometryKind::Horus(Box::new(params))
+        };
+        Ok(Self { kind, symmetry })
+    }
+
+    /// Reads and parses a geometry file.
+    pub fn from_file(path: &Path, default_symmetry: Symmetry) -> Result<Self, GeometryError> {
+        let text = std::fs::read_to_string(path).map_err(|source| GeometryError::Io {
+            path: path.to_owned(),
+            source,
+        })?;
+        Self::from_toml(&text, path, default_symmetry)
+    }
+
+    /// Reference quantities: HORUS from its parameters, bodies from their size
+    /// (area = frontal or planform area, length = body length).
+    pub fn reference(&self) -> ReferenceQuantities {
+        match &self.kind {
+            GeometryKind::Horus(p) => p.reference,
+            GeometryKind::Body(b) => body_reference(b),
+        }
+    }
+}
+
+fn body_reference(body: &BodySpec) -> ReferenceQuantities {
+    use std::f64::consts::PI;
+    let (area, length, span) = match *body {
+        BodySpec::Sphere { radius } => (PI * radius * radius, 2.0 * radius, 2.0 * radius),
+        BodySpec::Cone {
+            half_angle_deg,
+            length,
+        } => {
+            let r = length * half_angle_deg.to_radians().tan();
+            (PI * r * r, length, 2.0 * r)
+        }
+        BodySpec::SphereCone {
+            base_radius,
+            nose_radius,
+            half_angle_deg,
+        } => {
+            let t = half_angle_deg.to_radians();
+            let len =
+                nose_radius * (1.0 - t.sin()) + (base_radius - nose_radius * t.cos()) / t.tan();
+            (PI * base_radius * base_radius, len, 2.0 * base_radius)
+        }
+        BodySpec::OgiveCylinder {
+            radius,
+            ogive_length,
+            cylinder_length,
+            ..
+        } => (
+            PI * radius * radius,
+            ogive_length + cylinder_length,
+            2.0 * radius,
+        ),
+        BodySpec::FlatPlate { chord, span, .. } => (chord * span, chord, span),
+        BodySpec::Wedge { length, width, .. } => (length * width, length, width),
+        BodySpec::Ramp {
+            plate_length,
+            ramp_length,
+            width,
+            ..
+        } => (
+            (plate_length + ramp_length) * width,
+            plate_length + ramp_length,
+            width,
+        ),
+        BodySpec::User { .. } => (1.0, 1.0, 1.0),
+    };
+    ReferenceQuantities {
+        area,
+        length,
+        span,
+        moment_x: 0.0,
+        moment_z: 0.0,
+    }
+}
+
+/// Surface resolution of the body generators: 1 = coarse, 2 = medium, 3 = fine.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Resolution(pub f64);
+
+/// A built wall surface with its control surfaces.
+pub use horus::BuiltBody;
+
+/// Builds the (undeflected) wall surface of `spec`.
+pub fn build_surface(
+    spec: &GeometrySpec,
+    resolution: Resolution,
+) -> Result<BuiltBody, GeometryError> {
+    let r = resolution.0.max(0.25);
+    let cells = |base: f64| ((base * r).round() as usize).max(3);
+    let plain = |surface: SurfaceMesh| BuiltBody {
+        surface,
+        control_surfaces: vec![],
+    };
+    let positive = |field: &str, v: f64| {
+        if v.is_finite() && v > 0.0 {
+            Ok(v)
+        } else {
+            Err(GeometryError::Invalid {
+                field: field.to_owned(),
+                reason: "must be a positive number".into(),
+            })
+        }
+    };
+    let sym = spec.symmetry;
+    let half_cells = |n: usize| if sym == Symmetry::Half { n } else { 2 * n };
+    match &spec.kind {
+        GeometryKind::Horus(p) => {
+            horus::build_horus(p, horus::HorusResolution { refinement: r }, sym)
+        }
+        GeometryKind::Body(body) => match *body {
+            BodySpec::Sphere { radius } => {
+                let radius = positive("radius", radius)?;
+                Ok(plain(bodies::revolve(
+                    &bodies::sphere_meridian(radius, cells(12.0)),
+                    half_cells(cells(12.0)),
+                    sym,
+                    "sphere",
+                )))
+            }
+            BodySpec::Cone {
+                half_angle_deg,
+                length,
+            } => {
+                let t = positive("half_angle_deg", half_angle_deg)?.to_radians();
+                let m = bodies::cone_meridian(t, positive("length", length)?, cells(12.0));
+                Ok(plain(bodies::revolve(
+                    &m,
+                    half_cells(cells(12.0)),
+                    sym,
+                    "cone",
+                )))
+            }
+            BodySpec::SphereCone {
+                nose_radius,
+                half_angle_deg,
+                base_radius,
+            } => {
+                let t = positive("half_angle_deg", half_angle_deg)?.to_radians();
+                let m = bodies::sphere_cone_meridian(
+                    positive("nose_radius", nose_radius)?,
+                    t,
+                    positive("base_radius", base_radius)?,
+                    cells(12.0),
+                );
+                Ok(plain(bodies::revolve(
+                    &m,
+                    half_cells(cells(12.0)),
+                    sym,
+                    "sphere_cone",
+                )))
+            }
+            BodySpec::OgiveCylinder {
+                radius,
+                ogive_length,
+                tip_radius,
+                cylinder_length,
+            } => {
+                let m = bodies::ogive_cylinder_meridian(
+                    radius,
+                    ogive_length,
+                    tip_radius,
+                    cylinder_length,
+                    cells(12.0),
+                )
+                .ok_or_else(|| GeometryError::Invalid {
+                    field: "tip_radius".into(),
+                    reason: "must be positive and fit inside the ogive (tip_radius < radius)"
+                        .into(),
+                })?;
+                Ok(plain(bodies::revolve(
+                    &m,
+                    half_cells(cells(12.0)),
+                    sym,
+                    "ogive_cylinder",
+                )))
+            }
+            BodySpec::FlatPlate {
+                chord,
+                span,
+                thickness,
+            } => {
+                let profile = bodies::Profile2d::flat_plate(
+                    positive("chord", chord)?,
+                    positive("thickness", thickness)?,
+                    0.05,
+                    cells(16.0),
+                );
+                let half = bodies::extrude(
+                    &profile,
+                    0.0,
+                    positive("span", span)? / 2.0,
+                    cells(6.0),
+                    false,
+                    "plate",
+                );
+                Ok(plain(match sym {
+                    Symmetry::Half => half,
+                    Symmetry::Full => half.mirrored_about_y0(str::to_owned),
+                }))
+            }
+            BodySpec::Wedge {
+                half_angle_deg,
+                length,
+                width,
+            } => {
+                let profile = bodies::Profile2d::wedge(
+                    positive("half_angle_deg", half_angle_deg)?.to_radians(),
+                    positive("length", length)?,
+                    cells(16.0),
+                );
+                Ok(plain(bodies::extrude(
+                    &profile,
+                    0.0,
+                    positive("width", width)?,
+                    1,
+                    true,
+                    "wedge",
+                )))
+            }
+            BodySpec::Ramp {
+                plate_length,
+                ramp_angle_deg,
+                ramp_length,
+                thickness,
+                width,
+            } => {
+                let profile = bodies::Profile2d::ramp(
+                    positive("plate_length", plate_length)?,
+                    positive("ramp_angle_deg", ramp_angle_deg)?.to_radians(),
+                    positive("ramp_length", ramp_length)?,
+                    positive("thickness", thickness)?,
+                    cells(16.0),
+                );
+                Ok(plain(bodies::extrude(
+                    &profile,
+                    0.0,
+                    positive("width", width)?,
+                    1,
+                    true,
+                    "ramp",
+                )))
+            }
+            BodySpec::User { ref path } => Ok(plain(user::read_user_surface(path)?)),
+        },
+    }
+}

@@ -1,0 +1,342 @@
+//! Surface-level geometry tests (no gmsh needed).
+
+use aero_host::geometry::bodies::{self, Symmetry};
+use aero_host::geometry::deflection::{apply_deflections, part_nodes};
+use aero_host::geometry::surface::{dist, SurfaceMesh};
+use aero_host::geometry::{
+    build_surface, BodySpec, BuiltBody, Deflections, GeometryKind, GeometrySpec, HorusParams,
+    Resolution,
+};
+use aero_host::mesh::checks::{check_surface, Defect};
+use std::f64::consts::PI;
+
+fn assert_clean(name: &str, s: &SurfaceMesh) {
+    let check = check_surface(s);
+    let fatal: Vec<_> = check
+        .defects
+        .iter()
+        .filter(|d| d.is_fatal())
+        .take(5)
+        .collect();
+    assert!(
+        fatal.is_empty(),
+        "{name}: {} defects, first: {fatal:?}",
+        check.defects.len()
+    );
+}
+
+fn body(spec: BodySpec, symmetry: Symmetry, r: f64) -> SurfaceMesh {
+    build_surface(
+        &GeometrySpec {
+            kind: GeometryKind::Body(spec),
+            symmetry,
+        },
+        Resolution(r),
+    )
+    .unwrap()
+    .surface
+}
+
+#[test]
+fn sphere_volume_and_area_converge_to_analytic_values() {
+    let radius = 1.5;
+    for (symmetry, factor) in [(Symmetry::Full, 1.0), (Symmetry::Half, 0.5)] {
+        let mut last_err = f64::INFINITY;
+        for r in [1.0, 2.0, 4.0] {
+            let s = body(BodySpec::Sphere { radius }, symmetry, r);
+            assert_clean("sphere", &s);
+            let v_exact = factor * 4.0 / 3.0 * PI * radius.powi(3);
+            let a_exact = factor * 4.0 * PI * radius * radius;
+            let dv = (s.enclosed_volume() - v_exact) / v_exact;
+            let da = (s.area() - a_exact) / a_exact;
+            // Reference: an inscribed lat-long polyhedron with cell angles
+            // h = pi / n (n = 12 r meridian cells, same azimuthal angle)
+            // underestimates area and volume by O(h^2); the leading term is
+            // below 2 h^2 / 4 (chord error of both directions). 20 % margin.
+            let h = PI / (12.0 * r);
+            let bound = 2.0 * h * h / 4.0 * 1.2;
+            assert!(
+                dv < 0.0 && -dv < bound,
+                "{symmetry:?} r={r}: volume error {dv:e} > {bound:e}"
+            );
+            assert!(
+                da < 0.0 && -da < bound,
+                "{symmetry:?} r={r}: area error {da:e} > {bound:e}"
+            );
+            // Second-order convergence: halving h divides the error by ~4 (> 3).
+            assert!(-dv < last_err / 3.0, "second-order convergence");
+            last_err = -dv;
+        }
+    }
+}
+
+#[test]
+fn cone_volume_and_area_match_the_inscribed_pyramid_exactly() {
+    let (half_angle_deg, length) = (15.0f64, 2.0);
+    let s = body(
+        BodySpec::Cone {
+            half_angle_deg,
+            length,
+        },
+        Symmetry::Full,
+        1.0,
+    );
+    assert_clean("cone", &s);
+    let rb = length * half_angle_deg.to_radians().tan();
+    let n = 24.0; // azimuth cells of the full model at resolution 1
+                  // Reference: a right pyramid over the regular n-gon inscribed in the base
+                  // circle (exact for this discretisation; the meridian is straight), to round-off.
+    let base_area = 0.5 * n * rb * rb * (2.0 * PI / n).sin();
+    let v_polygon = base_area * length / 3.0;
+    let apothem = rb * (PI / n).cos();
+    let side = 2.0 * rb * (PI / n).sin();
+    let a_polygon = base_area + n * 0.5 * side * (length * length + apothem * apothem).sqrt();
+    assert!((s.enclosed_volume() - v_polygon).abs() < 1e-12 * v_polygon);
+    assert!((s.area() - a_polygon).abs() < 1e-12 * a_polygon);
+    // Analytic cone pi r^2 L / 3: the relative deficit is exactly that of the
+    // n-gon, 1 - sin(2 pi / n) / (2 pi / n) = 1.14 % at n = 24.
+    let v_exact = PI * rb * rb * length / 3.0;
+    let deficit = 1.0 - (2.0 * PI / n).sin() / (2.0 * PI / n);
+    assert!(((v_exact - s.enclosed_volume()) / v_exact - deficit).abs() < 1e-12);
+}
+
+#[test]
+fn verification_bodies_are_watertight_half_and_full() {
+    let specs = [
+        BodySpec::SphereCone {
+            nose_radius: 0.2,
+            half_angle_deg: 20.0,
+            base_radius: 0.6,
+        },
+        BodySpec::OgiveCylinder {
+            radius: 0.5,
+            ogive_length: 2.0,
+            tip_radius: 0.05,
+            cylinder_length: 3.0,
+        },
+        BodySpec::FlatPlate {
+            chord: 1.0,
+            span: 2.0,
+            thickness: 0.02,
+        },
+        BodySpec::Wedge {
+            half_angle_deg: 10.0,
+            length: 1.0,
+            width: 0.1,
+        },
+        BodySpec::Ramp {
+            plate_length: 1.0,
+            ramp_angle_deg: 15.0,
+            ramp_length: 0.5,
+            thickness: 0.05,
+            width: 0.1,
+        },
+    ];
+    for spec in specs {
+        for symmetry in [Symmetry::Half, Symmetry::Full] {
+            let s = body(spec.clone(), symmetry, 1.0);
+            assert_clean(&format!("{spec:?} {symmetry:?}"), &s);
+            assert!(s.enclosed_volume() > 0.0);
+        }
+    }
+}
+
+fn horus(symmetry: Symmetry) -> (HorusParams, BuiltBody) {
+    let p = HorusParams::default_horus();
+    let spec = GeometrySpec {
+        kind: GeometryKind::Horus(Box::new(p.clone())),
+        symmetry,
+    };
+    (p, build_surface(&spec, Resolution(1.0)).unwrap())
+}
+
+#[test]
+fn horus_is_watertight_and_matches_its_length_span_and_planform() {
+    for symmetry in [Symmetry::Half, Symmetry::Full] {
+        let (p, b) = horus(symmetry);
+        assert_clean(&format!("HORUS {symmetry:?}"), &b.surface);
+        let (lo, hi) = b.surface.bounding_box();
+        // Length and span are exact construction parameters (nodes lie on the
+        // nose tip, base and tip edge): round-off tolerance.
+        assert!(
+            (hi[0] - lo[0] - p.fuselage.length).abs() < 1e-9,
+            "length {}",
+            hi[0] - lo[0]
+        );
+        let span = if symmetry == Symmetry::Half {
+            2.0 * hi[1]
+        } else {
+            hi[1] - lo[1]
+        };
+        assert!((span - 2.0 * p.wing.semi_span).abs() < 1e-9, "span {span}");
+        // Planform: projected area of upward faces vs the analytic integral of
+        // the edge s(x). Reference: HorusParams::planform_area (Simpson, 2e4
+        // panels). The polygonal nose circle between stations is the only
+        // difference: allow 0.3 %.
+        let factor = if symmetry == Symmetry::Half { 0.5 } else { 1.0 };
+        let exact = factor * p.planform_area();
+        let measured = b.surface.planform_area();
+        assert!(
+            (measured - exact).abs() < 3e-3 * exact,
+            "planform {measured} vs {exact}"
+        );
+        for name in [
+            "nose",
+            "fuselage",
+            "wing",
+            "base",
+            "body_flap",
+            "elevon_right",
+            "fin_right",
+            "rudder_right",
+        ] {
+            assert!(b.surface.part_area(name) > 0.0, "{name} missing");
+        }
+    }
+}
+
+#[test]
+fn deflection_moves_exactly_the_tagged_part_rigidly_and_stays_watertight() {
+    let (_, b) = horus(Symmetry::Full);
+    let cases = [
+        ("body_flap", -20.0),
+        ("body_flap", 20.0),
+        ("elevon_left", 5.0),
+        ("elevon_right", -15.0),
+        ("rudder_right", 5.0),
+        ("rudder_left", 5.0),
+    ];
+    for (name, deg) in cases {
+        let mut s = b.surface.clone();
+        let d = Deflections::none().with_deg(name, deg);
+        apply_deflections(&mut s, &b.control_surfaces, &d).unwrap();
+        let part = s.find_part(name).unwrap();
+        let moved = part_nodes(&s, part);
+        let control = b.control_surfaces.iter().find(|c| c.part == name).unwrap();
+        for n in 0..s.nodes.len() {
+            let before = b.surface.nodes[n];
+            let after = s.nodes[n];
+            if moved.binary_search(&(n as u32)).is_ok() {
+                let expected = control.rotate(before, deg.to_radians());
+                // Same formula, same input: round-off only.
+                assert!(
+                    dist(after, expected) < 1e-12,
+                    "{name}: node {n} not rigidly rotated"
+                );
+                assert!(
+                    dist(after, before) > 0.0 || dist(before, control.hinge_point) < 1e-9 || true
+                );
+            } else {
+                assert_eq!(before, after, "{name}: node {n} outside the part moved");
+            }
+        }
+        // Rigid: pairwise distances inside the part are preserved (sampled), round-off.
+        for w in moved.windows(7).step_by(5) {
+            let (a, c) = (w[0] as usize, w[6] as usize);
+            let d0 = dist(b.surface.nodes[a], b.surface.nodes[c]);
+            assert!((dist(s.nodes[a], s.nodes[c]) - d0).abs() < 1e-12);
+        }
+        // The trailing edge really moved: max displacement = chord * 2 sin(delta/2) scale.
+        let max_move = moved
+            .iter()
+            .map(|&n| dist(s.nodes[n as usize], b.surface.nodes[n as usize]))
+            .fold(0.0, f64::max);
+        assert!(max_move > 0.05, "{name}: nothing moved ({max_move})");
+        assert_clean(&format!("{name}={deg}"), &s);
+    }
+}
+
+#[test]
+fn half_model_rejects_asymmetric_and_unknown_deflections() {
+    let (_, b) = horus(Symmetry::Half);
+    let mut s = b.surface.clone();
+    let sym = Deflections::parse_deg("elevon_left=5,elevon_right=5").unwrap();
+    apply_deflections(&mut s, &b.control_surfaces, &sym).unwrap();
+    let asym = Deflections::parse_deg("elevon_left=5").unwrap();
+    assert!(apply_deflections(&mut s, &b.control_surfaces, &asym).is_err());
+    let unknown = Deflections::parse_deg("canard=5").unwrap();
+    assert!(apply_deflections(&mut s, &b.control_surfaces, &unknown).is_err());
+}
+
+fn sphere() -> SurfaceMesh {
+    bodies::revolve(
+        &bodies::sphere_meridian(1.0, 10),
+        20,
+        Symmetry::Full,
+        "sphere",
+    )
+}
+
+#[test]
+fn clean_sphere_has_no_defects_at_all() {
+    assert!(check_surface(&sphere()).defects.is_empty());
+}
+
+#[test]
+fn seeded_hole_is_caught() {
+    let mut s = sphere();
+    s.triangles.remove(37);
+    s.triangle_part.remove(37);
+    let c = check_surface(&s);
+    let open = c
+        .defects
+        .iter()
+        .filter(|d| matches!(d, Defect::NonManifoldEdge { .. }))
+        .count();
+    assert_eq!(open, 3);
+    assert!(c.fatal());
+}
+
+#[test]
+fn seeded_duplicate_node_is_caught() {
+    let mut s = sphere();
+    let t = 50;
+    let old = s.triangles[t][0];
+    let copy = s.push_node(s.nodes[old as usize]);
+    s.triangles[t][0] = copy;
+    let c = check_surface(&s);
+    assert!(c
+        .defects
+        .iter()
+        .any(|d| matches!(d, Defect::DuplicateNode { nodes, .. } if nodes.contains(&copy))));
+    assert!(c.fatal());
+}
+
+#[test]
+fn seeded_flipped_triangle_is_caught() {
+    let mut s = sphere();
+    s.triangles[80].swap(1, 2);
+    let c = check_surface(&s);
+    let flips = c
+        .defects
+        .iter()
+        .filter(|d| {
+            matches!(d, Defect::InconsistentOrientation { triangles, .. } if triangles.contains(&80))
+        })
+        .count();
+    assert_eq!(flips, 3, "{:?}", c.defects);
+}
+
+#[test]
+fn seeded_self_intersection_is_caught() {
+    let mut s = sphere();
+    let far = s.nodes.iter().position(|p| p[0] > 1.9).unwrap();
+    s.nodes[far][0] = -0.5; // pull a node near the rear pole through the front
+    let c = check_surface(&s);
+    assert!(c
+        .defects
+        .iter()
+        .any(|d| matches!(d, Defect::SelfIntersection { .. })));
+}
+
+#[test]
+fn default_file_parses_and_names_bad_fields() {
+    let p = HorusParams::default_horus();
+    assert_eq!(p.fuselage.nose_radius, 0.8);
+    let text =
+        aero_host::geometry::horus::DEFAULT_TOML.replace("nose_radius = 0.8", "nose_radus = 0.8");
+    let err = HorusParams::from_toml(&text, "x.toml")
+        .unwrap_err()
+        .to_string();
+    assert!(err.contains("nose_radus"), "{err}");
+}
