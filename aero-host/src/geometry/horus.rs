@@ -445,8 +445,10 @@ impl Shape {
         };
         let zw = self.wing_plane_z(x);
         let half_t = 0.5 * self.wing_thickness(x, y);
-        let upper = (self.crown.at(x) * dome).max(zw + half_t);
-        let lower = (-self.keel.at(x) * dome).min(zw - half_t);
+        // The fuselage halves stand on the wing plane, so at y = a they meet
+        // the wing surface and each section stays a height field in y.
+        let upper = (zw + (self.crown.at(x) - zw) * dome).max(zw + half_t);
+        let lower = (zw - (self.keel.at(x) + zw) * dome).min(zw - half_t);
         (upper, lower)
     }
 }

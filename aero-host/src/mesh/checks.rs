@@ -448,7 +448,6 @@ fn circumradius(p: [[f64; 3]; 4]) -> f64 {
 pub fn check_volume(mesh: &VolumeMesh) -> VolumeCheck {
     let mut defects = Vec::new();
     orphan_nodes(&mesh.nodes, mesh.tetrahedra.iter().flatten(), &mut defects);
-    let scale = length_scale(&mesh.nodes);
     let mut quality = VolumeQuality {
         min_dihedral_deg: 180.0,
         ..VolumeQuality::default()
@@ -458,7 +457,12 @@ pub fn check_volume(mesh: &VolumeMesh) -> VolumeCheck {
         let p = tet.map(|n| mesh.nodes[n as usize]);
         let v = tet_volume(p);
         let at = centroid(&p);
-        if v.abs() <= 1e-15 * scale.powi(3) {
+        // Degenerate relative to its own size: flat to 1e-12 of its longest edge cubed.
+        let longest = (0..4)
+            .flat_map(|i| (i + 1..4).map(move |j| (i, j)))
+            .map(|(i, j)| dist(p[i], p[j]))
+            .fold(0.0, f64::max);
+        if v.abs() <= 1e-12 * longest.powi(3) {
             defects.push(Defect::DegenerateElement {
                 element: e as u32,
                 at,

@@ -1,0 +1,429 @@
+//! The meshing job: geometry file + deflections + level -> checked volume
+//! mesh, written as MSH 4.1, VTU (ParaView) and JSON statistics. This is the
+//! library entry point behind `aero-host mesh`; solvers and sweeps call
+//! [`generate_volume_mesh`] directly.
+
+use crate::geometry::deflection::apply_deflections;
+use crate::geometry::surface::{triangle_area, SurfaceMesh};
+use crate::geometry::{
+    build_surface, Deflections, GeometryError, GeometryKind, GeometrySpec, ReferenceQuantities,
+    Resolution,
+};
+use crate::mesh::checks::{check_surface, check_volume, Defect, VolumeQuality};
+use crate::mesh::gmsh::{read_volume_msh, run_gmsh, write_geo, Domain, GmshError, VolumeSizing};
+use crate::mesh::{BoundaryKind, VolumeMesh};
+use crate::vtu::{write_atomically, UnstructuredGrid, VtuEncoding, VtuError};
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// Mesh density, one setting for wall and volume.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum MeshLevel {
+    /// CI size: a HORUS half model in seconds, some ten thousand tetrahedra.
+    #[default]
+    Coarse,
+    /// Twice the wall resolution of coarse.
+    Medium,
+    /// Three times the wall resolution of coarse.
+    Fine,
+}
+
+impl MeshLevel {
+    /// Parses `coarse`, `medium` or `fine`.
+    pub fn parse(text: &str) -> Result<Self, MeshError> {
+        match text.trim().to_ascii_lowercase().as_str() {
+            "coarse" => Ok(Self::Coarse),
+            "medium" => Ok(Self::Medium),
+            "fine" => Ok(Self::Fine),
+            other => Err(MeshError::BadLevel(other.to_owned())),
+        }
+    }
+
+    /// Wall resolution factor of the body generators.
+    pub fn resolution(self) -> Resolution {
+        Resolution(match self {
+            Self::Coarse => 1.0,
+            Self::Medium => 2.0,
+            Self::Fine => 3.0,
+        })
+    }
+
+    /// Volume sizing for `domain`.
+    pub fn sizing(self, domain: Domain) -> VolumeSizing {
+        let (far, growth) = match (self, domain) {
+            (Self::Coarse, Domain::Subsonic) => (3.0, 0.35),
+            (Self::Medium, Domain::Subsonic) => (2.0, 0.25),
+            (Self::Fine, Domain::Subsonic) => (1.5, 0.2),
+            (Self::Coarse, Domain::Supersonic { .. }) => (0.15, 0.3),
+            (Self::Medium, Domain::Supersonic { .. }) => (0.08, 0.2),
+            (Self::Fine, Domain::Supersonic { .. }) => (0.05, 0.15),
+        };
+        VolumeSizing {
+            domain,
+            far_size_fraction: far,
+            growth,
+        }
+    }
+}
+
+/// Errors of the meshing job.
+#[derive(Debug, thiserror::Error)]
+pub enum MeshError {
+    /// Geometry construction or parsing failed.
+    #[error(transparent)]
+    Geometry(#[from] GeometryError),
+    /// gmsh failed.
+    #[error(transparent)]
+    Gmsh(#[from] GmshError),
+    /// Writing the VTU failed.
+    #[error(transparent)]
+    Vtu(#[from] VtuError),
+    /// Unknown mesh level.
+    #[error("mesh level '{0}' unknown (coarse, medium, fine)")]
+    BadLevel(String),
+    /// Fatal defects found by the checks.
+    #[error("{stage} mesh has {count} fatal defect(s); first: {first}")]
+    Defects {
+        /// "wall" or "volume".
+        stage: &'static str,
+        /// Number of fatal defects.
+        count: usize,
+        /// The first few, with ids and coordinates.
+        first: String,
+        /// All defects.
+        defects: Vec<Defect>,
+    },
+    /// File output failed.
+    #[error("writing {path}: {source}")]
+    Io {
+        /// Path.
+        path: PathBuf,
+        /// Underlying error.
+        source: std::io::Error,
+    },
+}
+
+fn io_err(path: &Path) -> impl FnOnce(std::io::Error) -> MeshError + '_ {
+    move |source| MeshError::Io {
+        path: path.to_owned(),
+        source,
+    }
+}
+
+/// A meshing request (what `aero-host mesh` parses from its arguments).
+#[derive(Debug, Clone, PartialEq)]
+pub struct MeshRequest {
+    /// What to mesh.
+    pub geometry: GeometrySpec,
+    /// Control-surface deflections.
+    pub deflections: Deflections,
+    /// Density.
+    pub level: MeshLevel,
+    /// Outer boundary.
+    pub domain: Domain,
+}
+
+/// Per-patch statistics.
+#[derive(Debug, Clone, Serialize)]
+pub struct PatchStats {
+    /// Patch name.
+    pub name: String,
+    /// Boundary kind.
+    pub kind: BoundaryKind,
+    /// Triangles.
+    pub faces: usize,
+    /// Area, m^2.
+    pub area: f64,
+}
+
+/// What the job produced (also written as `mesh_stats.json`).
+#[derive(Debug, Clone, Serialize)]
+pub struct MeshReport {
+    /// Geometry name.
+    pub geometry: String,
+    /// Level.
+    pub level: MeshLevel,
+    /// Half or full.
+    pub symmetry: crate::geometry::Symmetry,
+    /// Outer boundary.
+    pub domain: Domain,
+    /// Deflections, degrees.
+    pub deflections_deg: std::collections::BTreeMap<String, f64>,
+    /// Volume nodes.
+    pub nodes: usize,
+    /// Tetrahedra.
+    pub tetrahedra: usize,
+    /// Boundary triangles.
+    pub boundary_faces: usize,
+    /// Wall triangles of the input surface.
+    pub wall_triangles: usize,
+    /// Wall (wetted) area, m^2, from the volume mesh's wall patches.
+    pub wall_area: f64,
+    /// Volume enclosed by the wall (divergence theorem; half for half models), m^3.
+    pub body_volume: f64,
+    /// Volume of the fluid domain (sum of tetrahedra), m^3.
+    pub fluid_volume: f64,
+    /// Planform area of the wall surface (projected, upward faces), m^2.
+    pub planform_area: f64,
+    /// Reference quantities of the geometry.
+    pub reference: ReferenceQuantities,
+    /// Patch statistics.
+    pub patches: Vec<PatchStats>,
+    /// Volume quality.
+    pub quality: VolumeQuality,
+    /// Non-fatal defects (e.g. orphan nodes).
+    pub warnings: Vec<Defect>,
+    /// Wall-clock seconds: wall surface + checks.
+    pub surface_seconds: f64,
+    /// Wall-clock seconds in gmsh.
+    pub gmsh_seconds: f64,
+    /// Wall-clock seconds total.
+    pub total_seconds: f64,
+    /// Files written.
+    pub files: Vec<PathBuf>,
+}
+
+/// Builds the deflected wall surface of a request and checks it.
+pub fn build_checked_surface(
+    spec: &GeometrySpec,
+    deflections: &Deflections,
+    level: MeshLevel,
+) -> Result<SurfaceMesh, MeshError> {
+    let body = build_surface(spec, level.resolution())?;
+    let mut surface = body.surface;
+    apply_deflections(&mut surface, &body.control_surfaces, deflections)?;
+    let check = check_surface(&surface);
+    fatal_or_ok("wall", check.defects)?;
+    Ok(surface)
+}
+
+fn fatal_or_ok(stage: &'static str, defects: Vec<Defect>) -> Result<Vec<Defect>, MeshError> {
+    let fatal: Vec<&Defect> = defects.iter().filter(|d| d.is_fatal()).collect();
+    if fatal.is_empty() {
+        return Ok(defects);
+    }
+    let first = fatal
+        .iter()
+        .take(3)
+        .map(|d| format!("{d:?}"))
+        .collect::<Vec<_>>()
+        .join("; ");
+    Err(MeshError::Defects {
+        stage,
+        count: fatal.len(),
+        first,
+        defects,
+    })
+}
+
+/// A scratch directory removed on drop.
+struct Scratch(PathBuf);
+
+impl Scratch {
+    fn new() -> Result<Self, MeshError> {
+        static COUNTER: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+        let n = COUNTER.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        let dir = std::env::temp_dir().join(format!("aero-host-mesh-{}-{n}", std::process::id()));
+        std::fs::create_dir_all(&dir).map_err(io_err(&dir))?;
+        Ok(Self(dir))
+    }
+}
+
+impl Drop for Scratch {
+    fn drop(&mut self) {
+        // STAB_KEEP_MESH_SCRATCH=1 keeps the gmsh input and output for debugging.
+        if std::env::var("STAB_KEEP_MESH_SCRATCH").as_deref() == Ok("1") {
+            eprintln!("kept gmsh scratch directory {}", self.0.display());
+            return;
+        }
+        let _ = std::fs::remove_dir_all(&self.0);
+    }
+}
+
+fn mesh_surface_with_gmsh(
+    surface: &SurfaceMesh,
+    sizing: &VolumeSizing,
+    dir: &Path,
+) -> Result<(VolumeMesh, Vec<u8>), MeshError> {
+    let geo = write_geo(surface, sizing)?;
+    let geo_path = dir.join("domain.geo");
+    let msh_path = dir.join("domain.msh");
+    std::fs::write(&geo_path, geo).map_err(io_err(&geo_path))?;
+    run_gmsh(&geo_path, &msh_path)?;
+    let bytes = std::fs::read(&msh_path).map_err(io_err(&msh_path))?;
+    let mesh = read_volume_msh(&bytes, &msh_path)?;
+    Ok((mesh, bytes))
+}
+
+/// Wall surface -> checked volume mesh with the default subsonic domain.
+pub fn generate_volume_mesh(
+    spec: &GeometrySpec,
+    deflections: &Deflections,
+    level: MeshLevel,
+) -> Result<VolumeMesh, MeshError> {
+    generate_volume_mesh_in(spec, deflections, level, Domain::Subsonic)
+}
+
+/// As [`generate_volume_mesh`] with an explicit outer domain.
+pub fn generate_volume_mesh_in(
+    spec: &GeometrySpec,
+    deflections: &Deflections,
+    level: MeshLevel,
+    domain: Domain,
+) -> Result<VolumeMesh, MeshError> {
+    let surface = build_checked_surface(spec, deflections, level)?;
+    let scratch = Scratch::new()?;
+    let (mesh, _) = mesh_surface_with_gmsh(&surface, &level.sizing(domain), &scratch.0)?;
+    fatal_or_ok("volume", check_volume(&mesh).defects)?;
+    Ok(mesh)
+}
+
+fn geometry_name(spec: &GeometrySpec) -> String {
+    match &spec.kind {
+        GeometryKind::Horus(p) => p.name.clone(),
+        GeometryKind::Body(b) => format!("{b:?}")
+            .split([' ', '{'])
+            .next()
+            .unwrap_or("body")
+            .to_owned(),
+    }
+}
+
+/// Face area of a boundary triangle.
+fn face_area(mesh: &VolumeMesh, f: [u32; 3]) -> f64 {
+    triangle_area(f.map(|n| mesh.nodes[n as usize]))
+}
+
+/// The whole job: build, deflect, check, mesh, check, and write into `out_dir`
+/// `mesh.msh` (gmsh MSH 4.1), `mesh.vtu` (tetrahedra + boundary triangles with
+/// `patch` cell data), `wall.vtu` (wall surface with `part` cell data) and
+/// `mesh_stats.json` (this report).
+pub fn run_mesh_job(request: &MeshRequest, out_dir: &Path) -> Result<MeshReport, MeshError> {
+    let start = Instant::now();
+    std::fs::create_dir_all(out_dir).map_err(io_err(out_dir))?;
+    let surface = build_checked_surface(&request.geometry, &request.deflections, request.level)?;
+    let surface_seconds = start.elapsed().as_secs_f64();
+    let scratch = Scratch::new()?;
+    let gmsh_start = Instant::now();
+    let (mesh, msh_bytes) =
+        mesh_surface_with_gmsh(&surface, &request.level.sizing(request.domain), &scratch.0)?;
+    let gmsh_seconds = gmsh_start.elapsed().as_secs_f64();
+    let volume_check = check_volume(&mesh);
+    let warnings = fatal_or_ok("volume", volume_check.defects)?;
+
+    let mut files = Vec::new();
+    let msh_out = out_dir.join("mesh.msh");
+    write_atomically(&msh_out, &msh_bytes).map_err(io_err(&msh_out))?;
+    files.push(msh_out);
+    let vtu_out = out_dir.join("mesh.vtu");
+    volume_grid(&mesh).write(&vtu_out, VtuEncoding::Base64)?;
+    files.push(vtu_out);
+    let wall_out = out_dir.join("wall.vtu");
+    wall_grid(&surface).write(&wall_out, VtuEncoding::Base64)?;
+    files.push(wall_out);
+
+    let patches: Vec<PatchStats> = mesh
+        .patches
+        .iter()
+        .enumerate()
+        .map(|(i, p)| {
+            let faces: Vec<_> = mesh
+                .boundary_faces
+                .iter()
+                .filter(|f| f.patch as usize == i)
+                .collect();
+            PatchStats {
+                name: p.name.clone(),
+                kind: p.kind,
+                faces: faces.len(),
+                area: faces.iter().map(|f| face_area(&mesh, f.nodes)).sum(),
+            }
+        })
+        .collect();
+    let wall_area = patches
+        .iter()
+        .filter(|p| p.kind == BoundaryKind::Wall)
+        .map(|p| p.area)
+        .sum();
+    let json_out = out_dir.join("mesh_stats.json");
+    files.push(json_out.clone());
+    let report = MeshReport {
+        geometry: geometry_name(&request.geometry),
+        level: request.level,
+        symmetry: request.geometry.symmetry,
+        domain: request.domain,
+        deflections_deg: request
+            .deflections
+            .angles
+            .iter()
+            .map(|(k, v)| (k.clone(), v.to_degrees()))
+            .collect(),
+        nodes: mesh.nodes.len(),
+        tetrahedra: mesh.tetrahedra.len(),
+        boundary_faces: mesh.boundary_faces.len(),
+        wall_triangles: surface.triangles.len(),
+        wall_area,
+        body_volume: surface.enclosed_volume(),
+        fluid_volume: volume_check.quality.volume,
+        planform_area: surface.planform_area(),
+        reference: request.geometry.reference(),
+        patches,
+        quality: volume_check.quality,
+        warnings,
+        surface_seconds,
+        gmsh_seconds,
+        total_seconds: start.elapsed().as_secs_f64(),
+        files,
+    };
+    let json = serde_json::to_string_pretty(&report).map_err(|e| MeshError::Io {
+        path: json_out.clone(),
+        source: std::io::Error::other(e),
+    })?;
+    write_atomically(&json_out, json.as_bytes()).map_err(io_err(&json_out))?;
+    Ok(report)
+}
+
+/// VTU of a volume mesh: tetrahedra then boundary triangles; cell data
+/// `patch` (-1 for tetrahedra) and `boundary_kind` (-1 tetrahedra, 0 wall,
+/// 1 far field, 2 symmetry, 3 inflow, 4 outflow).
+pub fn volume_grid(mesh: &VolumeMesh) -> UnstructuredGrid {
+    let mut grid = UnstructuredGrid::new(mesh.nodes.clone());
+    grid.add_tetrahedra(&mesh.tetrahedra);
+    let tris: Vec<[u32; 3]> = mesh.boundary_faces.iter().map(|f| f.nodes).collect();
+    grid.add_triangles(&tris);
+    let kind_code = |k: BoundaryKind| match k {
+        BoundaryKind::Wall => 0.0,
+        BoundaryKind::FarField => 1.0,
+        BoundaryKind::Symmetry => 2.0,
+        BoundaryKind::SupersonicInflow => 3.0,
+        BoundaryKind::SupersonicOutflow => 4.0,
+    };
+    let n_tet = mesh.tetrahedra.len();
+    let mut patch = vec![-1.0; n_tet];
+    let mut kind = vec![-1.0; n_tet];
+    for f in &mesh.boundary_faces {
+        patch.push(f.patch as f64);
+        kind.push(
+            mesh.patches
+                .get(f.patch as usize)
+                .map(|p| kind_code(p.kind))
+                .unwrap_or(-1.0),
+        );
+    }
+    grid.add_cell_scalar("patch", patch);
+    grid.add_cell_scalar("boundary_kind", kind);
+    grid
+}
+
+/// VTU of a wall surface with `part` cell data (index into the part names).
+pub fn wall_grid(surface: &SurfaceMesh) -> UnstructuredGrid {
+    let mut grid = UnstructuredGrid::new(surface.nodes.clone());
+    grid.add_triangles(&surface.triangles);
+    grid.add_cell_scalar(
+        "part",
+        surface.triangle_part.iter().map(|&p| p as f64).collect(),
+    );
+    grid
+}

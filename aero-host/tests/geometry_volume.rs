@@ -1,0 +1,132 @@
+//! Volume meshing through gmsh. These tests fail when gmsh is missing unless
+//! STAB_ALLOW_MISSING_GMSH=1 is set (then they print a loud SKIPPED line).
+
+use aero_host::geometry::{BodySpec, Deflections, GeometryKind, GeometrySpec, Symmetry};
+use aero_host::mesh::checks::check_volume;
+use aero_host::mesh::gmsh::{gmsh_available, Domain};
+use aero_host::mesh::job::{build_checked_surface, generate_volume_mesh_in};
+use aero_host::mesh::{run_mesh_job, BoundaryKind, MeshLevel, MeshRequest, VolumeMesh};
+use std::f64::consts::PI;
+
+fn gmsh_or_skip(test: &str) -> bool {
+    if gmsh_available() {
+        return true;
+    }
+    if std::env::var("STAB_ALLOW_MISSING_GMSH").as_deref() == Ok("1") {
+        eprintln!("!!!!! SKIPPED {test}: gmsh not installed (STAB_ALLOW_MISSING_GMSH=1) !!!!!");
+        return false;
+    }
+    panic!(
+        "{test}: gmsh not found; install it or set STAB_ALLOW_MISSING_GMSH=1 to skip explicitly"
+    );
+}
+
+fn wall_area(mesh: &VolumeMesh) -> f64 {
+    mesh.boundary_faces
+        .iter()
+        .filter(|f| mesh.patches[f.patch as usize].kind == BoundaryKind::Wall)
+        .map(|f| {
+            let p = f.nodes.map(|n| mesh.nodes[n as usize]);
+            aero_host::geometry::surface::triangle_area(p)
+        })
+        .sum()
+}
+
+#[test]
+fn sphere_volume_mesh_is_valid_and_keeps_the_wall() {
+    if !gmsh_or_skip("sphere_volume_mesh_is_valid_and_keeps_the_wall") {
+        return;
+    }
+    let radius = 1.0;
+    for symmetry in [Symmetry::Half, Symmetry::Full] {
+        let spec = GeometrySpec {
+            kind: GeometryKind::Body(BodySpec::Sphere { radius }),
+            symmetry,
+        };
+        let none = Deflections::none();
+        let surface = build_checked_surface(&spec, &none, MeshLevel::Coarse).unwrap();
+        let domain = Domain::Supersonic { mach: 2.0 };
+        let mesh = generate_volume_mesh_in(&spec, &none, MeshLevel::Coarse, domain).unwrap();
+        let check = check_volume(&mesh);
+        assert!(
+            !check.fatal(),
+            "{:?}",
+            &check.defects[..check.defects.len().min(3)]
+        );
+        // The wall passes through gmsh unchanged: same area to round-off.
+        let a = wall_area(&mesh);
+        assert!(
+            (a - surface.area()).abs() < 1e-9 * a,
+            "wall area {a} vs {}",
+            surface.area()
+        );
+        // Fluid volume = box - body (body from the wall's divergence theorem), round-off.
+        let (lo, hi) = aero_host::geometry::surface::bounding_box(&mesh.nodes);
+        let box_volume = (hi[0] - lo[0]) * (hi[1] - lo[1]) * (hi[2] - lo[2]);
+        let fluid = check.quality.volume;
+        let body = box_volume - fluid;
+        assert!(
+            (body - surface.enclosed_volume()).abs() < 1e-8 * box_volume,
+            "body {body}"
+        );
+        // And the analytic sphere within the stated lat-long discretisation error (see
+        // geometry_surface.rs): h = pi/12, bound 2 h^2/4 * 1.2 = 4.1 %.
+        let factor = if symmetry == Symmetry::Half { 0.5 } else { 1.0 };
+        let exact = factor * 4.0 / 3.0 * PI * radius.powi(3);
+        assert!((body - exact).abs() < 0.041 * exact, "{body} vs {exact}");
+        assert!(
+            check.quality.min_dihedral_deg > 1.0,
+            "min dihedral {}",
+            check.quality.min_dihedral_deg
+        );
+        let kinds: Vec<_> = mesh.patches.iter().map(|p| p.kind).collect();
+        assert!(
+            kinds.contains(&BoundaryKind::SupersonicInflow) && kinds.contains(&BoundaryKind::Wall)
+        );
+        assert_eq!(
+            kinds.contains(&BoundaryKind::Symmetry),
+            symmetry == Symmetry::Half
+        );
+    }
+}
+
+#[test]
+fn horus_half_model_coarse_job_writes_mesh_vtu_and_stats() {
+    if !gmsh_or_skip("horus_half_model_coarse_job_writes_mesh_vtu_and_stats") {
+        return;
+    }
+    let request = MeshRequest {
+        geometry: GeometrySpec::default_horus(Symmetry::Half),
+        deflections: Deflections::parse_deg("body_flap=-20,elevon_right=5,elevon_left=5").unwrap(),
+        level: MeshLevel::Coarse,
+        domain: Domain::Subsonic,
+    };
+    let out = std::env::temp_dir().join(format!("horus-job-{}", std::process::id()));
+    let report = run_mesh_job(&request, &out).unwrap();
+    for f in &report.files {
+        assert!(f.exists(), "{f:?} missing");
+    }
+    assert!(
+        report.tetrahedra > 1000 && report.tetrahedra < 100_000,
+        "{} tets",
+        report.tetrahedra
+    );
+    let names: Vec<_> = report.patches.iter().map(|p| p.name.as_str()).collect();
+    for n in [
+        "fuselage",
+        "wing",
+        "body_flap",
+        "elevon_right",
+        "fin_right",
+        "rudder_right",
+        "symmetry",
+        "farfield",
+    ] {
+        assert!(names.contains(&n), "{n} missing from {names:?}");
+    }
+    eprintln!(
+        "HORUS half coarse: {} nodes, {} tets, {:.1} s total ({:.1} s gmsh), min dihedral {:.2} deg",
+        report.nodes, report.tetrahedra, report.total_seconds, report.gmsh_seconds, report.quality.min_dihedral_deg
+    );
+    let _ = std::fs::remove_dir_all(&out);
+}
