@@ -321,7 +321,8 @@ fn seeded_flipped_triangle_is_caught() {
 fn seeded_self_intersection_is_caught() {
     let mut s = sphere();
     let far = s.nodes.iter().position(|p| p[0] > 1.9).unwrap();
-    s.nodes[far][0] = -0.5; // pull a node near the rear pole through the front
+    // Pull a node near the rear pole through the body and out of the front.
+    s.nodes[far] = [-0.5, 0.05, 0.02];
     let c = check_surface(&s);
     assert!(c
         .defects

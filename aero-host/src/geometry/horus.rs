@@ -479,18 +479,52 @@ pub struct BuiltBody {
     pub control_surfaces: Vec<ControlSurface>,
 }
 
-/// Cosine-clustered points between knots: `counts[k]` cells in `[knots[k], knots[k+1]]`.
-fn clustered(knots: &[f64], counts: &[usize]) -> Vec<f64> {
+/// How points are spread inside one segment between knots.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Spread {
+    /// Half uniform, half cosine: mild clustering at both knots (hinge lines, junctions).
+    Mild,
+    /// Clustered at the end knot (planform edge, leading edge); 40 % uniform
+    /// so the last cell is not a needle.
+    End,
+}
+
+impl Spread {
+    fn map(self, t: f64) -> f64 {
+        use std::f64::consts::FRAC_PI_2;
+        match self {
+            Spread::Mild => 0.5 * t + 0.25 * (1.0 - (2.0 * FRAC_PI_2 * t).cos()),
+            Spread::End => 0.4 * t + 0.6 * (FRAC_PI_2 * t).sin(),
+        }
+    }
+}
+
+/// Points between knots: `segments[k] = (cells, spread)` in `[knots[k], knots[k+1]]`.
+fn clustered(knots: &[f64], segments: &[(usize, Spread)]) -> Vec<f64> {
     let mut out = vec![knots[0]];
-    for (k, &n) in counts.iter().enumerate() {
+    for (k, &(n, spread)) in segments.iter().enumerate() {
         let (a, b) = (knots[k], knots[k + 1]);
-        for i in 1..=n.max(1) {
-            let t = i as f64 / n.max(1) as f64;
-            let c = 0.5 * (1.0 - (std::f64::consts::PI * t).cos());
+        let n = n.max(1);
+        for i in 1..=n {
+            let c = if i == n {
+                1.0
+            } else {
+                spread.map(i as f64 / n as f64)
+            };
             out.push(a + (b - a) * c);
         }
     }
     out
+}
+
+/// Blends two increasing fraction lists of equal length (convex combination
+/// stays increasing).
+fn blend(smooth: &[f64], aligned: &[f64], w: f64) -> Vec<f64> {
+    smooth
+        .iter()
+        .zip(aligned)
+        .map(|(s, a)| (1.0 - w) * s + w * a)
+        .collect()
 }
 
 fn cells_for(length: f64, spacing: f64) -> usize {
@@ -537,26 +571,25 @@ pub fn build_horus(
     x_knots.sort_by(f64::total_cmp);
     x_knots.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
     let spacing = 1.2 / r;
-    let x_counts: Vec<usize> = x_knots
+    let x_segments: Vec<(usize, Spread)> = x_knots
         .windows(2)
         .enumerate()
         .map(|(k, win)| {
-            let len = win[1] - win[0];
             if k == 0 {
-                (6.0 * r).ceil() as usize
+                ((6.0 * r).ceil() as usize, Spread::Mild)
             } else {
-                cells_for(len, spacing)
+                (cells_for(win[1] - win[0], spacing), Spread::Mild)
             }
         })
         .collect();
-    let xs = clustered(&x_knots, &x_counts);
+    let xs = clustered(&x_knots, &x_segments);
 
     // Spanwise fractions from the aft (constant) section: fuselage [0, a] and wing [a, s].
     let a_aft = f.half_width;
     let s_aft = w.semi_span;
     let (fin_in, fin_out) = p.fin_faces_y();
     let fus_knots = [0.0, p.body_flap.span / 2.0, a_aft];
-    let fus_counts = [(5.0 * r).ceil() as usize, 2];
+    let fus_segments = [((5.0 * r).ceil() as usize, Spread::Mild), (2, Spread::Mild)];
     let wing_knots = [
         a_aft,
         p.elevons.inboard_y,
@@ -565,15 +598,18 @@ pub fn build_horus(
         fin_out,
         s_aft,
     ];
-    let wing_counts = [
-        2,
-        cells_for(p.elevon_outboard_y() - p.elevons.inboard_y, 0.6 / r),
-        2,
-        1,
-        2,
+    let wing_segments = [
+        (2, Spread::Mild),
+        (
+            cells_for(p.elevon_outboard_y() - p.elevons.inboard_y, 0.6 / r),
+            Spread::Mild,
+        ),
+        (2, Spread::Mild),
+        (1, Spread::Mild),
+        ((2.0 * r).ceil() as usize, Spread::End),
     ];
-    let fus_y = clustered(&fus_knots, &fus_counts);
-    let mut wing_y = clustered(&wing_knots, &wing_counts);
+    let fus_y = clustered(&fus_knots, &fus_segments);
+    let mut wing_y = clustered(&wing_knots, &wing_segments);
     // Fin footprint: exactly two cells, split at the fin centre.
     let fin_j = index_of(&wing_y, fin_in);
     wing_y.insert(fin_j + 1, 0.5 * (fin_in + fin_out));
@@ -582,7 +618,17 @@ pub fn build_horus(
         .iter()
         .map(|y| (y - a_aft) / (s_aft - a_aft))
         .collect();
+    // Ahead of the control surfaces the knots do not matter: blend from an
+    // even spread (edge-clustered on the wing) to the aligned one, so the
+    // narrow forebody gets no needle cells at the knots.
     let n_fus = fus_frac.len() - 1; // last fuselage fraction == first wing fraction
+    let fus_smooth = clustered(&[0.0, 1.0], &[(n_fus, Spread::Mild)]);
+    let n_wing = wing_frac.len() - 1;
+    let wing_smooth = clustered(&[0.0, 1.0], &[(n_wing, Spread::End)]);
+    let align_weight = |x: f64| {
+        let t = ((x - f.full_width_x) / (w.tip_leading_edge_x - f.full_width_x)).clamp(0.0, 1.0);
+        t * t * (3.0 - 2.0 * t)
+    };
     let m = n_fus + wing_frac.len() - 1; // edge index
 
     let mut mesh = SurfaceMesh::default();
@@ -596,10 +642,13 @@ pub fn build_horus(
     for &x in &xs[1..] {
         let a = shape.fuselage_half_width(x);
         let s = shape.edge(x);
-        let ys: Vec<f64> = fus_frac[..n_fus]
+        let wgt = align_weight(x);
+        let fus_t = blend(&fus_smooth, &fus_frac, wgt);
+        let wing_t = blend(&wing_smooth, &wing_frac, wgt);
+        let ys: Vec<f64> = fus_t[..n_fus]
             .iter()
             .map(|t| t * a)
-            .chain(wing_frac.iter().map(|t| a + t * (s - a)))
+            .chain(wing_t.iter().map(|t| a + t * (s - a)))
             .collect();
         let mut up = Vec::with_capacity(m + 1);
         let mut lo = Vec::with_capacity(m + 1);

@@ -6,6 +6,7 @@
 pub mod bodies;
 pub mod deflection;
 pub mod horus;
+pub mod render;
 pub mod surface;
 pub mod user;
 

@@ -56,12 +56,19 @@ impl SurfaceMesh {
     }
 
     /// Appends quad `a b c d` (counter-clockwise seen from outside) as two
-    /// triangles split along the fixed diagonal `a-c`. A fixed diagonal keeps
-    /// opposite sides of thin parts triangulated alike, so stretched seal
-    /// cells of deflected control surfaces cannot cross each other.
+    /// triangles, split along the diagonal that makes the fold convex seen
+    /// from the fluid: a concave fold invites the volume mesher to fill it with
+    /// a flat sliver tetrahedron.
     pub fn push_quad(&mut self, q: [u32; 4], part: u32) {
-        self.push_triangle([q[0], q[1], q[2]], part);
-        self.push_triangle([q[0], q[2], q[3]], part);
+        let p = q.map(|n| self.nodes[n as usize]);
+        let n_abc = normal_scaled([p[0], p[1], p[2]]);
+        if dot(sub(p[3], p[0]), n_abc) <= 0.0 {
+            self.push_triangle([q[0], q[1], q[2]], part);
+            self.push_triangle([q[0], q[2], q[3]], part);
+        } else {
+            self.push_triangle([q[0], q[1], q[3]], part);
+            self.push_triangle([q[1], q[2], q[3]], part);
+        }
     }
 
     /// Corner coordinates of triangle `t`.
