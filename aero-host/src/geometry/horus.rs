@@ -90,6 +90,7 @@ pub struct FuselageParams {
 #[allow(missing_docs)]
 pub struct WingParams {
     pub forebody_edge_y: f64,
+    pub strake_x: f64,
     pub crank_x: f64,
     pub crank_y: f64,
     pub tip_leading_edge_x: f64,
@@ -214,13 +215,14 @@ impl HorusParams {
                 "must exceed fuselage.half_width and the nose radius",
             );
         }
-        if !(f.full_width_x < w.crank_x
+        if !(f.full_width_x <= w.strake_x
+            && w.strake_x < w.crank_x
             && w.crank_x < w.tip_leading_edge_x
             && w.tip_leading_edge_x < f.length)
         {
             return bad(
                 "wing.crank_x",
-                "need full_width_x < crank_x < tip_leading_edge_x < length",
+                "need full_width_x <= strake_x < crank_x < tip_leading_edge_x < length",
             );
         }
         if !(w.forebody_edge_y <= w.crank_y && w.crank_y < w.semi_span) {
@@ -242,13 +244,16 @@ impl HorusParams {
                 "need fuselage.half_width < inboard_y and outboard edge inboard of the fin",
             );
         }
-        let hinge_min = w.tip_leading_edge_x;
-        if f.length - self.elevons.chord <= hinge_min
-            || f.length - self.body_flap.chord <= hinge_min
-        {
+        if f.length - self.elevons.chord <= w.tip_leading_edge_x {
             return bad(
-                "elevons.chord/body_flap.chord",
-                "hinge lines must lie aft of wing.tip_leading_edge_x",
+                "elevons.chord",
+                "the elevon hinge line must lie aft of wing.tip_leading_edge_x",
+            );
+        }
+        if f.length - self.body_flap.chord <= w.strake_x {
+            return bad(
+                "body_flap.chord",
+                "the body-flap hinge line must lie aft of wing.strake_x",
             );
         }
         if !(self.rudders.chord < self.fins.tip_chord
@@ -371,8 +376,10 @@ impl Shape {
         let lerp = |x0: f64, y0: f64, x1: f64, y1: f64| y0 + (y1 - y0) * (x - x0) / (x1 - x0);
         if x <= fx {
             self.forebody_edge.at(x)
+        } else if x <= w.strake_x {
+            w.forebody_edge_y
         } else if x <= w.crank_x {
-            lerp(fx, w.forebody_edge_y, w.crank_x, w.crank_y)
+            lerp(w.strake_x, w.forebody_edge_y, w.crank_x, w.crank_y)
         } else if x <= w.tip_leading_edge_x {
             lerp(w.crank_x, w.crank_y, w.tip_leading_edge_x, w.semi_span)
         } else {
@@ -561,6 +568,7 @@ pub fn build_horus(
         0.0,
         f.nose_part_length,
         f.full_width_x,
+        w.strake_x,
         w.crank_x,
         w.tip_leading_edge_x,
         x_bf,
@@ -625,10 +633,14 @@ pub fn build_horus(
     let fus_smooth = clustered(&[0.0, 1.0], &[(n_fus, Spread::Mild)]);
     let n_wing = wing_frac.len() - 1;
     let wing_smooth = clustered(&[0.0, 1.0], &[(n_wing, Spread::End)]);
-    let align_weight = |x: f64| {
-        let t = ((x - f.full_width_x) / (w.tip_leading_edge_x - f.full_width_x)).clamp(0.0, 1.0);
+    // The wing knots must be exact from the tip leading edge (fins, elevons),
+    // the fuselage knots from the body-flap hinge.
+    let smooth_step = |x: f64, x0: f64, x1: f64| {
+        let t = ((x - x0) / (x1 - x0)).clamp(0.0, 1.0);
         t * t * (3.0 - 2.0 * t)
     };
+    let wing_weight = |x: f64| smooth_step(x, f.full_width_x, w.tip_leading_edge_x);
+    let fus_weight = |x: f64| smooth_step(x, f.full_width_x, w.strake_x);
     let m = n_fus + wing_frac.len() - 1; // edge index
 
     let mut mesh = SurfaceMesh::default();
@@ -642,9 +654,8 @@ pub fn build_horus(
     for &x in &xs[1..] {
         let a = shape.fuselage_half_width(x);
         let s = shape.edge(x);
-        let wgt = align_weight(x);
-        let fus_t = blend(&fus_smooth, &fus_frac, wgt);
-        let wing_t = blend(&wing_smooth, &wing_frac, wgt);
+        let fus_t = blend(&fus_smooth, &fus_frac, fus_weight(x));
+        let wing_t = blend(&wing_smooth, &wing_frac, wing_weight(x));
         let ys: Vec<f64> = fus_t[..n_fus]
             .iter()
             .map(|t| t * a)
