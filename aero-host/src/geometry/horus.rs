@@ -534,6 +534,47 @@ fn blend(smooth: &[f64], aligned: &[f64], w: f64) -> Vec<f64> {
         .collect()
 }
 
+/// Axial stations: the local spacing follows the section half-perimeter
+/// divided by the `m` nodes of a section side (about twice the spanwise
+/// spacing, so forebody cells are not needles), is refined towards the
+/// hinge stations, and is bounded to [0.1, 1.2] m / refinement. Stations are
+/// equidistributed in the integral of 1/spacing inside each knot segment, so
+/// every knot is a station.
+fn axial_stations(shape: &Shape, knots: &[f64], m: usize, r: f64, hinges: &[f64]) -> Vec<f64> {
+    let spacing = |x: f64| {
+        let perimeter = 2.0 * shape.edge(x) + shape.crown.at(x) + shape.keel.at(x);
+        let mut h = (perimeter / m as f64).clamp(0.1 / r, 1.2 / r);
+        for &xh in hinges {
+            h = h.min(0.25 / r + 0.5 * (x - xh).abs());
+        }
+        h
+    };
+    let samples = 400;
+    let mut out = vec![knots[0]];
+    for win in knots.windows(2) {
+        let (a, b) = (win[0], win[1]);
+        let dx = (b - a) / samples as f64;
+        // Cumulative integral of 1/h at the sample points (midpoint rule).
+        let mut cumulative = vec![0.0];
+        for k in 0..samples {
+            let x = a + (k as f64 + 0.5) * dx;
+            cumulative.push(cumulative[k] + dx / spacing(x));
+        }
+        let total = cumulative[samples];
+        let cells = (total.round() as usize).max(1);
+        for c in 1..cells {
+            let target = total * c as f64 / cells as f64;
+            let k = cumulative
+                .partition_point(|&v| v < target)
+                .clamp(1, samples);
+            let frac = (target - cumulative[k - 1]) / (cumulative[k] - cumulative[k - 1]);
+            out.push(a + (k as f64 - 1.0 + frac) * dx);
+        }
+        out.push(b);
+    }
+    out
+}
+
 fn cells_for(length: f64, spacing: f64) -> usize {
     ((length / spacing).ceil() as usize).max(2)
 }
@@ -578,19 +619,6 @@ pub fn build_horus(
     ];
     x_knots.sort_by(f64::total_cmp);
     x_knots.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
-    let spacing = 1.2 / r;
-    let x_segments: Vec<(usize, Spread)> = x_knots
-        .windows(2)
-        .enumerate()
-        .map(|(k, win)| {
-            if k == 0 {
-                ((6.0 * r).ceil() as usize, Spread::Mild)
-            } else {
-                (cells_for(win[1] - win[0], spacing), Spread::Mild)
-            }
-        })
-        .collect();
-    let xs = clustered(&x_knots, &x_segments);
 
     // Spanwise fractions from the aft (constant) section: fuselage [0, a] and wing [a, s].
     let a_aft = f.half_width;
@@ -626,22 +654,23 @@ pub fn build_horus(
         .iter()
         .map(|y| (y - a_aft) / (s_aft - a_aft))
         .collect();
-    // Ahead of the control surfaces the knots do not matter: blend from an
-    // even spread (edge-clustered on the wing) to the aligned one, so the
-    // narrow forebody gets no needle cells at the knots.
+    // Ahead of the strake the knots do not matter: blend from a spread over
+    // the whole section (edge-clustered) to the aligned one, so the narrow
+    // forebody gets no needle cells at the knots or in the chine.
     let n_fus = fus_frac.len() - 1; // last fuselage fraction == first wing fraction
-    let fus_smooth = clustered(&[0.0, 1.0], &[(n_fus, Spread::Mild)]);
     let n_wing = wing_frac.len() - 1;
+    let section_smooth = clustered(&[0.0, 1.0], &[(n_fus + n_wing, Spread::End)]);
     let wing_smooth = clustered(&[0.0, 1.0], &[(n_wing, Spread::End)]);
-    // The wing knots must be exact from the tip leading edge (fins, elevons),
-    // the fuselage knots from the body-flap hinge.
     let smooth_step = |x: f64, x0: f64, x1: f64| {
-        let t = ((x - x0) / (x1 - x0)).clamp(0.0, 1.0);
+        let t = ((x - x0) / (x1 - x0).max(1e-9)).clamp(0.0, 1.0);
         t * t * (3.0 - 2.0 * t)
     };
-    let wing_weight = |x: f64| smooth_step(x, f.full_width_x, w.tip_leading_edge_x);
-    let fus_weight = |x: f64| smooth_step(x, f.full_width_x, w.strake_x);
+    // Forebody -> fuselage/wing split by the strake start; wing knots blend in
+    // until the tip leading edge, where fins and elevons need them exactly.
+    let split_weight = |x: f64| smooth_step(x, f.full_width_x, w.strake_x);
+    let wing_weight = |x: f64| smooth_step(x, w.strake_x, w.tip_leading_edge_x);
     let m = n_fus + wing_frac.len() - 1; // edge index
+    let xs = axial_stations(&shape, &x_knots, m, r, &[x_bf, x_el, x_rud]);
 
     let mut mesh = SurfaceMesh::default();
     mesh.symmetry_planes_y.push(0.0);
@@ -654,13 +683,14 @@ pub fn build_horus(
     for &x in &xs[1..] {
         let a = shape.fuselage_half_width(x);
         let s = shape.edge(x);
-        let fus_t = blend(&fus_smooth, &fus_frac, fus_weight(x));
         let wing_t = blend(&wing_smooth, &wing_frac, wing_weight(x));
-        let ys: Vec<f64> = fus_t[..n_fus]
+        let split: Vec<f64> = fus_frac[..n_fus]
             .iter()
             .map(|t| t * a)
             .chain(wing_t.iter().map(|t| a + t * (s - a)))
             .collect();
+        let whole: Vec<f64> = section_smooth.iter().map(|t| t * s).collect();
+        let ys = blend(&whole, &split, split_weight(x));
         let mut up = Vec::with_capacity(m + 1);
         let mut lo = Vec::with_capacity(m + 1);
         for (j, &y) in ys.iter().enumerate() {
@@ -686,6 +716,26 @@ pub fn build_horus(
     let j_e0 = n_fus + index_of(&wing_y, p.elevons.inboard_y);
     let j_e1 = n_fus + index_of(&wing_y, p.elevon_outboard_y());
     let j_fin = n_fus + fin_j;
+    // Wing cells lie outboard of the fuselage side a(x) (by their centre).
+    let is_wing: Vec<Vec<bool>> = (0..n)
+        .map(|i| {
+            (0..m)
+                .map(|j| {
+                    let corners = [
+                        upper[i][j],
+                        upper[i + 1][j],
+                        upper[i + 1][j + 1],
+                        upper[i][j + 1],
+                    ];
+                    let (x, y) = corners.iter().fold((0.0, 0.0), |(sx, sy), &c| {
+                        let p = mesh.nodes[c as usize];
+                        (sx + 0.25 * p[0], sy + 0.25 * p[1])
+                    });
+                    y > shape.fuselage_half_width(x)
+                })
+                .collect()
+        })
+        .collect();
     let part_of = |i: usize, j: usize, is_upper: bool| -> u32 {
         let x_mid = 0.5 * (xs[i] + xs[i + 1]);
         if i >= i_el && (j_e0..j_e1).contains(&j) {
@@ -694,7 +744,7 @@ pub fn build_horus(
             parts.body_flap
         } else if x_mid < f.nose_part_length {
             parts.nose
-        } else if j >= n_fus {
+        } else if is_wing[i][j] {
             parts.wing
         } else {
             parts.fuselage

@@ -7,7 +7,7 @@ use crate::geometry::deflection::apply_deflections;
 use crate::geometry::surface::{triangle_area, SurfaceMesh};
 use crate::geometry::{
     build_surface, Deflections, GeometryError, GeometryKind, GeometrySpec, ReferenceQuantities,
-    Resolution,
+    Resolution, Symmetry,
 };
 use crate::mesh::checks::{check_surface, check_volume, Defect, VolumeQuality};
 use crate::mesh::gmsh::{read_volume_msh, run_gmsh, write_geo, Domain, GmshError, VolumeSizing};
@@ -125,6 +125,56 @@ pub struct MeshRequest {
     pub domain: Domain,
 }
 
+impl MeshRequest {
+    /// Builds a request from command-line style inputs: an optional geometry
+    /// file (`None` = built-in HORUS-2B), a `--deflect` string (degrees,
+    /// `body_flap=-20,elevon_left=5`, may be empty), a `--level` name, whether
+    /// the full model is wanted (default half), and an optional free-stream
+    /// Mach number (> 1 selects the tighter shock-enclosing domain).
+    pub fn from_args(
+        geometry: Option<&Path>,
+        deflect_deg: &str,
+        level: &str,
+        full_model: bool,
+        supersonic_mach: Option<f64>,
+    ) -> Result<Self, MeshError> {
+        let symmetry = if full_model {
+            Symmetry::Full
+        } else {
+            Symmetry::Half
+        };
+        let geometry = match geometry {
+            Some(path) => GeometrySpec::from_file(path, symmetry)?,
+            None => GeometrySpec::default_horus(symmetry),
+        };
+        let domain = match supersonic_mach {
+            Some(mach) if mach > 1.0 => Domain::Supersonic { mach },
+            _ => Domain::Subsonic,
+        };
+        Ok(Self {
+            geometry,
+            deflections: Deflections::parse_deg(deflect_deg)?,
+            level: MeshLevel::parse(level)?,
+            domain,
+        })
+    }
+}
+
+/// HORUS-specific geometry numbers: the parameters and what the mesh measures.
+#[derive(Debug, Clone, Serialize)]
+pub struct HorusSummary {
+    /// Planform area from the parameters (integral of the planform edge), m^2.
+    pub planform_area_parametric: f64,
+    /// Overall length parameter, m.
+    pub length: f64,
+    /// Span parameter (2 x semi-span), m.
+    pub span: f64,
+    /// Body-flap planform area from the parameters, m^2.
+    pub body_flap_area: f64,
+    /// Area of one elevon from the parameters, m^2.
+    pub elevon_area_each: f64,
+}
+
 /// Per-patch statistics.
 #[derive(Debug, Clone, Serialize)]
 pub struct PatchStats {
@@ -169,6 +219,8 @@ pub struct MeshReport {
     pub planform_area: f64,
     /// Reference quantities of the geometry.
     pub reference: ReferenceQuantities,
+    /// HORUS parameters summary (absent for other bodies).
+    pub horus: Option<HorusSummary>,
     /// Patch statistics.
     pub patches: Vec<PatchStats>,
     /// Volume quality.
@@ -369,6 +421,7 @@ pub fn run_mesh_job(request: &MeshRequest, out_dir: &Path) -> Result<MeshReport,
         fluid_volume: volume_check.quality.volume,
         planform_area: surface.planform_area(),
         reference: request.geometry.reference(),
+        horus: horus_summary(&request.geometry),
         patches,
         quality: volume_check.quality,
         warnings,
@@ -383,6 +436,19 @@ pub fn run_mesh_job(request: &MeshRequest, out_dir: &Path) -> Result<MeshReport,
     })?;
     write_atomically(&json_out, json.as_bytes()).map_err(io_err(&json_out))?;
     Ok(report)
+}
+
+fn horus_summary(spec: &GeometrySpec) -> Option<HorusSummary> {
+    let GeometryKind::Horus(p) = &spec.kind else {
+        return None;
+    };
+    Some(HorusSummary {
+        planform_area_parametric: p.planform_area(),
+        length: p.fuselage.length,
+        span: 2.0 * p.wing.semi_span,
+        body_flap_area: p.body_flap.chord * p.body_flap.span,
+        elevon_area_each: p.elevons.area_each,
+    })
 }
 
 /// VTU of a volume mesh: tetrahedra then boundary triangles; cell data
