@@ -1,7 +1,8 @@
 //! User surfaces: STL (ASCII with one `solid <part>` block per part, or
 //! binary as one part `wall`) and gmsh MSH 4.1 surface meshes whose physical
 //! surface groups name the parts. Coincident STL vertices are merged. A
-//! surface whose only open edges lie on y = 0 is treated as a half model.
+//! surface whose only open edges lie on y = 0 is treated as a half model; an
+//! inward-oriented surface is flipped outward.
 
 use super::surface::SurfaceMesh;
 use super::GeometryError;
@@ -32,6 +33,11 @@ pub fn read_user_surface(path: &Path) -> Result<SurfaceMesh, GeometryError> {
     };
     if open_edges_only_on_y0(&mesh) {
         mesh.symmetry_planes_y.push(0.0);
+    }
+    // Exporters disagree on the normal direction: a consistently but inward
+    // oriented surface is turned outward (inconsistent ones are left for the checks).
+    if mesh.enclosed_volume() < 0.0 {
+        mesh.triangles.iter_mut().for_each(|t| t.swap(1, 2));
     }
     Ok(mesh)
 }
