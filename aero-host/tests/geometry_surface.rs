@@ -223,9 +223,6 @@ fn deflection_moves_exactly_the_tagged_part_rigidly_and_stays_watertight() {
                     dist(after, expected) < 1e-12,
                     "{name}: node {n} not rigidly rotated"
                 );
-                assert!(
-                    dist(after, before) > 0.0 || dist(before, control.hinge_point) < 1e-9 || true
-                );
             } else {
                 assert_eq!(before, after, "{name}: node {n} outside the part moved");
             }

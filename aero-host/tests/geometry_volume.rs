@@ -128,6 +128,8 @@ fn horus_half_model_coarse_job_writes_mesh_vtu_and_stats() {
         "HORUS half coarse: {} nodes, {} tets, {:.1} s total ({:.1} s gmsh), min dihedral {:.2} deg",
         report.nodes, report.tetrahedra, report.total_seconds, report.gmsh_seconds, report.quality.min_dihedral_deg
     );
+    let json = std::fs::read_to_string(out.join("mesh_stats.json")).unwrap();
+    eprintln!("{json}");
     let _ = std::fs::remove_dir_all(&out);
 }
 
@@ -159,4 +161,26 @@ fn horus_half_model_all_levels_timing() {
         );
         let _ = std::fs::remove_dir_all(&out);
     }
+}
+
+/// Writes a small sphere job to $STAB_VTU_CHECK_DIR for an external reader
+/// check (meshio / ParaView); does nothing unless that variable is set.
+#[test]
+fn sphere_job_for_external_vtu_check() {
+    let Ok(dir) = std::env::var("STAB_VTU_CHECK_DIR") else {
+        return;
+    };
+    if !gmsh_or_skip("sphere_job_for_external_vtu_check") {
+        return;
+    }
+    let request = MeshRequest {
+        geometry: GeometrySpec {
+            kind: GeometryKind::Body(BodySpec::Sphere { radius: 1.0 }),
+            symmetry: Symmetry::Half,
+        },
+        deflections: Deflections::none(),
+        level: MeshLevel::Coarse,
+        domain: Domain::Supersonic { mach: 2.0 },
+    };
+    run_mesh_job(&request, std::path::Path::new(&dir)).unwrap();
 }

@@ -232,7 +232,7 @@ impl HorusParams {
             );
         }
         let (fin_in, _) = self.fin_faces_y();
-        if !(self.body_flap.span / 2.0 < f.half_width) {
+        if self.body_flap.span / 2.0 >= f.half_width {
             return bad(
                 "body_flap.span",
                 "half span must be inside fuselage.half_width",
@@ -878,8 +878,8 @@ fn build_fin(
     // rear centre, outboard side forward, front centre.
     // Each entry: (root node, station index, side: -1 inboard, 0 centre, +1 outboard, is_front).
     let mut loop_nodes: Vec<(u32, usize, i32, bool)> = Vec::new();
-    for i in fin.i0..=fin.n {
-        loop_nodes.push((upper[i][j], i, -1, false));
+    for (i, row) in upper.iter().enumerate().take(fin.n + 1).skip(fin.i0) {
+        loop_nodes.push((row[j], i, -1, false));
     }
     loop_nodes.push((upper[fin.n][j + 1], fin.n, 0, false));
     for i in (fin.i0..=fin.n).rev() {

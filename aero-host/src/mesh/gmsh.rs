@@ -250,7 +250,7 @@ pub fn write_geo(surface: &SurfaceMesh, sizing: &VolumeSizing) -> Result<String,
     let far_size = sizing.far_size_fraction * length;
     let edges = wall_edges(surface);
     let mut node_size = vec![0.0f64; surface.nodes.len()];
-    for (&(a, b), _) in &edges {
+    for &(a, b) in edges.keys() {
         let l = dist(surface.nodes[a as usize], surface.nodes[b as usize]);
         node_size[a as usize] = node_size[a as usize].max(l);
         node_size[b as usize] = node_size[b as usize].max(l);
@@ -560,8 +560,8 @@ pub fn read_volume_msh(bytes: &[u8], path: &Path) -> Result<VolumeMesh, GmshErro
             (3, mshio::ElementType::Tet4) => {
                 for el in &block.elements {
                     let mut t = [0u32; 4];
-                    for k in 0..4 {
-                        t[k] = node_of(&mut mesh, el.nodes[k])?;
+                    for (slot, &tag) in t.iter_mut().zip(&el.nodes) {
+                        *slot = node_of(&mut mesh, tag)?;
                     }
                     let p = t.map(|n| mesh.nodes[n as usize]);
                     if tet_volume(p) < 0.0 {
@@ -591,8 +591,8 @@ pub fn read_volume_msh(bytes: &[u8], path: &Path) -> Result<VolumeMesh, GmshErro
                 });
                 for el in &block.elements {
                     let mut f = [0u32; 3];
-                    for k in 0..3 {
-                        f[k] = node_of(&mut mesh, el.nodes[k])?;
+                    for (slot, &tag) in f.iter_mut().zip(&el.nodes) {
+                        *slot = node_of(&mut mesh, tag)?;
                     }
                     raw_faces.push((f, patch));
                 }
