@@ -184,3 +184,39 @@ fn sphere_job_for_external_vtu_check() {
     };
     run_mesh_job(&request, std::path::Path::new(&dir)).unwrap();
 }
+
+#[test]
+fn horus_full_model_with_asymmetric_deflections_meshes_cleanly() {
+    if !gmsh_or_skip("horus_full_model_with_asymmetric_deflections_meshes_cleanly") {
+        return;
+    }
+    let spec = GeometrySpec::default_horus(Symmetry::Full);
+    let deflections =
+        Deflections::parse_deg("elevon_left=5,elevon_right=-5,rudder_left=5").unwrap();
+    let surface = build_checked_surface(&spec, &deflections, MeshLevel::Coarse).unwrap();
+    let mesh =
+        generate_volume_mesh_in(&spec, &deflections, MeshLevel::Coarse, Domain::Subsonic).unwrap();
+    let check = check_volume(&mesh);
+    assert!(!check.fatal());
+    // No symmetry plane in a full model; both sides' parts are tagged.
+    assert!(mesh
+        .patches
+        .iter()
+        .all(|p| p.kind != BoundaryKind::Symmetry));
+    for name in [
+        "elevon_left",
+        "elevon_right",
+        "rudder_left",
+        "rudder_right",
+        "fin_left",
+        "fin_right",
+    ] {
+        assert!(
+            mesh.patches.iter().any(|p| p.name == name),
+            "{name} missing"
+        );
+    }
+    // The wall passes through gmsh unchanged (round-off).
+    let a = wall_area(&mesh);
+    assert!((a - surface.area()).abs() < 1e-9 * a);
+}

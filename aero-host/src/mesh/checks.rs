@@ -553,3 +553,90 @@ pub fn tet_faces(t: [u32; 4]) -> [[u32; 3]; 4] {
         [t[0], t[2], t[1]],
     ]
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mesh::{BoundaryFace, BoundaryKind, BoundaryPatch};
+
+    /// One positive unit tetrahedron with its four faces tagged as far field.
+    fn single_tet() -> VolumeMesh {
+        let tet = [0, 1, 2, 3];
+        VolumeMesh {
+            nodes: vec![
+                [0.0, 0.0, 0.0],
+                [1.0, 0.0, 0.0],
+                [0.0, 1.0, 0.0],
+                [0.0, 0.0, 1.0],
+            ],
+            tetrahedra: vec![tet],
+            boundary_faces: tet_faces(tet)
+                .iter()
+                .map(|&nodes| BoundaryFace { nodes, patch: 0 })
+                .collect(),
+            patches: vec![BoundaryPatch {
+                name: "farfield".into(),
+                kind: BoundaryKind::FarField,
+            }],
+        }
+    }
+
+    #[test]
+    fn clean_tetrahedron_has_no_defects_and_exact_quality() {
+        let c = check_volume(&single_tet());
+        assert!(c.defects.is_empty(), "{:?}", c.defects);
+        // Reference: the corner tetrahedron has volume 1/6, dihedral angles 90 deg
+        // (three edges at the origin) and acos(1/sqrt(3)) = 54.7356 deg (others).
+        assert!((c.quality.volume - 1.0 / 6.0).abs() < 1e-15);
+        assert!((c.quality.max_dihedral_deg - 90.0).abs() < 1e-9);
+        assert!(
+            (c.quality.min_dihedral_deg - (1.0f64 / 3.0f64.sqrt()).acos().to_degrees()).abs()
+                < 1e-9
+        );
+    }
+
+    #[test]
+    fn regular_tetrahedron_has_aspect_ratio_one() {
+        let p = [
+            [1.0, 1.0, 1.0],
+            [1.0, -1.0, -1.0],
+            [-1.0, 1.0, -1.0],
+            [-1.0, -1.0, 1.0],
+        ];
+        let (min_a, max_a, aspect) = tet_shape(p);
+        // Regular tetrahedron: all dihedral angles acos(1/3) = 70.53 deg, R = 3 r.
+        let expected = (1.0f64 / 3.0).acos();
+        assert!((min_a - expected).abs() < 1e-12 && (max_a - expected).abs() < 1e-12);
+        assert!((aspect - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn seeded_volume_defects_are_caught() {
+        let mut inverted = single_tet();
+        inverted.tetrahedra[0].swap(0, 1);
+        assert!(check_volume(&inverted)
+            .defects
+            .iter()
+            .any(|d| matches!(d, Defect::InvertedElement { element: 0, .. })));
+        let mut open = single_tet();
+        open.boundary_faces.pop();
+        assert!(check_volume(&open)
+            .defects
+            .iter()
+            .any(|d| matches!(d, Defect::UntaggedBoundaryFace { .. })));
+        let mut orphan = single_tet();
+        orphan.nodes.push([5.0, 5.0, 5.0]);
+        let c = check_volume(&orphan);
+        assert!(c
+            .defects
+            .iter()
+            .any(|d| matches!(d, Defect::OrphanNode { node: 4, .. })));
+        assert!(!c.fatal(), "an orphan node is a warning only");
+        let mut flat = single_tet();
+        flat.nodes[3] = [0.3, 0.3, 0.0];
+        assert!(check_volume(&flat)
+            .defects
+            .iter()
+            .any(|d| matches!(d, Defect::DegenerateElement { element: 0, .. })));
+    }
+}
