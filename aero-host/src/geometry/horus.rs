@@ -625,7 +625,14 @@ pub fn build_horus(
     let s_aft = w.semi_span;
     let (fin_in, fin_out) = p.fin_faces_y();
     let fus_knots = [0.0, p.body_flap.span / 2.0, a_aft];
-    let fus_segments = [((5.0 * r).ceil() as usize, Spread::Mild), (2, Spread::Mild)];
+    // Narrow gaps between knots (body-flap edge to fuselage side, fuselage side
+    // to elevon) get as few cells as their width allows: each extra cell there
+    // is a needle along the 0.5-1 m axial spacing.
+    let gap_cells = |width: f64| ((width / (0.3 / r)).round() as usize).max(1);
+    let fus_segments = [
+        ((5.0 * r).ceil() as usize, Spread::Mild),
+        (gap_cells(a_aft - p.body_flap.span / 2.0), Spread::Mild),
+    ];
     let wing_knots = [
         a_aft,
         p.elevons.inboard_y,
@@ -635,12 +642,12 @@ pub fn build_horus(
         s_aft,
     ];
     let wing_segments = [
-        (2, Spread::Mild),
+        (gap_cells(p.elevons.inboard_y - a_aft), Spread::Mild),
         (
             cells_for(p.elevon_outboard_y() - p.elevons.inboard_y, 0.6 / r),
             Spread::Mild,
         ),
-        (2, Spread::Mild),
+        (gap_cells(fin_in - p.elevon_outboard_y()), Spread::Mild),
         (1, Spread::Mild),
         ((2.0 * r).ceil() as usize, Spread::End),
     ];
