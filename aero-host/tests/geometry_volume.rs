@@ -220,3 +220,42 @@ fn horus_full_model_with_asymmetric_deflections_meshes_cleanly() {
     let a = wall_area(&mesh);
     assert!((a - surface.area()).abs() < 1e-9 * a);
 }
+
+#[test]
+fn wedge_slab_between_two_symmetry_planes_meshes_with_exact_volume() {
+    if !gmsh_or_skip("wedge_slab_between_two_symmetry_planes_meshes_with_exact_volume") {
+        return;
+    }
+    let (half_angle_deg, length, width) = (10.0f64, 1.0, 0.1);
+    let spec = GeometrySpec {
+        kind: GeometryKind::Body(BodySpec::Wedge {
+            half_angle_deg,
+            length,
+            width,
+        }),
+        symmetry: Symmetry::Half,
+    };
+    let mesh = generate_volume_mesh_in(
+        &spec,
+        &Deflections::none(),
+        MeshLevel::Coarse,
+        Domain::Supersonic { mach: 2.5 },
+    )
+    .unwrap();
+    let check = check_volume(&mesh);
+    assert!(!check.fatal());
+    let (lo, hi) = aero_host::geometry::surface::bounding_box(&mesh.nodes);
+    // The slab spans exactly the body's two planes.
+    assert_eq!((lo[1], hi[1]), (0.0, width));
+    // Reference: box volume minus the wedge prism (triangle L x L tan(theta), times width), exact
+    // for the polygonal profile: round-off tolerance.
+    let wedge = length * length * half_angle_deg.to_radians().tan() * width;
+    let box_volume = (hi[0] - lo[0]) * width * (hi[2] - lo[2]);
+    assert!((check.quality.volume - (box_volume - wedge)).abs() < 1e-9 * box_volume);
+    let symmetry_faces = mesh
+        .boundary_faces
+        .iter()
+        .filter(|f| mesh.patches[f.patch as usize].kind == BoundaryKind::Symmetry)
+        .count();
+    assert!(symmetry_faces > 0);
+}
