@@ -79,6 +79,32 @@ fn sphere_volume_mesh_is_valid_and_keeps_the_wall() {
             "min dihedral {}",
             check.quality.min_dihedral_deg
         );
+        // Boundary faces point out of the fluid: into the sphere (centre (R, 0, 0))
+        // on the wall, away from the box centre on the outer faces.
+        let box_centre = [0, 1, 2].map(|k| 0.5 * (lo[k] + hi[k]));
+        for f in &mesh.boundary_faces {
+            let p = f.nodes.map(|n| mesh.nodes[n as usize]);
+            let n = aero_host::geometry::surface::normal_scaled(p);
+            let c = [0, 1, 2].map(|k| (p[0][k] + p[1][k] + p[2][k]) / 3.0);
+            let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+            let outward = match mesh.patches[f.patch as usize].kind {
+                BoundaryKind::Wall => dot(n, [radius - c[0], -c[1], -c[2]]),
+                _ => dot(
+                    n,
+                    [
+                        c[0] - box_centre[0],
+                        c[1] - box_centre[1],
+                        c[2] - box_centre[2],
+                    ],
+                ),
+            };
+            assert!(
+                outward > 0.0,
+                "face {:?} of {} points into the fluid",
+                f.nodes,
+                mesh.patches[f.patch as usize].name
+            );
+        }
         let kinds: Vec<_> = mesh.patches.iter().map(|p| p.kind).collect();
         assert!(
             kinds.contains(&BoundaryKind::SupersonicInflow) && kinds.contains(&BoundaryKind::Wall)
