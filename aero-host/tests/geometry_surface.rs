@@ -338,3 +338,24 @@ fn default_file_parses_and_names_bad_fields() {
         .to_string();
     assert!(err.contains("nose_radus"), "{err}");
 }
+
+#[test]
+fn inconsistent_parameters_are_rejected_with_the_field_name() {
+    let base = aero_host::geometry::horus::DEFAULT_TOML;
+    for (from, to, field) in [
+        ("crank_x = 19.0", "crank_x = 24.0", "crank_x"),
+        ("chord = 1.5 ", "chord = 3.0 ", "elevons.chord"),
+        ("top_z = 3.5", "top_z = -1.0", "fins"),
+        (
+            "nose_radius = 0.8",
+            "nose_radius = -0.8",
+            "fuselage.nose_radius",
+        ),
+    ] {
+        assert!(base.contains(from), "{from}");
+        let err = HorusParams::from_toml(&base.replacen(from, to, 1), "h.toml")
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains(field), "{to}: {err}");
+    }
+}

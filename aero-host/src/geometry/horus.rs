@@ -273,10 +273,10 @@ impl HorusParams {
                 "need 0 < lower < upper < 1",
             );
         }
-        if !(self.fins.inset > 0.0 && self.fins.top_z > f.crown_height * 0.0 + 0.5) {
+        if !(self.fins.inset > 0.0 && self.fins.top_z > self.wing.plane_z + 0.5) {
             return bad(
                 "fins.inset/top_z",
-                "inset must be positive and the fin top above the wing",
+                "inset must be positive and the fin top at least 0.5 m above the wing plane",
             );
         }
         Ok(())
