@@ -157,3 +157,24 @@ fn gmsh_surface_mesh_with_physical_groups_is_read_with_part_names() {
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn bundled_body_files_parse_and_build_watertight() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("data/bodies");
+    let mut count = 0;
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        let spec = GeometrySpec::from_file(&path, Symmetry::Half).unwrap();
+        let body = aero_host::geometry::build_surface(&spec, aero_host::geometry::Resolution(1.0))
+            .unwrap();
+        let c = check_surface(&body.surface);
+        assert!(
+            !c.fatal(),
+            "{}: {:?}",
+            path.display(),
+            &c.defects[..c.defects.len().min(3)]
+        );
+        count += 1;
+    }
+    assert_eq!(count, 7);
+}
