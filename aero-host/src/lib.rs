@@ -23,3 +23,4 @@ pub mod surface;
 pub mod sweep;
 pub mod tables;
 pub mod trajectory;
+pub mod vtu;

@@ -1,5 +1,9 @@
 //! Volume meshes: the plain data passed from the mesher to the solvers, plus
 //! generation (gmsh), reading (MSH 4.1), checks and ParaView output.
 
+pub mod checks;
+pub mod gmsh;
+pub mod job;
 pub mod types;
+pub use job::{generate_volume_mesh, run_mesh_job, MeshError, MeshLevel, MeshReport, MeshRequest};
 pub use types::*;
