@@ -9,16 +9,17 @@
 //! geometry -> mesh -> euler -> boundary_layer -> forces -> derivatives -> tables.
 //! The CLI (`main.rs`, `cli`) is a thin layer over these modules.
 
+pub mod boundary_layer;
 pub mod cli;
+pub mod derivatives;
+pub mod euler;
+pub mod exact;
+pub mod forces;
 pub mod geometry;
 pub mod mesh;
-pub mod euler;
-pub mod boundary_layer;
-pub mod forces;
 pub mod plan;
-pub mod sweep;
-pub mod derivatives;
-pub mod tables;
-pub mod report;
 pub mod point;
+pub mod report;
 pub mod surface;
+pub mod sweep;
+pub mod tables;

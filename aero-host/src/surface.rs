@@ -14,7 +14,10 @@ pub struct GasModel {
 
 impl Default for GasModel {
     fn default() -> Self {
-        Self { gamma: 1.4, gas_constant: 287.052_87 }
+        Self {
+            gamma: 1.4,
+            gas_constant: 287.052_87,
+        }
     }
 }
 

@@ -1,1 +1,0 @@
-//! euler (in progress).

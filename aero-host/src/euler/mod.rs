@@ -1,0 +1,200 @@
+//! Steady inviscid flow on unstructured tetrahedral meshes.
+//!
+//! Vertex-centred finite volumes on the median dual, edge based (see
+//! [`dual`]); Roe, HLLC or AUSM+-up fluxes ([`flux`]); second order by MUSCL
+//! reconstruction of primitive variables with least-squares gradients and a
+//! Venkatakrishnan or Barth-Jespersen limiter ([`gradient`]), after a
+//! first-order start; implicit (DP-LUR) or explicit pseudo-time marching
+//! with local time steps and CFL ramping ([`time`]); automatic convergence
+//! ([`monitor`]). The method and its verification are described in
+//! `docs/euler.md`.
+
+pub mod boundary;
+pub mod dual;
+pub mod flux;
+pub mod gas;
+pub mod gradient;
+pub mod monitor;
+pub mod output;
+pub mod residual;
+mod solver;
+pub mod time;
+
+pub use dual::{DualMesh, DualMeshError};
+pub use flux::FluxScheme;
+pub use gas::Freestream;
+pub use gradient::Limiter;
+pub use monitor::{ConvergenceHistory, ConvergenceReason, ConvergenceSettings, IterationReport};
+pub use solver::solve;
+pub use time::TimeIntegration;
+
+use crate::forces::{ForceBreakdown, ForceReference};
+use crate::surface::SurfaceFlow;
+use serde::{Deserialize, Serialize};
+use thiserror::Error;
+
+/// CFL schedule: geometric ramp from `initial` to `max`, multiplied by
+/// `backoff` after a failed update; below `min` the run stops.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct CflSettings {
+    /// First CFL number.
+    pub initial: f64,
+    /// Largest CFL number.
+    pub max: f64,
+    /// Factor per iteration.
+    pub growth: f64,
+    /// Factor after a failed update (< 1).
+    pub backoff: f64,
+    /// Smallest CFL number before giving up.
+    pub min: f64,
+}
+
+impl Default for CflSettings {
+    fn default() -> Self {
+        CflSettings {
+            initial: 2.0,
+            max: 200.0,
+            growth: 1.15,
+            backoff: 0.3,
+            min: 0.05,
+        }
+    }
+}
+
+/// Solver settings.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct EulerSettings {
+    /// Convective flux.
+    pub flux: FluxScheme,
+    /// Second-order reconstruction after the start-up.
+    pub second_order: bool,
+    /// Slope limiter.
+    pub limiter: Limiter,
+    /// Iterations at first order before switching to second order.
+    pub first_order_iterations: usize,
+    /// Or switch earlier once the residual dropped by this many orders.
+    pub first_order_drop_orders: f64,
+    /// Freeze the limiter once the residual dropped by this many orders
+    /// (None: never), which removes limiter ringing from deep convergence.
+    pub freeze_limiter_drop_orders: Option<f64>,
+    /// Pseudo-time scheme.
+    pub time: TimeIntegration,
+    /// CFL schedule.
+    pub cfl: CflSettings,
+    /// Largest relative change of density and pressure per node and update.
+    pub max_relative_change: f64,
+    /// Convergence criteria.
+    pub convergence: ConvergenceSettings,
+    /// Reference quantities for the monitored coefficients and the forces.
+    pub reference: ForceReference,
+    /// Number of rayon threads (None: the global pool).
+    pub threads: Option<usize>,
+}
+
+impl Default for EulerSettings {
+    fn default() -> Self {
+        EulerSettings {
+            flux: FluxScheme::default(),
+            second_order: true,
+            limiter: Limiter::default(),
+            first_order_iterations: 100,
+            first_order_drop_orders: 2.0,
+            freeze_limiter_drop_orders: Some(3.0),
+            time: TimeIntegration::default(),
+            cfl: CflSettings::default(),
+            max_relative_change: 0.2,
+            convergence: ConvergenceSettings::default(),
+            reference: ForceReference {
+                area: 1.0,
+                pitch_length: 1.0,
+                lateral_length: 1.0,
+                moment_point: [0.0; 3],
+            },
+            threads: None,
+        }
+    }
+}
+
+/// Converged flow, dimensional (SI), per mesh node.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct FlowSolution {
+    /// Density, kg/m^3.
+    pub density: Vec<f64>,
+    /// Velocity, m/s, mesh frame.
+    pub velocity: Vec<[f64; 3]>,
+    /// Pressure, Pa.
+    pub pressure: Vec<f64>,
+    /// Local Mach number.
+    pub mach: Vec<f64>,
+    /// Wall solution for the boundary layer and the force integration.
+    pub surface: SurfaceFlow,
+    /// Pressure forces on the wall parts.
+    pub forces: ForceBreakdown,
+    /// Convergence history.
+    pub history: ConvergenceHistory,
+    /// Which criterion ended the run.
+    pub converged_by: ConvergenceReason,
+}
+
+impl FlowSolution {
+    /// The wall solution.
+    pub fn surface_flow(&self) -> &SurfaceFlow {
+        &self.surface
+    }
+}
+
+/// Why a solve failed.
+#[derive(Debug, Error)]
+pub enum EulerError {
+    /// The mesh cannot be used.
+    #[error("invalid mesh: {0}")]
+    Mesh(#[from] DualMeshError),
+    /// A setting is out of range.
+    #[error("setting {field} = {value} is invalid: {reason}")]
+    InvalidSetting {
+        /// Setting name.
+        field: &'static str,
+        /// Its value.
+        value: f64,
+        /// What is required.
+        reason: &'static str,
+    },
+    /// The free stream is invalid.
+    #[error("free stream {field} = {value} is invalid: {reason}")]
+    InvalidFreestream {
+        /// Field name.
+        field: &'static str,
+        /// Its value.
+        value: f64,
+        /// What is required.
+        reason: &'static str,
+    },
+    /// The rayon pool could not be built.
+    #[error("thread pool: {0}")]
+    ThreadPool(String),
+    /// The solution kept diverging although the CFL was backed off.
+    #[error("diverged at iteration {iteration}: {reason} (CFL backed off to {cfl}); history kept")]
+    Diverged {
+        /// Iteration of the last failure.
+        iteration: usize,
+        /// What went wrong (NaN, negative density or pressure).
+        reason: String,
+        /// CFL at the last attempt.
+        cfl: f64,
+        /// History up to the failure.
+        history: Box<ConvergenceHistory>,
+    },
+    /// The iteration limit was reached; the last state is kept.
+    #[error("not converged after {iterations} iterations (residual drop {drop_orders:.2} orders)")]
+    NotConverged {
+        /// Iterations run.
+        iterations: usize,
+        /// Residual drop reached.
+        drop_orders: f64,
+        /// The unconverged solution with its history.
+        solution: Box<FlowSolution>,
+    },
+    /// Force integration failed.
+    #[error("force integration: {0}")]
+    Forces(#[from] crate::forces::ForceError),
+}

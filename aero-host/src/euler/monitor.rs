@@ -1,0 +1,140 @@
+//! Convergence monitor: residual drop and coefficient stabilisation.
+
+use crate::forces::AeroCoefficients;
+use serde::{Deserialize, Serialize};
+
+/// When a run counts as converged. Either criterion that is set suffices;
+/// neither is tested before second order is active and `min_iterations`
+/// have run.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ConvergenceSettings {
+    /// Required drop of the density residual below its maximum, in orders
+    /// of magnitude (None: not used).
+    pub residual_drop_orders: Option<f64>,
+    /// Window length (iterations) of the coefficient test.
+    pub coefficient_window: usize,
+    /// Largest max-min spread of C_L, C_D and C_m over the window (None: not
+    /// used).
+    pub coefficient_tolerance: Option<f64>,
+    /// Iterations before any test.
+    pub min_iterations: usize,
+    /// Iteration limit; reaching it is an error.
+    pub max_iterations: usize,
+}
+
+impl Default for ConvergenceSettings {
+    fn default() -> Self {
+        ConvergenceSettings {
+            residual_drop_orders: Some(5.0),
+            coefficient_window: 50,
+            coefficient_tolerance: Some(1e-5),
+            min_iterations: 20,
+            max_iterations: 3000,
+        }
+    }
+}
+
+/// Per-iteration record passed to the progress callback and kept in the
+/// history.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct IterationReport {
+    /// Iteration number, from 1.
+    pub iteration: usize,
+    /// CFL number used for this iteration's update.
+    pub cfl: f64,
+    /// RMS over nodes of residual / volume for each conserved equation
+    /// (non-dimensional).
+    pub residual_rms: [f64; 5],
+    /// Orders of magnitude the density residual has dropped below its maximum.
+    pub residual_drop_orders: f64,
+    /// Wall-force coefficients of the current state.
+    pub coefficients: AeroCoefficients,
+    /// Whether the residual used second-order reconstruction.
+    pub second_order: bool,
+    /// Seconds since the start of the solve.
+    pub elapsed_seconds: f64,
+}
+
+/// Why a run stopped successfully.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ConvergenceReason {
+    /// The residual dropped by the requested orders.
+    ResidualDrop,
+    /// C_L, C_D and C_m stayed within tolerance over the window.
+    CoefficientsStable,
+}
+
+/// Full record of a run.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct ConvergenceHistory {
+    /// One report per iteration.
+    pub reports: Vec<IterationReport>,
+    /// Notable events (order switch, CFL back-off), with iteration numbers.
+    pub events: Vec<String>,
+}
+
+/// Tracks the residual maximum and the coefficient window.
+#[derive(Debug, Clone)]
+pub struct Monitor {
+    settings: ConvergenceSettings,
+    max_residual: f64,
+    second_order_since: Option<usize>,
+}
+
+impl Monitor {
+    /// New monitor.
+    pub fn new(settings: ConvergenceSettings) -> Self {
+        Monitor {
+            settings,
+            max_residual: 0.0,
+            second_order_since: None,
+        }
+    }
+
+    /// Drop in orders of a density residual relative to the maximum so far.
+    pub fn drop_orders(&mut self, density_residual: f64) -> f64 {
+        self.max_residual = self.max_residual.max(density_residual);
+        (self.max_residual / density_residual.max(f64::MIN_POSITIVE)).log10()
+    }
+
+    /// Checks convergence after `report` was appended to `history`.
+    pub fn check(&mut self, history: &ConvergenceHistory) -> Option<ConvergenceReason> {
+        let report = history.reports.last()?;
+        if report.second_order && self.second_order_since.is_none() {
+            self.second_order_since = Some(report.iteration);
+        }
+        let since = self.second_order_since?;
+        if report.iteration < self.settings.min_iterations {
+            return None;
+        }
+        if let Some(orders) = self.settings.residual_drop_orders {
+            if report.residual_drop_orders >= orders {
+                return Some(ConvergenceReason::ResidualDrop);
+            }
+        }
+        let window = self.settings.coefficient_window.max(2);
+        if let Some(tolerance) = self.settings.coefficient_tolerance {
+            if report.iteration + 1 >= since + window && history.reports.len() >= window {
+                let recent = &history.reports[history.reports.len() - window..];
+                let spread = |f: fn(&AeroCoefficients) -> f64| {
+                    let (lo, hi) =
+                        recent
+                            .iter()
+                            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), r| {
+                                let v = f(&r.coefficients);
+                                (lo.min(v), hi.max(v))
+                            });
+                    hi - lo
+                };
+                let worst = spread(|c| c.c_l)
+                    .max(spread(|c| c.c_d))
+                    .max(spread(|c| c.c_m));
+                if worst <= tolerance {
+                    return Some(ConvergenceReason::CoefficientsStable);
+                }
+            }
+        }
+        None
+    }
+}

@@ -1,0 +1,222 @@
+//! Residual assembly: edge fluxes in parallel into an edge array, boundary
+//! fluxes into a boundary-vertex array, then a per-node gather in a fixed
+//! order. No scatter and no shared accumulators, so the residual is bitwise
+//! independent of the number of threads.
+
+use super::boundary::boundary_flux;
+use super::dual::{dot, sub, DualMesh};
+use super::flux::{numerical_flux, unit_normal, FluxScheme};
+use super::gas::{Gas, Primitive};
+use super::gradient::{limit, Gradient, LeastSquares, Limiter};
+use rayon::prelude::*;
+
+/// Spatial discretisation with its work arrays.
+pub struct Discretisation<'a> {
+    /// The dual mesh.
+    pub dual: &'a DualMesh,
+    /// Gas model.
+    pub gas: Gas,
+    /// Convective flux.
+    pub scheme: FluxScheme,
+    /// Slope limiter.
+    pub limiter: Limiter,
+    /// Non-dimensional free stream.
+    pub free: Primitive,
+    /// Free-stream Mach number (low-Mach scaling of AUSM+-up).
+    pub mach: f64,
+    least_squares: LeastSquares,
+    gradient: Vec<Gradient>,
+    limiter_value: Vec<[f64; 5]>,
+    edge_flux: Vec<[f64; 5]>,
+    /// Spectral radius times area per edge, from the node states.
+    pub edge_spectral: Vec<f64>,
+    boundary_flux: Vec<[f64; 5]>,
+    /// Spectral radius times area per boundary vertex.
+    pub boundary_spectral: Vec<f64>,
+}
+
+/// How the residual is reconstructed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Accuracy {
+    /// Piecewise constant states.
+    FirstOrder,
+    /// MUSCL with fresh limiter values.
+    SecondOrder,
+    /// MUSCL reusing the last limiter values (helps deep convergence).
+    SecondOrderFrozenLimiter,
+}
+
+impl<'a> Discretisation<'a> {
+    /// Allocates the work arrays for `dual`.
+    pub fn new(
+        dual: &'a DualMesh,
+        gas: Gas,
+        scheme: FluxScheme,
+        limiter: Limiter,
+        free: Primitive,
+        mach: f64,
+    ) -> Self {
+        let n = dual.node_count();
+        Discretisation {
+            dual,
+            gas,
+            scheme,
+            limiter,
+            free,
+            mach,
+            least_squares: LeastSquares::new(dual),
+            gradient: vec![[[0.0; 3]; 5]; n],
+            limiter_value: vec![[1.0; 5]; n],
+            edge_flux: vec![[0.0; 5]; dual.edges.len()],
+            edge_spectral: vec![0.0; dual.edges.len()],
+            boundary_flux: vec![[0.0; 5]; dual.boundary.len()],
+            boundary_spectral: vec![0.0; dual.boundary.len()],
+        }
+    }
+
+    /// Net outgoing flux per node (`residual`, so dU/dt = -residual / V)
+    /// and the sum of spectral radii times areas (`spectral`).
+    pub fn evaluate(
+        &mut self,
+        prim: &[Primitive],
+        accuracy: Accuracy,
+        residual: &mut [[f64; 5]],
+        spectral: &mut [f64],
+    ) {
+        let dual = self.dual;
+        let second = accuracy != Accuracy::FirstOrder;
+        if second {
+            self.least_squares.gradients(dual, prim, &mut self.gradient);
+            if accuracy == Accuracy::SecondOrder {
+                limit(
+                    self.limiter,
+                    dual,
+                    prim,
+                    &self.gradient,
+                    &mut self.limiter_value,
+                );
+            }
+        }
+        let gas = self.gas;
+        let scheme = self.scheme;
+        let mach = self.mach;
+        let grad = &self.gradient;
+        let phi = &self.limiter_value;
+        self.edge_flux
+            .par_iter_mut()
+            .zip(self.edge_spectral.par_iter_mut())
+            .enumerate()
+            .for_each(|(e, (flux, lambda))| {
+                let [a, b] = dual.edges[e];
+                let (a, b) = (a as usize, b as usize);
+                let area = dual.edge_area[e];
+                let (wa, wb) = (&prim[a], &prim[b]);
+                let (n, magnitude) = unit_normal(area);
+                let un = 0.5 * (dot(n, [wa[1], wa[2], wa[3]]) + dot(n, [wb[1], wb[2], wb[3]]));
+                let c = 0.5 * (gas.sound_speed(wa) + gas.sound_speed(wb));
+                *lambda = (un.abs() + c) * magnitude;
+                *flux = if second {
+                    let half = sub(dual.nodes[b], dual.nodes[a]).map(|v| 0.5 * v);
+                    let mut left = *wa;
+                    let mut right = *wb;
+                    for k in 0..5 {
+                        left[k] += phi[a][k] * dot(grad[a][k], half);
+                        right[k] -= phi[b][k] * dot(grad[b][k], half);
+                    }
+                    if Gas::is_physical(&left) && Gas::is_physical(&right) {
+                        numerical_flux(scheme, &gas, &left, &right, area, mach)
+                    } else {
+                        numerical_flux(scheme, &gas, wa, wb, area, mach)
+                    }
+                } else {
+                    numerical_flux(scheme, &gas, wa, wb, area, mach)
+                };
+            });
+        let free = self.free;
+        self.boundary_flux
+            .par_iter_mut()
+            .zip(self.boundary_spectral.par_iter_mut())
+            .enumerate()
+            .for_each(|(v, (flux, lambda))| {
+                let bv = &dual.boundary[v];
+                let (f, l) = boundary_flux(&gas, bv.kind, &prim[bv.node as usize], &free, bv.area);
+                *flux = f;
+                *lambda = l;
+            });
+        let edge_flux = &self.edge_flux;
+        let edge_spectral = &self.edge_spectral;
+        let bflux = &self.boundary_flux;
+        let bspec = &self.boundary_spectral;
+        residual
+            .par_iter_mut()
+            .zip(spectral.par_iter_mut())
+            .enumerate()
+            .for_each(|(i, (r, s))| {
+                let mut sum = [0.0; 5];
+                let mut lam = 0.0;
+                for nb in dual.neighbours_of(i) {
+                    let f = &edge_flux[nb.edge as usize];
+                    for k in 0..5 {
+                        sum[k] += nb.sign * f[k];
+                    }
+                    lam += edge_spectral[nb.edge as usize];
+                }
+                for v in dual.boundary_of(i) {
+                    for k in 0..5 {
+                        sum[k] += bflux[v][k];
+                    }
+                    lam += bspec[v];
+                }
+                *r = sum;
+                *s = lam;
+            });
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mesh::structured::ConeSector;
+    use crate::mesh::BoundaryKind;
+
+    // Reference: a uniform flow is an exact steady solution when every
+    // boundary is a far field (free-stream preservation; round-off).
+    #[test]
+    fn free_stream_is_preserved() {
+        let mut mesh = ConeSector {
+            half_angle: 10f64.to_radians(),
+            outer_angle: 35f64.to_radians(),
+            length: 1.0,
+            n_radial: 6,
+            n_polar: 4,
+            n_azimuth: 4,
+        }
+        .mesh()
+        .unwrap();
+        for p in &mut mesh.patches {
+            p.kind = BoundaryKind::FarField;
+        }
+        let dual = DualMesh::new(&mesh).unwrap();
+        let free = [1.0, 1.2, 0.3, -0.2, 1.0 / 1.4];
+        for scheme in [
+            FluxScheme::Roe { entropy_fix: 0.1 },
+            FluxScheme::Hllc,
+            FluxScheme::AusmPlusUp,
+        ] {
+            let mut disc = Discretisation::new(
+                &dual,
+                Gas { gamma: 1.4 },
+                scheme,
+                Limiter::default(),
+                free,
+                1.2,
+            );
+            let prim = vec![free; dual.node_count()];
+            let mut res = vec![[0.0; 5]; prim.len()];
+            let mut spec = vec![0.0; prim.len()];
+            disc.evaluate(&prim, Accuracy::SecondOrder, &mut res, &mut spec);
+            let worst = res.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
+            assert!(worst < 1e-13, "{scheme:?}: {worst}");
+        }
+    }
+}

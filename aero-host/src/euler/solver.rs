@@ -1,0 +1,509 @@
+//! The pseudo-time loop: residual, monitor, update, divergence handling.
+
+use super::dual::{cross, sub, DualMesh};
+use super::gas::{Conserved, Freestream, Gas, Primitive};
+use super::monitor::{ConvergenceHistory, IterationReport, Monitor};
+use super::residual::{Accuracy, Discretisation};
+use super::time::{
+    implicit_update, positivity_relaxation, ImplicitSystem, ImplicitWork, TimeIntegration,
+    RK_STAGES,
+};
+use super::{EulerError, EulerSettings, FlowSolution};
+use crate::forces::{coefficients, integrate_pressure, AeroCoefficients};
+use crate::mesh::{BoundaryKind, VolumeMesh};
+use crate::surface::SurfaceFlow;
+use rayon::prelude::*;
+use std::time::Instant;
+
+/// Chunk size of deterministic reductions: partial sums over fixed chunks,
+/// combined in order, do not depend on the thread count.
+const REDUCTION_CHUNK: usize = 4096;
+
+/// Solves the steady Euler equations on `mesh`.
+///
+/// `progress` is called once per iteration. Returns the converged solution,
+/// or an error that keeps the history (divergence) or the unconverged
+/// solution (iteration limit).
+pub fn solve(
+    mesh: &VolumeMesh,
+    freestream: &Freestream,
+    settings: &EulerSettings,
+    progress: &mut dyn FnMut(&IterationReport),
+) -> Result<FlowSolution, EulerError> {
+    validate(freestream, settings)?;
+    let pool = match settings.threads {
+        Some(threads) => Some(
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .map_err(|e| EulerError::ThreadPool(e.to_string()))?,
+        ),
+        None => None,
+    };
+    let threads = Threads { pool };
+    run(mesh, freestream, settings, progress, &threads)
+}
+
+/// Runs parallel work in the requested pool. The progress callback stays on
+/// the caller's thread, so it need not be `Send`.
+struct Threads {
+    pool: Option<rayon::ThreadPool>,
+}
+
+impl Threads {
+    fn install<R: Send>(&self, work: impl FnOnce() -> R + Send) -> R {
+        match &self.pool {
+            Some(pool) => pool.install(work),
+            None => work(),
+        }
+    }
+}
+
+fn positive(field: &'static str, value: f64) -> Result<(), EulerError> {
+    if value > 0.0 && value.is_finite() {
+        Ok(())
+    } else {
+        Err(EulerError::InvalidSetting {
+            field,
+            value,
+            reason: "must be positive and finite",
+        })
+    }
+}
+
+fn validate(freestream: &Freestream, settings: &EulerSettings) -> Result<(), EulerError> {
+    for (field, value) in [
+        ("mach", freestream.mach),
+        ("pressure", freestream.pressure),
+        ("temperature", freestream.temperature),
+        ("gas_constant", freestream.gas.gas_constant),
+    ] {
+        if !(value > 0.0 && value.is_finite()) {
+            return Err(EulerError::InvalidFreestream {
+                field,
+                value,
+                reason: "must be positive and finite",
+            });
+        }
+    }
+    if !(freestream.gas.gamma > 1.0 && freestream.gas.gamma.is_finite()) {
+        return Err(EulerError::InvalidFreestream {
+            field: "gamma",
+            value: freestream.gas.gamma,
+            reason: "must exceed 1",
+        });
+    }
+    for (field, value) in [("alpha", freestream.alpha), ("beta", freestream.beta)] {
+        if !(value.abs() < std::f64::consts::FRAC_PI_2) {
+            return Err(EulerError::InvalidFreestream {
+                field,
+                value,
+                reason: "must lie within +-90 deg",
+            });
+        }
+    }
+    let c = &settings.cfl;
+    positive("cfl.initial", c.initial)?;
+    positive("cfl.max", c.max)?;
+    positive("cfl.growth", c.growth)?;
+    positive("cfl.min", c.min)?;
+    if !(c.backoff > 0.0 && c.backoff < 1.0) {
+        return Err(EulerError::InvalidSetting {
+            field: "cfl.backoff",
+            value: c.backoff,
+            reason: "must lie in (0, 1)",
+        });
+    }
+    positive("max_relative_change", settings.max_relative_change)?;
+    if let TimeIntegration::Implicit {
+        dissipation_factor, ..
+    } = settings.time
+    {
+        if !(dissipation_factor >= 1.0 && dissipation_factor.is_finite()) {
+            return Err(EulerError::InvalidSetting {
+                field: "time.dissipation_factor",
+                value: dissipation_factor,
+                reason: "must be >= 1",
+            });
+        }
+    }
+    if settings.convergence.max_iterations == 0 {
+        return Err(EulerError::InvalidSetting {
+            field: "convergence.max_iterations",
+            value: 0.0,
+            reason: "must be at least 1",
+        });
+    }
+    if let Some(tol) = settings.convergence.coefficient_tolerance {
+        positive("convergence.coefficient_tolerance", tol)?;
+    }
+    Ok(())
+}
+
+/// RMS of residual / volume per equation, reduced deterministically.
+fn residual_rms(residual: &[[f64; 5]], volume: &[f64]) -> [f64; 5] {
+    let partial: Vec<[f64; 5]> = residual
+        .par_chunks(REDUCTION_CHUNK)
+        .zip(volume.par_chunks(REDUCTION_CHUNK))
+        .map(|(r, v)| {
+            let mut s = [0.0; 5];
+            for (ri, vi) in r.iter().zip(v) {
+                for k in 0..5 {
+                    let x = ri[k] / vi;
+                    s[k] += x * x;
+                }
+            }
+            s
+        })
+        .collect();
+    let mut total = [0.0; 5];
+    for p in partial {
+        for k in 0..5 {
+            total[k] += p[k];
+        }
+    }
+    total.map(|t| (t / residual.len() as f64).sqrt())
+}
+
+/// Wall loads from the dual boundary faces (monitor only; the final forces
+/// use `forces::integrate_pressure` on the surface triangles).
+fn monitored_coefficients(
+    dual: &DualMesh,
+    prim: &[Primitive],
+    freestream: &Freestream,
+    settings: &EulerSettings,
+) -> AeroCoefficients {
+    let p_inf = 1.0 / freestream.gas.gamma;
+    let mut force = [0.0; 3];
+    let mut moment = [0.0; 3];
+    for b in dual
+        .boundary
+        .iter()
+        .filter(|b| b.kind == BoundaryKind::Wall)
+    {
+        let gauge = prim[b.node as usize][4] - p_inf;
+        let f = b.area.map(|a| gauge * a);
+        let m = cross(
+            sub(dual.nodes[b.node as usize], settings.reference.moment_point),
+            f,
+        );
+        for d in 0..3 {
+            force[d] += f[d];
+            moment[d] += m[d];
+        }
+    }
+    let q = 0.5 * freestream.mach * freestream.mach;
+    coefficients(
+        force,
+        moment,
+        &settings.reference,
+        q,
+        freestream.alpha,
+        freestream.beta,
+    )
+}
+
+fn primitives(gas: &Gas, cons: &[Conserved], prim: &mut [Primitive]) {
+    prim.par_iter_mut()
+        .zip(cons.par_iter())
+        .for_each(|(w, u)| *w = gas.primitive(u));
+}
+
+/// First node whose state is not physical, with a description.
+fn find_unphysical(prim: &[Primitive]) -> Option<String> {
+    let bad = prim.par_iter().position_first(|w| !Gas::is_physical(w))?;
+    let w = prim[bad];
+    let what = if w.iter().any(|v| !v.is_finite()) {
+        "non-finite state"
+    } else if w[0] <= 0.0 {
+        "negative density"
+    } else {
+        "negative pressure"
+    };
+    Some(format!("{what} at node {bad}"))
+}
+
+fn run(
+    mesh: &VolumeMesh,
+    freestream: &Freestream,
+    settings: &EulerSettings,
+    progress: &mut dyn FnMut(&IterationReport),
+    threads: &Threads,
+) -> Result<FlowSolution, EulerError> {
+    let start = Instant::now();
+    let dual = DualMesh::new(mesh)?;
+    let n = dual.node_count();
+    let gas = Gas {
+        gamma: freestream.gas.gamma,
+    };
+    let free = freestream.primitive();
+    let mut disc = Discretisation::new(
+        &dual,
+        gas,
+        settings.flux,
+        settings.limiter,
+        free,
+        freestream.mach,
+    );
+    let mut cons = vec![gas.conserved(&free); n];
+    let mut prim = vec![free; n];
+    let mut last_good = cons.clone();
+    let mut residual = vec![[0.0; 5]; n];
+    let mut spectral = vec![0.0; n];
+    let mut delta = vec![[0.0; 5]; n];
+    let mut stage_start = cons.clone();
+    let mut work = ImplicitWork::new(n);
+    let mut monitor = Monitor::new(settings.convergence);
+    let mut history = ConvergenceHistory::default();
+    let mut cfl = settings.cfl.initial;
+    let mut second_order = false;
+    let mut limiter_frozen = false;
+    let mut drop = 0.0;
+    for iteration in 1..=settings.convergence.max_iterations {
+        if settings.second_order
+            && !second_order
+            && (iteration > settings.first_order_iterations
+                || drop >= settings.first_order_drop_orders)
+        {
+            second_order = true;
+            history
+                .events
+                .push(format!("iteration {iteration}: second order on"));
+        }
+        if second_order && !limiter_frozen {
+            if let Some(orders) = settings.freeze_limiter_drop_orders {
+                if drop >= orders {
+                    limiter_frozen = true;
+                    history
+                        .events
+                        .push(format!("iteration {iteration}: limiter frozen"));
+                }
+            }
+        }
+        let accuracy = match (second_order, limiter_frozen) {
+            (false, _) => Accuracy::FirstOrder,
+            (true, false) => Accuracy::SecondOrder,
+            (true, true) => Accuracy::SecondOrderFrozenLimiter,
+        };
+        let rms = threads.install(|| {
+            disc.evaluate(&prim, accuracy, &mut residual, &mut spectral);
+            residual_rms(&residual, &dual.volume)
+        });
+        if !rms.iter().all(|r| r.is_finite()) {
+            cfl = back_off(
+                &mut history,
+                iteration,
+                cfl,
+                settings,
+                "non-finite residual",
+            )?;
+            cons.copy_from_slice(&last_good);
+            primitives(&gas, &cons, &mut prim);
+            continue;
+        }
+        drop = monitor.drop_orders(rms[0]);
+        let report = IterationReport {
+            iteration,
+            cfl,
+            residual_rms: rms,
+            residual_drop_orders: drop,
+            coefficients: monitored_coefficients(&dual, &prim, freestream, settings),
+            second_order,
+            elapsed_seconds: start.elapsed().as_secs_f64(),
+        };
+        progress(&report);
+        history.reports.push(report);
+        if let Some(reason) = monitor.check(&history) {
+            history
+                .events
+                .push(format!("iteration {iteration}: converged ({reason:?})"));
+            return finish(mesh, freestream, settings, &prim, history, reason);
+        }
+        last_good.copy_from_slice(&cons);
+        let unphysical = threads.install(|| {
+            match settings.time {
+                TimeIntegration::Implicit {
+                    sweeps,
+                    dissipation_factor,
+                } => {
+                    let system = ImplicitSystem {
+                        dual: &dual,
+                        gas,
+                        state: &cons,
+                        residual: &residual,
+                        spectral: &spectral,
+                        edge_spectral: &disc.edge_spectral,
+                        boundary_spectral: &disc.boundary_spectral,
+                    };
+                    implicit_update(
+                        &system,
+                        cfl,
+                        sweeps,
+                        dissipation_factor,
+                        &mut work,
+                        &mut delta,
+                    );
+                    apply_update(&gas, &mut cons, &delta, settings.max_relative_change);
+                }
+                TimeIntegration::ExplicitRungeKutta => {
+                    stage_start.copy_from_slice(&cons);
+                    for (stage, alpha) in RK_STAGES.iter().enumerate() {
+                        if stage > 0 {
+                            primitives(&gas, &cons, &mut prim);
+                            disc.evaluate(&prim, accuracy, &mut residual, &mut spectral);
+                        }
+                        let factor = alpha * cfl;
+                        delta.par_iter_mut().enumerate().for_each(|(i, d)| {
+                            for k in 0..5 {
+                                d[k] = stage_start[i][k]
+                                    - cons[i][k]
+                                    - factor * residual[i][k] / spectral[i];
+                            }
+                        });
+                        apply_update(&gas, &mut cons, &delta, f64::INFINITY);
+                    }
+                }
+            }
+            primitives(&gas, &cons, &mut prim);
+            find_unphysical(&prim)
+        });
+        if let Some(reason) = unphysical {
+            cfl = back_off(&mut history, iteration, cfl, settings, &reason)?;
+            cons.copy_from_slice(&last_good);
+            primitives(&gas, &cons, &mut prim);
+            continue;
+        }
+        cfl = (cfl * settings.cfl.growth).min(settings.cfl.max);
+    }
+    let reason = super::ConvergenceReason::ResidualDrop;
+    let solution = finish(mesh, freestream, settings, &prim, history, reason)?;
+    Err(EulerError::NotConverged {
+        iterations: settings.convergence.max_iterations,
+        drop_orders: drop,
+        solution: Box::new(solution),
+    })
+}
+
+/// Adds `delta` to `cons`, relaxed per node to keep density and pressure
+/// changes within `max_change` (infinite: only positivity is enforced by the
+/// caller's check).
+fn apply_update(gas: &Gas, cons: &mut [Conserved], delta: &[[f64; 5]], max_change: f64) {
+    cons.par_iter_mut()
+        .zip(delta.par_iter())
+        .for_each(|(u, d)| {
+            let factor = if max_change.is_finite() {
+                positivity_relaxation(gas, u, d, max_change)
+            } else {
+                1.0
+            };
+            for k in 0..5 {
+                u[k] += factor * d[k];
+            }
+        });
+}
+
+fn back_off(
+    history: &mut ConvergenceHistory,
+    iteration: usize,
+    cfl: f64,
+    settings: &EulerSettings,
+    reason: &str,
+) -> Result<f64, EulerError> {
+    let next = cfl * settings.cfl.backoff;
+    history.events.push(format!(
+        "iteration {iteration}: {reason}; CFL {cfl:.3} -> {next:.3}"
+    ));
+    if next < settings.cfl.min {
+        return Err(EulerError::Diverged {
+            iteration,
+            reason: reason.to_string(),
+            cfl: next,
+            history: Box::new(history.clone()),
+        });
+    }
+    Ok(next)
+}
+
+fn finish(
+    mesh: &VolumeMesh,
+    freestream: &Freestream,
+    settings: &EulerSettings,
+    prim: &[Primitive],
+    history: ConvergenceHistory,
+    converged_by: super::ConvergenceReason,
+) -> Result<FlowSolution, EulerError> {
+    let (rho_ref, u_ref, p_ref) = freestream.scales();
+    let gamma = freestream.gas.gamma;
+    let density: Vec<f64> = prim.iter().map(|w| w[0] * rho_ref).collect();
+    let velocity: Vec<[f64; 3]> = prim
+        .iter()
+        .map(|w| [w[1] * u_ref, w[2] * u_ref, w[3] * u_ref])
+        .collect();
+    let pressure: Vec<f64> = prim.iter().map(|w| w[4] * p_ref).collect();
+    let mach = prim
+        .iter()
+        .map(|w| (w[1] * w[1] + w[2] * w[2] + w[3] * w[3]).sqrt() / (gamma * w[4] / w[0]).sqrt())
+        .collect();
+    let surface = extract_surface(mesh, freestream, &density, &velocity, &pressure);
+    let forces = integrate_pressure(&surface, &settings.reference)?;
+    Ok(FlowSolution {
+        density,
+        velocity,
+        pressure,
+        mach,
+        surface,
+        forces,
+        history,
+        converged_by,
+    })
+}
+
+/// Wall nodes and triangles (re-oriented out of the body) with their flow.
+pub(crate) fn extract_surface(
+    mesh: &VolumeMesh,
+    freestream: &Freestream,
+    density: &[f64],
+    velocity: &[[f64; 3]],
+    pressure: &[f64],
+) -> SurfaceFlow {
+    let mut part_of_patch = vec![None; mesh.patches.len()];
+    let mut part_names: Vec<String> = Vec::new();
+    for (p, patch) in mesh.patches.iter().enumerate() {
+        if patch.kind == BoundaryKind::Wall {
+            let existing = part_names.iter().position(|n| *n == patch.name);
+            let index = existing.unwrap_or_else(|| {
+                part_names.push(patch.name.clone());
+                part_names.len() - 1
+            });
+            part_of_patch[p] = Some(index as u32);
+        }
+    }
+    let mut local = vec![u32::MAX; mesh.nodes.len()];
+    let mut surface = SurfaceFlow {
+        part_names,
+        gas: freestream.gas,
+        freestream: freestream.state(),
+        ..SurfaceFlow::default()
+    };
+    for face in &mesh.boundary_faces {
+        let Some(part) = part_of_patch[face.patch as usize] else {
+            continue;
+        };
+        let mut tri = [0u32; 3];
+        for (slot, &node) in tri.iter_mut().zip(&face.nodes) {
+            let g = node as usize;
+            if local[g] == u32::MAX {
+                local[g] = surface.nodes.len() as u32;
+                surface.nodes.push(mesh.nodes[g]);
+                surface.density.push(density[g]);
+                surface.velocity.push(velocity[g]);
+                surface.pressure.push(pressure[g]);
+            }
+            *slot = local[g];
+        }
+        // Mesh boundary faces point out of the fluid (into the body).
+        surface.triangles.push([tri[0], tri[2], tri[1]]);
+        surface.triangle_part.push(part);
+    }
+    surface
+}
