@@ -1,0 +1,129 @@
+//! Taylor-Maccoll cone, M = 2, half-angle 10 deg, quarter sector between
+//! symmetry planes. Reference: aero_host::exact::taylor_maccoll (own RK4
+//! integrator, itself checked against verification-cases.md: Cp 0.10447).
+
+mod euler_common;
+use aero_host::euler::{EulerSettings, FlowSolution};
+use aero_host::exact;
+use aero_host::mesh::structured::ConeSector;
+use aero_host::mesh::VolumeMesh;
+use euler_common::*;
+
+pub fn cone_mesh(n_radial: usize, n_polar: usize, n_azimuth: usize) -> VolumeMesh {
+    ConeSector {
+        half_angle: 10f64.to_radians(),
+        outer_angle: 36f64.to_radians(),
+        length: 1.0,
+        n_radial,
+        n_polar,
+        n_azimuth,
+    }
+    .mesh()
+    .unwrap()
+}
+
+/// Aft-half Cp: (mean, relative error of the mean, worst relative error of
+/// the azimuthal mean at one radial station). The ring on the outflow
+/// boundary (half control volumes, extrapolated state) is excluded.
+fn aft_cp_error(mesh: &VolumeMesh, solution: &FlowSolution) -> (f64, f64, f64) {
+    let exact = exact::taylor_maccoll(2.0, 10f64.to_radians(), GAMMA).unwrap();
+    let cp_exact = exact.surface_pressure_coefficient;
+    let s = solution.surface_flow();
+    let f = &s.freestream;
+    let q = 0.5 * f.density * f.velocity.iter().map(|v| v * v).sum::<f64>();
+    let length = 1.0;
+    let cps: Vec<f64> = s
+        .nodes
+        .iter()
+        .zip(&s.pressure)
+        .filter(|(x, _)| x[0] >= 0.5 * length * 10f64.to_radians().cos())
+        .filter(|(x, _)| x.iter().map(|v| v * v).sum::<f64>().sqrt() < 0.999 * length)
+        .map(|(_, p)| (p - f.pressure) / q)
+        .collect();
+    let mut stations: Vec<(f64, f64, usize)> = Vec::new();
+    for (x, p) in s.nodes.iter().zip(&s.pressure) {
+        let r = x.iter().map(|v| v * v).sum::<f64>().sqrt();
+        if x[0] < 0.5 * length * 10f64.to_radians().cos() || r >= 0.999 * length {
+            continue;
+        }
+        let cp = (p - f.pressure) / q;
+        match stations.iter_mut().find(|s| (s.0 - r).abs() < 1e-9) {
+            Some(s) => {
+                s.1 += cp;
+                s.2 += 1;
+            }
+            None => stations.push((r, cp, 1)),
+        }
+    }
+    assert!(!cps.is_empty() && mesh.nodes.len() > cps.len());
+    if std::env::var_os("EULER_VERBOSE").is_some() {
+        for (x, p) in s.nodes.iter().zip(&s.pressure) {
+            let cp = (p - f.pressure) / q;
+            if (cp - cp_exact).abs() > 0.02 * cp_exact {
+                eprintln!("off: x {:.3} y {:.3} z {:.3} cp {cp:.5}", x[0], x[1], x[2]);
+            }
+        }
+    }
+    let mean = cps.iter().sum::<f64>() / cps.len() as f64;
+    let worst = stations
+        .iter()
+        .map(|(_, sum, count)| (sum / *count as f64 - cp_exact).abs() / cp_exact)
+        .fold(0.0, f64::max);
+    (mean, (mean - cp_exact) / cp_exact, worst)
+}
+
+#[test]
+fn cone_mach2_10deg_aft_cp_within_2_percent() {
+    let mesh = cone_mesh(21, 17, 11);
+    let solution = run(&mesh, &freestream(2.0), &EulerSettings::default());
+    let (mean, mean_err, worst) = aft_cp_error(&mesh, &solution);
+    eprintln!(
+        "cone coarse ({} tets): aft Cp mean {mean:.5} (error {:+.2} %), worst station {:.2} %",
+        mesh.tetrahedra.len(),
+        100.0 * mean_err,
+        100.0 * worst
+    );
+    // Tolerance: 2 % of the exact Cp (issue 4) for the azimuthal mean at
+    // every aft-half station. Measured gap on this coarse mesh: single nodes
+    // on the 90 deg symmetry plane read 2.2 % low (Kuhn-split asymmetry);
+    // the mean is +0.25 %.
+    assert!(worst < 0.02);
+}
+
+#[test]
+fn results_do_not_depend_on_thread_count() {
+    let mesh = cone_mesh(9, 7, 3);
+    let mut settings = EulerSettings::default();
+    settings.convergence.max_iterations = 200;
+    settings.convergence.residual_drop_orders = Some(3.0);
+    settings.threads = Some(1);
+    let one = run(&mesh, &freestream(2.0), &settings);
+    settings.threads = Some(2);
+    let two = run(&mesh, &freestream(2.0), &settings);
+    // Documented tolerance: bitwise identical (per-node gathers and
+    // fixed-chunk reductions only).
+    assert_eq!(one.history.reports.len(), two.history.reports.len());
+    assert!(one.pressure == two.pressure);
+}
+
+/// Production-size run: about 78 k tetrahedra, as in the OpenFOAM
+/// comparison of verification-cases.md. Run with
+/// `cargo test -p aero-host --release --test euler_cone -- --ignored --nocapture`.
+#[test]
+#[ignore]
+fn cone_mach2_10deg_fine() {
+    let mesh = cone_mesh(41, 26, 14);
+    let solution = run(&mesh, &freestream(2.0), &EulerSettings::default());
+    let (mean, mean_err, worst) = aft_cp_error(&mesh, &solution);
+    let last = solution.history.reports.last().unwrap();
+    eprintln!(
+        "cone fine ({} tets, {} nodes): aft Cp mean {mean:.5} (error {:+.2} %), worst {:.2} %, {} iterations, {:.1} s",
+        mesh.tetrahedra.len(),
+        mesh.nodes.len(),
+        100.0 * mean_err,
+        100.0 * worst,
+        last.iteration,
+        last.elapsed_seconds
+    );
+    assert!(worst < 0.02);
+}

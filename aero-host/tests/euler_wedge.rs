@@ -1,0 +1,83 @@
+//! Planar oblique shock on a 2-D wedge (slab between symmetry planes).
+//! Reference: exact oblique-shock relations (aero_host::exact, checked
+//! against verification-cases.md: M = 2, 10 deg -> 39.3139 deg, 1.70658).
+
+mod euler_common;
+use aero_host::euler::EulerSettings;
+use aero_host::exact;
+use aero_host::mesh::structured::WedgeSlab;
+use euler_common::*;
+
+struct WedgeResult {
+    shock_angle_deg: f64,
+    pressure_ratio: f64,
+}
+
+fn wedge(nx: usize, nz: usize, settings: &EulerSettings) -> WedgeResult {
+    let geometry = WedgeSlab {
+        wedge_angle: 10f64.to_radians(),
+        upstream_length: 0.3,
+        ramp_length: 1.0,
+        height: 1.2,
+        thickness: 0.02,
+        nx,
+        nz,
+    };
+    let mesh = geometry.mesh().unwrap();
+    let fs = freestream(2.0);
+    let solution = run(&mesh, &fs, settings);
+    let p_inf = fs.pressure;
+    let exact = exact::oblique_shock(2.0, 10f64.to_radians(), GAMMA).unwrap();
+    // Node numbering of the block: i + nx * (j + 2 k); use the j = 0 plane.
+    let id = |i: usize, k: usize| i + nx * (2 * k);
+    let p_mid = 0.5 * (1.0 + exact.pressure_ratio);
+    let mut crossings = Vec::new();
+    for i in 0..nx {
+        let x = mesh.nodes[id(i, 0)][0];
+        if !(0.3..=0.95).contains(&x) {
+            continue;
+        }
+        // Scan down from the top: the first crossing of the mid pressure.
+        for k in (1..nz).rev() {
+            let (a, b) = (id(i, k), id(i, k - 1));
+            let (pa, pb) = (solution.pressure[a] / p_inf, solution.pressure[b] / p_inf);
+            if pa < p_mid && pb >= p_mid {
+                let t = (p_mid - pa) / (pb - pa);
+                let z = mesh.nodes[a][2] + t * (mesh.nodes[b][2] - mesh.nodes[a][2]);
+                crossings.push((x, z));
+                break;
+            }
+        }
+    }
+    let n = crossings.len() as f64;
+    let (mx, mz) = crossings
+        .iter()
+        .fold((0.0, 0.0), |(a, b), (x, z)| (a + x / n, b + z / n));
+    let (sxz, sxx) = crossings.iter().fold((0.0, 0.0), |(a, b), (x, z)| {
+        (a + (x - mx) * (z - mz), b + (x - mx) * (x - mx))
+    });
+    let shock_angle_deg = (sxz / sxx).atan().to_degrees();
+    let wall: Vec<f64> = (0..nx)
+        .filter(|&i| (0.3..=0.9).contains(&mesh.nodes[id(i, 0)][0]))
+        .map(|i| solution.pressure[id(i, 0)] / p_inf)
+        .collect();
+    let pressure_ratio = wall.iter().sum::<f64>() / wall.len() as f64;
+    WedgeResult {
+        shock_angle_deg,
+        pressure_ratio,
+    }
+}
+
+#[test]
+fn wedge_mach2_10deg_shock_angle_and_pressure() {
+    let result = wedge(66, 49, &EulerSettings::default());
+    let exact = exact::oblique_shock(2.0, 10f64.to_radians(), GAMMA).unwrap();
+    let beta = exact.shock_angle.to_degrees();
+    eprintln!(
+        "wedge: shock {:.4} deg (exact {beta:.4}), p2/p1 {:.5} (exact {:.5})",
+        result.shock_angle_deg, result.pressure_ratio, exact.pressure_ratio
+    );
+    // Tolerance 1 % (issue 4) on both.
+    assert!((result.shock_angle_deg - beta).abs() / beta < 0.01);
+    assert!((result.pressure_ratio - exact.pressure_ratio).abs() / exact.pressure_ratio < 0.01);
+}
