@@ -6,6 +6,10 @@
 //! All functions assume a calorically perfect gas with ratio of specific
 //! heats `gamma`; angles are in radians.
 
+// Fixed-size component loops over [f64; 3] and [f64; 5] read clearer with
+// indices than with zipped iterators.
+#![allow(clippy::needless_range_loop)]
+
 use thiserror::Error;
 
 /// Why an exact reference cannot be evaluated for the given input.

@@ -15,6 +15,10 @@
 //! without a base) give the usual coefficients. Pressure varies linearly over
 //! each triangle; force and moment integrals are exact for that field.
 
+// Fixed-size component loops over [f64; 3] and [f64; 5] read clearer with
+// indices than with zipped iterators.
+#![allow(clippy::needless_range_loop)]
+
 use crate::surface::{FreestreamState, SurfaceFlow};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
@@ -235,7 +239,7 @@ pub fn integrate_pressure(
     reference.validate()?;
     check_lengths(surface)?;
     let q = dynamic_pressure(&surface.freestream);
-    if !(q > 0.0) {
+    if q.is_nan() || q <= 0.0 {
         return Err(ForceError::NoDynamicPressure);
     }
     let (alpha, beta) = aero_angles(surface.freestream.velocity);

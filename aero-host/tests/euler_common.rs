@@ -23,7 +23,7 @@ pub fn freestream(mach: f64) -> Freestream {
 pub fn run(mesh: &VolumeMesh, fs: &Freestream, settings: &EulerSettings) -> FlowSolution {
     let verbose = std::env::var_os("EULER_VERBOSE").is_some();
     let mut progress = |r: &IterationReport| {
-        if verbose && (r.iteration % 25 == 0 || r.iteration < 5) {
+        if verbose && (r.iteration.is_multiple_of(25) || r.iteration < 5) {
             eprintln!(
                 "it {:5} cfl {:8.2} res {:10.3e} drop {:5.2} cd {:.6} 2nd {} t {:.2}",
                 r.iteration,

@@ -8,6 +8,10 @@
 //!   characteristic, between the node and the free stream (subsonic and
 //!   supersonic, inflow and outflow); the physical flux of that state is used.
 
+// Fixed-size component loops over [f64; 3] and [f64; 5] read clearer with
+// indices than with zipped iterators.
+#![allow(clippy::needless_range_loop)]
+
 use super::flux::unit_normal;
 use super::gas::{Gas, Primitive};
 use crate::mesh::BoundaryKind;

@@ -11,6 +11,10 @@
 //! scatter), which keeps the sums in a fixed order: results do not depend on
 //! the number of threads.
 
+// Fixed-size component loops over [f64; 3] and [f64; 5] read clearer with
+// indices than with zipped iterators.
+#![allow(clippy::needless_range_loop)]
+
 use crate::mesh::{BoundaryKind, VolumeMesh};
 use std::collections::HashMap;
 use thiserror::Error;
@@ -247,7 +251,7 @@ impl DualMesh {
                 add(self.boundary[b].area);
             }
             let imbalance = dot(sum, sum).sqrt() / total.max(f64::MIN_POSITIVE);
-            if !(imbalance < 1e-9) {
+            if imbalance.is_nan() || imbalance >= 1e-9 {
                 return Err(DualMeshError::OpenControlVolume { node: i, imbalance });
             }
         }

@@ -6,6 +6,10 @@
 //! pressure over rho_inf a_inf^2 (so p_inf = 1 / gamma). Lengths stay in
 //! metres; only the local time step depends on them.
 
+// Fixed-size component loops over [f64; 3] and [f64; 5] read clearer with
+// indices than with zipped iterators.
+#![allow(clippy::needless_range_loop)]
+
 use crate::surface::{FreestreamState, GasModel};
 
 /// Conserved variables (rho, rho u, rho v, rho w, E).

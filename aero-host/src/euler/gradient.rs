@@ -8,6 +8,10 @@
 //! range is the global range of the variable (dimensionless and independent
 //! of the mesh size in metres).
 
+// Fixed-size component loops over [f64; 3] and [f64; 5] read clearer with
+// indices than with zipped iterators.
+#![allow(clippy::needless_range_loop)]
+
 use super::dual::{dot, sub, DualMesh};
 use super::gas::Primitive;
 use rayon::prelude::*;
@@ -51,7 +55,7 @@ fn invert(m: [[f64; 3]; 3]) -> Option<[[f64; 3]; 3]> {
     ];
     let det = m[0][0] * c[0] + m[0][1] * c[1] + m[0][2] * c[2];
     let scale = m[0][0] * m[1][1] * m[2][2];
-    if !(det.abs() > 1e-10 * scale.abs()) || !det.is_finite() {
+    if !det.is_finite() || det.abs() <= 1e-10 * scale.abs() {
         return None;
     }
     let inv_det = 1.0 / det;

@@ -9,6 +9,10 @@
 //! ([`monitor`]). The method and its verification are described in
 //! `docs/euler.md`.
 
+// Fixed-size component loops over [f64; 3] and [f64; 5] read clearer with
+// indices than with zipped iterators.
+#![allow(clippy::needless_range_loop)]
+
 pub mod boundary;
 pub mod dual;
 pub mod flux;

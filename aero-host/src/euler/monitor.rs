@@ -1,5 +1,9 @@
 //! Convergence monitor: residual drop and coefficient stabilisation.
 
+// Fixed-size component loops over [f64; 3] and [f64; 5] read clearer with
+// indices than with zipped iterators.
+#![allow(clippy::needless_range_loop)]
+
 use crate::forces::AeroCoefficients;
 use serde::{Deserialize, Serialize};
 

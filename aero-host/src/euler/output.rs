@@ -1,6 +1,10 @@
 //! Files written from a solution: convergence history (CSV and PNG), wall
 //! solution (CSV). Every file is written to a temporary name and renamed.
 
+// Fixed-size component loops over [f64; 3] and [f64; 5] read clearer with
+// indices than with zipped iterators.
+#![allow(clippy::needless_range_loop)]
+
 use super::monitor::ConvergenceHistory;
 use crate::surface::SurfaceFlow;
 use std::io::Write;

@@ -3,6 +3,10 @@
 //! order. No scatter and no shared accumulators, so the residual is bitwise
 //! independent of the number of threads.
 
+// Fixed-size component loops over [f64; 3] and [f64; 5] read clearer with
+// indices than with zipped iterators.
+#![allow(clippy::needless_range_loop)]
+
 use super::boundary::boundary_flux;
 use super::dual::{dot, sub, DualMesh};
 use super::flux::{numerical_flux, unit_normal, FluxScheme};

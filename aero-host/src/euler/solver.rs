@@ -1,6 +1,10 @@
 //! The pseudo-time loop: residual, monitor, update, divergence handling.
 
-use super::dual::{cross, dot, sub, DualMesh};
+// Fixed-size component loops over [f64; 3] and [f64; 5] read clearer with
+// indices than with zipped iterators.
+#![allow(clippy::needless_range_loop)]
+
+use super::dual::{cross, sub, DualMesh};
 use super::gas::{Conserved, Freestream, Gas, Primitive};
 use super::monitor::{ConvergenceHistory, IterationReport, Monitor};
 use super::residual::{Accuracy, Discretisation};
@@ -94,7 +98,7 @@ fn validate(freestream: &Freestream, settings: &EulerSettings) -> Result<(), Eul
         });
     }
     for (field, value) in [("alpha", freestream.alpha), ("beta", freestream.beta)] {
-        if !(value.abs() < std::f64::consts::FRAC_PI_2) {
+        if value.is_nan() || value.abs() >= std::f64::consts::FRAC_PI_2 {
             return Err(EulerError::InvalidFreestream {
                 field,
                 value,
@@ -203,55 +207,6 @@ fn monitored_coefficients(
     )
 }
 
-/// Orthonormal symmetry-plane normals per node on a symmetry patch (one or
-/// two planes; a node on three or more planes is fixed in velocity).
-fn symmetry_constraints(dual: &DualMesh) -> Vec<(u32, Vec<[f64; 3]>)> {
-    let mut out = Vec::new();
-    for i in 0..dual.node_count() {
-        let mut basis: Vec<[f64; 3]> = Vec::new();
-        for b in dual.boundary_of(i) {
-            let bv = &dual.boundary[b];
-            if bv.kind != BoundaryKind::Symmetry {
-                continue;
-            }
-            let mut n = bv.area;
-            for e in &basis {
-                let d = dot(n, *e);
-                for k in 0..3 {
-                    n[k] -= d * e[k];
-                }
-            }
-            let len = dot(n, n).sqrt();
-            let area = dot(bv.area, bv.area).sqrt();
-            if len > 1e-6 * area {
-                basis.push(n.map(|v| v / len));
-            }
-        }
-        if !basis.is_empty() {
-            out.push((i as u32, basis));
-        }
-    }
-    out
-}
-
-/// Removes the velocity normal to symmetry planes, keeping the pressure:
-/// strong imposition complements the weak flux condition and keeps the
-/// planes exact flow surfaces.
-fn enforce_symmetry(constraints: &[(u32, Vec<[f64; 3]>)], cons: &mut [Conserved]) {
-    for (node, basis) in constraints {
-        let u = &mut cons[*node as usize];
-        let before = u[1] * u[1] + u[2] * u[2] + u[3] * u[3];
-        for n in basis {
-            let d = u[1] * n[0] + u[2] * n[1] + u[3] * n[2];
-            for k in 0..3 {
-                u[k + 1] -= d * n[k];
-            }
-        }
-        let after = u[1] * u[1] + u[2] * u[2] + u[3] * u[3];
-        u[4] -= 0.5 * (before - after) / u[0];
-    }
-}
-
 fn primitives(gas: &Gas, cons: &[Conserved], prim: &mut [Primitive]) {
     prim.par_iter_mut()
         .zip(cons.par_iter())
@@ -294,7 +249,6 @@ fn run(
         free,
         freestream.mach,
     );
-    let symmetry = symmetry_constraints(&dual);
     let mut cons = vec![gas.conserved(&free); n];
     let mut prim = vec![free; n];
     let mut last_good = cons.clone();

@@ -12,6 +12,10 @@
 //! independent of the thread count. Explicit: Jameson's four-stage scheme
 //! with local time steps.
 
+// Fixed-size component loops over [f64; 3] and [f64; 5] read clearer with
+// indices than with zipped iterators.
+#![allow(clippy::needless_range_loop)]
+
 use super::dual::{dot, DualMesh};
 use super::gas::{Conserved, Gas};
 use rayon::prelude::*;

@@ -8,6 +8,10 @@
 //! by mapping several (i, j, k) to one node and dropping tetrahedra that then
 //! repeat a node; the remaining tetrahedra tile the collapsed hexahedra.
 
+// Fixed-size component loops over [f64; 3] and [f64; 5] read clearer with
+// indices than with zipped iterators.
+#![allow(clippy::needless_range_loop)]
+
 use super::types::{BoundaryFace, BoundaryKind, BoundaryPatch, VolumeMesh};
 use std::collections::HashMap;
 use std::f64::consts::FRAC_PI_2;

@@ -1,5 +1,9 @@
 //! AUSM+-up (Liou, J. Comput. Phys. 214, 2006) for all speeds.
 
+// Fixed-size component loops over [f64; 3] and [f64; 5] read clearer with
+// indices than with zipped iterators.
+#![allow(clippy::needless_range_loop)]
+
 use super::super::gas::{Gas, Primitive};
 use super::unit_normal;
 

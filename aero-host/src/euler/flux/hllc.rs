@@ -1,5 +1,9 @@
 //! HLLC flux (Toro, Spruce and Speares 1994) with Einfeldt wave speeds.
 
+// Fixed-size component loops over [f64; 3] and [f64; 5] read clearer with
+// indices than with zipped iterators.
+#![allow(clippy::needless_range_loop)]
+
 use super::super::gas::{Gas, Primitive};
 use super::unit_normal;
 

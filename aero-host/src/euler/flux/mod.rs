@@ -2,6 +2,10 @@
 //! right primitive states, the gas and the face area vector (pointing from
 //! left to right). Each returns the flux integrated over the face.
 
+// Fixed-size component loops over [f64; 3] and [f64; 5] read clearer with
+// indices than with zipped iterators.
+#![allow(clippy::needless_range_loop)]
+
 mod ausm;
 mod hllc;
 mod roe;

@@ -1,5 +1,9 @@
 //! Roe flux with Harten's entropy fix.
 
+// Fixed-size component loops over [f64; 3] and [f64; 5] read clearer with
+// indices than with zipped iterators.
+#![allow(clippy::needless_range_loop)]
+
 use super::super::gas::{Gas, Primitive};
 use super::unit_normal;
 

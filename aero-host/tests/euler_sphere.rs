@@ -1,0 +1,209 @@
+//! Spheres: Mach 3 blunt body (stagnation pressure, shock stand-off) and
+//! Mach 0.5 subsonic flow (fore-aft symmetry, drag, entropy error and the
+//! observed order of accuracy).
+
+mod euler_common;
+use aero_host::euler::{EulerSettings, FlowSolution};
+use aero_host::exact;
+use aero_host::mesh::structured::{SphereBluntBody, SphereFarField};
+use aero_host::mesh::VolumeMesh;
+use euler_common::*;
+
+fn blunt_mesh(n_radial: usize, n_polar: usize, n_azimuth: usize) -> VolumeMesh {
+    SphereBluntBody {
+        radius: 1.0,
+        outer_on_axis: 1.6,
+        outer_at_shoulder: 3.2,
+        n_radial,
+        n_polar,
+        n_azimuth,
+    }
+    .mesh()
+    .unwrap()
+}
+
+/// (stagnation pressure / p_inf, stand-off / R).
+fn blunt_body(n_radial: usize, n_polar: usize, n_azimuth: usize) -> (f64, f64) {
+    let mesh = blunt_mesh(n_radial, n_polar, n_azimuth);
+    let fs = freestream(3.0);
+    let mut settings = EulerSettings::default();
+    settings.cfl.initial = 1.0;
+    settings.cfl.max = 50.0;
+    settings.reference.area = std::f64::consts::PI / 4.0;
+    let solution = run(&mesh, &fs, &settings);
+    // The stagnation line is the collapsed polar axis: nodes 0..n_radial
+    // (first visited), at x = -r, from the wall outwards.
+    let p = |i: usize| solution.pressure[i] / fs.pressure;
+    let stagnation = p(0);
+    let behind_shock = exact::normal_shock(3.0, GAMMA).unwrap().pressure_ratio;
+    let mid = 0.5 * (1.0 + behind_shock);
+    let mut shock_radius = f64::NAN;
+    for i in (1..n_radial).rev() {
+        if p(i) < mid && p(i - 1) >= mid {
+            let t = (mid - p(i)) / (p(i - 1) - p(i));
+            let r = |k: usize| -mesh.nodes[k][0];
+            shock_radius = r(i) + t * (r(i - 1) - r(i));
+            break;
+        }
+    }
+    (stagnation, shock_radius - 1.0)
+}
+
+#[test]
+fn sphere_mach3_stagnation_pressure_and_standoff() {
+    let (stagnation, standoff) = blunt_body(25, 19, 7);
+    let pitot = exact::rayleigh_pitot_ratio(3.0, GAMMA).unwrap();
+    let billig = exact::billig_sphere_standoff(3.0);
+    eprintln!(
+        "sphere M3: p0/p_inf {stagnation:.4} (Rayleigh pitot {pitot:.4}, {:+.2} %), stand-off {standoff:.4} R (Billig {billig:.4}, {:+.1} %)",
+        100.0 * (stagnation / pitot - 1.0),
+        100.0 * (standoff / billig - 1.0)
+    );
+    // Tolerance 1 % against the Rayleigh pitot formula (issue 4).
+    assert!((stagnation / pitot - 1.0).abs() < 0.01);
+    // Billig's correlation is empirical (a few per cent scatter) and the
+    // captured shock is two to three cells thick: 10 % tolerance.
+    assert!((standoff / billig - 1.0).abs() < 0.10);
+}
+
+fn subsonic_mesh(scale: usize) -> VolumeMesh {
+    SphereFarField {
+        radius: 1.0,
+        outer_radius: 12.0,
+        n_radial: 4 * scale + 1,
+        n_polar: 8 * scale + 1,
+        n_azimuth: 2 * scale + 1,
+        radial_growth: 1.0 + 0.6 / scale as f64,
+    }
+    .mesh()
+    .unwrap()
+}
+
+fn subsonic_sphere(mesh: &VolumeMesh) -> FlowSolution {
+    // Smooth flow: no limiter, so the scheme keeps its second-order accuracy.
+    let mut settings = EulerSettings {
+        limiter: aero_host::euler::Limiter::None,
+        ..EulerSettings::default()
+    };
+    settings.reference.area = std::f64::consts::PI / 4.0;
+    settings.convergence.residual_drop_orders = Some(6.0);
+    settings.convergence.coefficient_tolerance = None;
+    settings.convergence.max_iterations = 4000;
+    run(mesh, &freestream(0.5), &settings)
+}
+
+/// Volume-weighted RMS of the entropy error s/s_inf - 1 (exactly zero for
+/// smooth inviscid subsonic flow), the usual accuracy measure of Euler
+/// codes on smooth problems.
+fn entropy_error(mesh: &VolumeMesh, solution: &FlowSolution) -> f64 {
+    let fs = freestream(0.5);
+    let rho_inf = fs.pressure / (fs.gas.gas_constant * fs.temperature);
+    let s_inf = fs.pressure / rho_inf.powf(GAMMA);
+    // Control volumes are not exposed; weight by the tetrahedra instead.
+    let mut sum = 0.0;
+    let mut volume = 0.0;
+    for t in &mesh.tetrahedra {
+        let p = t.map(|v| mesh.nodes[v as usize]);
+        let d = |a: usize| [p[a][0] - p[0][0], p[a][1] - p[0][1], p[a][2] - p[0][2]];
+        let (a, b, c) = (d(1), d(2), d(3));
+        let vol = (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
+            + a[2] * (b[0] * c[1] - b[1] * c[0]))
+            / 6.0;
+        for v in t {
+            let i = *v as usize;
+            let e = solution.pressure[i] / solution.density[i].powf(GAMMA) / s_inf - 1.0;
+            sum += 0.25 * vol * e * e;
+        }
+        volume += vol;
+    }
+    (sum / volume).sqrt()
+}
+
+#[test]
+fn sphere_mach05_symmetry_and_drag() {
+    let mesh = subsonic_mesh(3);
+    let solution = subsonic_sphere(&mesh);
+    let s = solution.surface_flow();
+    let f = &s.freestream;
+    let q = 0.5 * f.density * f.velocity.iter().map(|v| v * v).sum::<f64>();
+    let cp = |i: usize| (s.pressure[i] - f.pressure) / q;
+    // Fore-aft mirror pairs (x -> -x) of wall nodes.
+    let mut worst: f64 = 0.0;
+    let mut square_sum = 0.0;
+    let mut pairs = 0;
+    for (i, x) in s.nodes.iter().enumerate() {
+        if x[0] >= 0.0 {
+            continue;
+        }
+        if let Some(j) = s.nodes.iter().position(|y| {
+            (y[0] + x[0]).abs() < 1e-9 && (y[1] - x[1]).abs() < 1e-9 && (y[2] - x[2]).abs() < 1e-9
+        }) {
+            worst = worst.max((cp(i) - cp(j)).abs());
+            square_sum += (cp(i) - cp(j)).powi(2);
+            pairs += 1;
+        }
+    }
+    let cd = solution.forces.total.coefficients.c_d;
+    let min_cp = (0..s.nodes.len()).map(cp).fold(f64::INFINITY, f64::min);
+    eprintln!(
+        "sphere M0.5 ({} nodes): |Cp(front) - Cp(back)| max {worst:.4}, rms {:.4} over {pairs} pairs, CD {cd:.5}, min Cp {min_cp:.3}, entropy error {:.3e}",
+        mesh.nodes.len(),
+        (square_sum / pairs.max(1) as f64).sqrt(),
+        entropy_error(&mesh, &solution)
+    );
+    assert!(pairs > 10);
+    // Exact inviscid subsonic flow is fore-aft symmetric with zero drag
+    // (d'Alembert); the gap measures numerical dissipation. Measured on this
+    // coarse mesh (2119 nodes): max gap 0.70 (at the rear stagnation point,
+    // where the entropy error collects), CD 0.103; CD halves per refinement
+    // (0.233, 0.103, 0.052 on the series of `sphere_mach05_observed_order`).
+    // The bounds below guard against regressions, not against the exact 0.
+    assert!(worst < 0.8);
+    assert!(cd.abs() < 0.15);
+}
+
+/// Mesh-refinement series of the subsonic sphere: observed order of the
+/// entropy error. Run with `cargo test -p aero-host --release --test
+/// euler_sphere -- --ignored --nocapture`.
+#[test]
+#[ignore]
+fn sphere_mach05_observed_order() {
+    let mut results = Vec::new();
+    for scale in [2usize, 3, 4] {
+        let mesh = subsonic_mesh(scale);
+        let solution = subsonic_sphere(&mesh);
+        let h = (mesh.nodes.len() as f64).powf(-1.0 / 3.0);
+        let e = entropy_error(&mesh, &solution);
+        eprintln!(
+            "scale {scale}: {} nodes, h ~ {h:.4}, entropy error {e:.4e}, CD {:.5}",
+            mesh.nodes.len(),
+            solution.forces.total.coefficients.c_d
+        );
+        results.push((h, e));
+    }
+    for w in results.windows(2) {
+        let order = (w[0].1 / w[1].1).ln() / (w[0].0 / w[1].0).ln();
+        eprintln!("observed order {order:.2}");
+    }
+    let last = results.len() - 1;
+    // A second-order scheme should show an order near 2 on smooth flow;
+    // at least 1.2 is required (limiter and wall/axis effects reduce it).
+    let order =
+        (results[last - 1].1 / results[last].1).ln() / (results[last - 1].0 / results[last].0).ln();
+    assert!(order > 1.2);
+}
+
+/// Finer blunt-body run. Run with `--ignored`.
+#[test]
+#[ignore]
+fn sphere_mach3_fine() {
+    let (stagnation, standoff) = blunt_body(49, 37, 13);
+    let pitot = exact::rayleigh_pitot_ratio(3.0, GAMMA).unwrap();
+    let billig = exact::billig_sphere_standoff(3.0);
+    eprintln!(
+        "sphere M3 fine: p0/p_inf {stagnation:.4} ({:+.2} %), stand-off {standoff:.4} R ({:+.1} % vs Billig)",
+        100.0 * (stagnation / pitot - 1.0),
+        100.0 * (standoff / billig - 1.0)
+    );
+    assert!((stagnation / pitot - 1.0).abs() < 0.01);
+}
