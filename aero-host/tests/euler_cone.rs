@@ -127,3 +127,60 @@ fn cone_mach2_10deg_fine() {
     );
     assert!(worst < 0.02);
 }
+
+/// Timing of the residual evaluation and of a full solve on the 78 k-tet
+/// cone (reported, not asserted). Run with
+/// `cargo test -p aero-host --release --test euler_cone -- --ignored --nocapture timing`.
+#[test]
+#[ignore]
+fn timing_residual_and_full_solve() {
+    use aero_host::euler::dual::DualMesh;
+    use aero_host::euler::gas::Gas;
+    use aero_host::euler::residual::{Accuracy, Discretisation};
+    use aero_host::euler::{FluxScheme, Limiter};
+    let mesh = cone_mesh(41, 26, 14);
+    let dual = DualMesh::new(&mesh).unwrap();
+    let fs = freestream(2.0);
+    let free = fs.primitive();
+    let mut disc = Discretisation::new(
+        &dual,
+        Gas { gamma: GAMMA },
+        FluxScheme::default(),
+        Limiter::default(),
+        free,
+        2.0,
+    );
+    let n = dual.node_count();
+    let prim: Vec<_> = (0..n)
+        .map(|i| {
+            let mut w = free;
+            w[4] *= 1.0 + 0.01 * (i % 7) as f64;
+            w
+        })
+        .collect();
+    let mut res = vec![[0.0; 5]; n];
+    let mut spec = vec![0.0; n];
+    let repeats = 50;
+    let start = std::time::Instant::now();
+    for _ in 0..repeats {
+        disc.evaluate(&prim, Accuracy::SecondOrder, &mut res, &mut spec);
+    }
+    let per = start.elapsed().as_secs_f64() / repeats as f64;
+    eprintln!(
+        "residual (2nd order, Roe, Venkatakrishnan): {:.2} ms per evaluation, {:.0} ns per node, {} nodes, {} edges, {} threads",
+        1e3 * per,
+        1e9 * per / n as f64,
+        n,
+        dual.edges.len(),
+        rayon::current_num_threads()
+    );
+    let solution = run(&mesh, &fs, &EulerSettings::default());
+    let last = solution.history.reports.last().unwrap();
+    eprintln!(
+        "full solve: {:.2} s, {} iterations, {:.2} ms per iteration, {:.0} ns per node-iteration",
+        last.elapsed_seconds,
+        last.iteration,
+        1e3 * last.elapsed_seconds / last.iteration as f64,
+        1e9 * last.elapsed_seconds / (last.iteration * n) as f64
+    );
+}
