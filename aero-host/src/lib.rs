@@ -23,3 +23,4 @@ pub mod report;
 pub mod surface;
 pub mod sweep;
 pub mod tables;
+pub mod vtu;
