@@ -2,7 +2,9 @@
 //! sideslip.
 
 mod euler_common;
-use aero_host::euler::output::{write_history_csv, write_history_png, write_surface_csv};
+use aero_host::euler::output::{
+    write_history_csv, write_history_png, write_surface_csv, write_surface_vtu, write_volume_vtu,
+};
 use aero_host::euler::{self, EulerError, EulerSettings, TimeIntegration};
 use aero_host::mesh::structured::ConeSector;
 use aero_host::mesh::VolumeMesh;
@@ -82,12 +84,17 @@ fn explicit_fallback_converges_and_outputs_are_written() {
     settings.cfl.initial = 1.0;
     settings.cfl.max = 2.0;
     settings.convergence.residual_drop_orders = Some(3.0);
-    let solution = run(&small_cone(), &freestream(2.0), &settings);
+    let mesh = small_cone();
+    let solution = run(&mesh, &freestream(2.0), &settings);
     let dir = std::env::temp_dir().join(format!("euler-out-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     write_history_csv(&solution.history, &dir.join("history.csv")).unwrap();
     write_history_png(&solution.history, &dir.join("history.png")).unwrap();
     write_surface_csv(solution.surface_flow(), &dir.join("surface.csv")).unwrap();
+    write_surface_vtu(solution.surface_flow(), &dir.join("surface.vtu")).unwrap();
+    write_volume_vtu(&mesh, &solution, &dir.join("volume.vtu")).unwrap();
+    let vtu = std::fs::read_to_string(dir.join("volume.vtu")).unwrap();
+    assert!(vtu.contains("UnstructuredGrid") && vtu.contains("mach"));
     let csv = std::fs::read_to_string(dir.join("history.csv")).unwrap();
     assert_eq!(csv.lines().count(), solution.history.reports.len() + 1);
     let png = std::fs::read(dir.join("history.png")).unwrap();

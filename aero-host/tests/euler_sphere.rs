@@ -194,6 +194,13 @@ fn sphere_mach05_observed_order() {
 }
 
 /// Finer blunt-body run. Run with `--ignored`.
+///
+/// Known gap (measured 2026-12-13): p0/p_inf 11.839, -1.84 % against the
+/// Rayleigh pitot value (fails the 1 % tolerance), while the stand-off
+/// improves to 0.2072 R (+1.1 % against Billig). The coarse CI mesh gives
+/// +0.50 %. The stagnation node sits on the collapsed polar axis of the
+/// structured grid; the axis treatment is the suspected cause (not yet
+/// investigated).
 #[test]
 #[ignore]
 fn sphere_mach3_fine() {

@@ -189,3 +189,73 @@ pub fn write_history_png(history: &ConvergenceHistory, path: &Path) -> Result<()
         source,
     })
 }
+
+/// Failure to write a VTU file.
+#[derive(Debug, Error)]
+#[error("writing VTU {path}: {message}")]
+pub struct VtuOutputError {
+    /// File concerned.
+    pub path: PathBuf,
+    /// Cause.
+    pub message: String,
+}
+
+/// Writes the wall solution as a VTU surface (triangles; point fields
+/// density, velocity, pressure, Cp, Mach; cell field part index).
+pub fn write_surface_vtu(surface: &SurfaceFlow, path: &Path) -> Result<(), VtuOutputError> {
+    use crate::vtu::{UnstructuredGrid, VtuEncoding};
+    let gamma = surface.gas.gamma;
+    let f = &surface.freestream;
+    let q = 0.5 * f.density * f.velocity.iter().map(|v| v * v).sum::<f64>();
+    let mut grid = UnstructuredGrid::new(surface.nodes.clone());
+    grid.add_triangles(&surface.triangles);
+    grid.add_point_scalar("density", surface.density.clone());
+    grid.add_point_vector("velocity", surface.velocity.clone());
+    grid.add_point_scalar("pressure", surface.pressure.clone());
+    grid.add_point_scalar(
+        "cp",
+        surface
+            .pressure
+            .iter()
+            .map(|p| (p - f.pressure) / q)
+            .collect(),
+    );
+    let mach = (0..surface.nodes.len())
+        .map(|i| {
+            let v = surface.velocity[i];
+            (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt()
+                / (gamma * surface.pressure[i] / surface.density[i]).sqrt()
+        })
+        .collect();
+    grid.add_point_scalar("mach", mach);
+    grid.add_cell_scalar(
+        "part",
+        surface.triangle_part.iter().map(|p| *p as f64).collect(),
+    );
+    grid.write(path, VtuEncoding::Base64)
+        .map_err(|e| VtuOutputError {
+            path: path.to_path_buf(),
+            message: e.to_string(),
+        })
+}
+
+/// Writes the volume solution as a VTU (tetrahedra; point fields density,
+/// velocity, pressure, Mach).
+pub fn write_volume_vtu(
+    mesh: &crate::mesh::VolumeMesh,
+    solution: &super::FlowSolution,
+    path: &Path,
+) -> Result<(), VtuOutputError> {
+    use crate::vtu::{UnstructuredGrid, VtuEncoding};
+    let mut grid = UnstructuredGrid::new(mesh.nodes.clone());
+    grid.add_tetrahedra(&mesh.tetrahedra);
+    grid.add_point_scalar("density", solution.density.clone());
+    grid.add_point_vector("velocity", solution.velocity.clone());
+    grid.add_point_scalar("pressure", solution.pressure.clone());
+    grid.add_point_scalar("mach", solution.mach.clone());
+    grid.write(path, VtuEncoding::Base64)
+        .map_err(|e| VtuOutputError {
+            path: path.to_path_buf(),
+            message: e.to_string(),
+        })
+}
