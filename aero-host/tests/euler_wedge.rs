@@ -81,3 +81,32 @@ fn wedge_mach2_10deg_shock_angle_and_pressure() {
     assert!((result.shock_angle_deg - beta).abs() / beta < 0.01);
     assert!((result.pressure_ratio - exact.pressure_ratio).abs() / exact.pressure_ratio < 0.01);
 }
+
+#[test]
+fn wedge_mach2_10deg_hllc_and_ausm() {
+    let exact = exact::oblique_shock(2.0, 10f64.to_radians(), GAMMA).unwrap();
+    let beta = exact.shock_angle.to_degrees();
+    for flux in [
+        aero_host::euler::FluxScheme::Hllc,
+        aero_host::euler::FluxScheme::AusmPlusUp,
+    ] {
+        let settings = EulerSettings {
+            flux,
+            ..EulerSettings::default()
+        };
+        let result = wedge(66, 49, &settings);
+        eprintln!(
+            "wedge {flux:?}: shock {:.4} deg, p2/p1 {:.5}",
+            result.shock_angle_deg, result.pressure_ratio
+        );
+        // Tolerance 1 % (issue 4), as for Roe.
+        assert!(
+            (result.shock_angle_deg - beta).abs() / beta < 0.01,
+            "{flux:?}"
+        );
+        assert!(
+            (result.pressure_ratio - exact.pressure_ratio).abs() / exact.pressure_ratio < 0.01,
+            "{flux:?}"
+        );
+    }
+}
