@@ -119,3 +119,16 @@ fn sideslip_pushes_windward_sector_downwind() {
     let cs = solution.forces.total.coefficients.c_s;
     assert!(cs.is_finite() && cs < 0.0, "C_S = {cs}");
 }
+
+/// Regression: a first-order-only run must be able to converge (the
+/// monitor used to wait for a second-order phase that never came).
+#[test]
+fn first_order_only_run_converges() {
+    let mut settings = EulerSettings {
+        second_order: false,
+        ..EulerSettings::default()
+    };
+    settings.convergence.residual_drop_orders = Some(3.0);
+    let solution = run(&small_cone(), &freestream(2.0), &settings);
+    assert!(solution.history.reports.iter().all(|r| !r.second_order));
+}

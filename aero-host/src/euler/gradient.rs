@@ -262,8 +262,7 @@ mod tests {
                 }
             }
         }
-        // A linear field needs no limiting from Barth-Jespersen in the
-        // interior... but extrema at boundaries may; the limiter stays in [0,1].
+        // Limiter values are bounded by construction (property check).
         let mut phi = vec![[0.0; 5]; prim.len()];
         limit(Limiter::BarthJespersen, &dual, &prim, &g, &mut phi);
         assert!(phi.iter().flatten().all(|v| (0.0..=1.0).contains(v)));

@@ -8,8 +8,8 @@ use crate::forces::AeroCoefficients;
 use serde::{Deserialize, Serialize};
 
 /// When a run counts as converged. Either criterion that is set suffices;
-/// neither is tested before second order is active and `min_iterations`
-/// have run.
+/// neither is tested before the final accuracy (second order, if enabled)
+/// is active and `min_iterations` have run.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct ConvergenceSettings {
     /// Required drop of the density residual below its maximum, in orders
@@ -83,16 +83,19 @@ pub struct ConvergenceHistory {
 pub struct Monitor {
     settings: ConvergenceSettings,
     max_residual: f64,
-    second_order_since: Option<usize>,
+    final_accuracy_since: Option<usize>,
+    second_order_expected: bool,
 }
 
 impl Monitor {
-    /// New monitor.
-    pub fn new(settings: ConvergenceSettings) -> Self {
+    /// New monitor; `second_order_expected` says whether the run will
+    /// switch to second order (tests wait for it).
+    pub fn new(settings: ConvergenceSettings, second_order_expected: bool) -> Self {
         Monitor {
             settings,
             max_residual: 0.0,
-            second_order_since: None,
+            final_accuracy_since: None,
+            second_order_expected,
         }
     }
 
@@ -105,10 +108,11 @@ impl Monitor {
     /// Checks convergence after `report` was appended to `history`.
     pub fn check(&mut self, history: &ConvergenceHistory) -> Option<ConvergenceReason> {
         let report = history.reports.last()?;
-        if report.second_order && self.second_order_since.is_none() {
-            self.second_order_since = Some(report.iteration);
+        let final_accuracy = report.second_order || !self.second_order_expected;
+        if final_accuracy && self.final_accuracy_since.is_none() {
+            self.final_accuracy_since = Some(report.iteration);
         }
-        let since = self.second_order_since?;
+        let since = self.final_accuracy_since?;
         if report.iteration < self.settings.min_iterations {
             return None;
         }

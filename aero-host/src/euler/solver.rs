@@ -257,7 +257,7 @@ fn run(
     let mut delta = vec![[0.0; 5]; n];
     let mut stage_start = cons.clone();
     let mut work = ImplicitWork::new(n);
-    let mut monitor = Monitor::new(settings.convergence);
+    let mut monitor = Monitor::new(settings.convergence, settings.second_order);
     let mut history = ConvergenceHistory::default();
     let mut cfl = settings.cfl.initial;
     let mut second_order = false;
