@@ -49,6 +49,9 @@ pub struct IterationReport {
     /// RMS over nodes of residual / volume for each conserved equation
     /// (non-dimensional).
     pub residual_rms: [f64; 5],
+    /// Node with the largest density residual / volume (where convergence
+    /// stalls, if it does).
+    pub worst_node: usize,
     /// Orders of magnitude the density residual has dropped below its maximum.
     pub residual_drop_orders: f64,
     /// Wall-force coefficients of the current state.

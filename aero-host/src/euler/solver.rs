@@ -169,6 +169,19 @@ fn residual_rms(residual: &[[f64; 5]], volume: &[f64]) -> [f64; 5] {
     total.map(|t| (t / residual.len() as f64).sqrt())
 }
 
+/// Node with the largest |density residual| / volume (first on ties, so the
+/// answer does not depend on the thread count).
+fn worst_node(residual: &[[f64; 5]], volume: &[f64]) -> usize {
+    let mut best = (0usize, -1.0f64);
+    for (i, (r, v)) in residual.iter().zip(volume).enumerate() {
+        let x = (r[0] / v).abs();
+        if x > best.1 {
+            best = (i, x);
+        }
+    }
+    best.0
+}
+
 /// Wall loads from the dual boundary faces (monitor only; the final forces
 /// use `forces::integrate_pressure` on the surface triangles).
 fn monitored_coefficients(
@@ -310,6 +323,7 @@ fn run(
             iteration,
             cfl,
             residual_rms: rms,
+            worst_node: worst_node(&residual, &dual.volume),
             residual_drop_orders: drop,
             coefficients: monitored_coefficients(&dual, &prim, freestream, settings),
             second_order,
