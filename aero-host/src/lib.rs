@@ -13,6 +13,7 @@ pub mod boundary_layer;
 pub mod cli;
 pub mod derivatives;
 pub mod euler;
+pub mod exact;
 pub mod forces;
 pub mod geometry;
 pub mod mesh;

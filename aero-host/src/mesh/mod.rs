@@ -7,3 +7,4 @@ pub mod job;
 pub mod types;
 pub use job::{generate_volume_mesh, run_mesh_job, MeshError, MeshLevel, MeshReport, MeshRequest};
 pub use types::*;
+pub mod structured;
