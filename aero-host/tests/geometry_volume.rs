@@ -168,18 +168,25 @@ fn horus_half_model_all_levels_timing() {
     if !gmsh_or_skip("horus_half_model_all_levels_timing") {
         return;
     }
-    for level in [MeshLevel::Coarse, MeshLevel::Medium, MeshLevel::Fine] {
+    let cases = [
+        (MeshLevel::Coarse, Domain::Subsonic),
+        (MeshLevel::Medium, Domain::Subsonic),
+        (MeshLevel::Fine, Domain::Subsonic),
+        (MeshLevel::Coarse, Domain::Supersonic { mach: 2.5 }),
+        (MeshLevel::Medium, Domain::Supersonic { mach: 2.5 }),
+    ];
+    for (level, domain) in cases {
         let request = MeshRequest {
             geometry: GeometrySpec::default_horus(Symmetry::Half),
             deflections: Deflections::none(),
             level,
-            domain: Domain::Subsonic,
+            domain,
         };
         let out =
             std::env::temp_dir().join(format!("horus-level-{level:?}-{}", std::process::id()));
         let r = run_mesh_job(&request, &out).unwrap();
         eprintln!(
-            "LEVEL {level:?}: wall triangles {}, nodes {}, tets {}, surface {:.2} s, gmsh {:.1} s, total {:.1} s, \
+            "LEVEL {level:?} {domain:?}: wall triangles {}, nodes {}, tets {}, surface {:.2} s, gmsh {:.1} s, total {:.1} s, \
              min dihedral {:.2} deg, max aspect {:.1}, mean aspect {:.2}, histogram {:?}, wall area {:.2} m2, planform {:.2} m2",
             r.wall_triangles, r.nodes, r.tetrahedra, r.surface_seconds, r.gmsh_seconds, r.total_seconds,
             r.quality.min_dihedral_deg, r.quality.max_aspect_ratio, r.quality.mean_aspect_ratio,
