@@ -129,18 +129,7 @@ pub struct SweepPlan {
     pub mach_step: f64,
 }
 
-/// Mesh refinement level.
-#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq, Hash, Default)]
-#[serde(rename_all = "lowercase")]
-pub enum MeshLevel {
-    /// CI-sized.
-    #[default]
-    Coarse,
-    /// Engineering.
-    Medium,
-    /// Production.
-    Fine,
-}
+pub use crate::mesh::job::MeshLevel;
 
 /// `[mesh]`.
 #[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Default)]
@@ -149,34 +138,6 @@ pub struct MeshPlan {
     /// Refinement level.
     #[serde(default)]
     pub level: MeshLevel,
-}
-
-/// Wall temperature model for the boundary layer.
-#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
-#[serde(rename_all = "snake_case")]
-pub enum WallTemperature {
-    /// Adiabatic wall (thesis Table 7.1: T_aw).
-    Adiabatic,
-    /// Wall at the edge temperature.
-    Edge,
-    /// Fixed temperature, K.
-    Fixed(f64),
-}
-
-/// `[wall]`.
-#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
-#[serde(deny_unknown_fields)]
-pub struct WallPlan {
-    /// Model.
-    pub temperature: WallTemperature,
-}
-
-impl Default for WallPlan {
-    fn default() -> Self {
-        Self {
-            temperature: WallTemperature::Adiabatic,
-        }
-    }
 }
 
 /// A whole plan.
@@ -196,13 +157,11 @@ pub struct Plan {
     /// Mesh.
     #[serde(default)]
     pub mesh: MeshPlan,
-    /// Wall temperature.
-    #[serde(default)]
-    pub wall: WallPlan,
-    /// Euler solver settings, passed to the solver as given.
+    /// Euler solver settings; absent keys keep their defaults.
     #[serde(default)]
     pub solver: toml::Table,
-    /// Boundary-layer settings, passed to the boundary layer as given.
+    /// Boundary-layer settings (wall temperature model among them), passed
+    /// to the boundary layer as given; absent keys keep their defaults.
     #[serde(default)]
     pub boundary_layer: toml::Table,
     /// Directory the plan was read from (for relative paths); not in TOML.
