@@ -300,11 +300,7 @@ unsafe fn HardFault(frame: &ExceptionFrame) -> ! {
 fn panic(info: &core::panic::PanicInfo) -> ! {
     exit_if_already_failing(exit_code::PANIC);
     if let Some(location) = info.location() {
-        defmt::error!(
-            "panic at {=str}:{=u32}",
-            location.file(),
-            location.line()
-        );
+        defmt::error!("panic at {=str}:{=u32}", location.file(), location.line());
     } else {
         defmt::error!("panic");
     }

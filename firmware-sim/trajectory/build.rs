@@ -10,7 +10,8 @@ const COLUMNS: usize = 7;
 fn main() {
     println!("cargo:rerun-if-changed={CSV}");
     println!("cargo:rerun-if-changed=build.rs");
-    let manifest = PathBuf::from(env::var_os("CARGO_MANIFEST_DIR").expect("cargo sets CARGO_MANIFEST_DIR"));
+    let manifest =
+        PathBuf::from(env::var_os("CARGO_MANIFEST_DIR").expect("cargo sets CARGO_MANIFEST_DIR"));
     let text = fs::read_to_string(manifest.join(CSV)).unwrap_or_else(|e| panic!("{CSV}: {e}"));
     let mut rows = Vec::new();
     let mut header_seen = false;
@@ -31,7 +32,11 @@ fn main() {
                     .unwrap_or_else(|e| panic!("{CSV}:{number}: field {f:?}: {e}"))
             })
             .collect();
-        assert_eq!(fields.len(), COLUMNS, "{CSV}:{number}: expected {COLUMNS} fields");
+        assert_eq!(
+            fields.len(),
+            COLUMNS,
+            "{CSV}:{number}: expected {COLUMNS} fields"
+        );
         assert!(
             fields.iter().all(|x| x.is_finite()),
             "{CSV}:{number}: non-finite field"

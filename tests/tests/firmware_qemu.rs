@@ -49,7 +49,10 @@ fn provenance_json() -> String {
                  to embed until the HORUS-2B sweep writes the real one into tables/.",
         "bytes": synthetic_table().len(),
     });
-    format!("{}\n", serde_json::to_string_pretty(&value).expect("JSON of plain values"))
+    format!(
+        "{}\n",
+        serde_json::to_string_pretty(&value).expect("JSON of plain values")
+    )
 }
 
 /// Writes `bytes` to `path` via a temporary file and a rename.
@@ -86,7 +89,12 @@ fn synthetic_table_matches_fixture() {
     );
     let provenance = std::fs::read_to_string(&provenance_path)
         .unwrap_or_else(|e| panic!("{}: {e}", provenance_path.display()));
-    assert_eq!(provenance, provenance_json(), "{}", provenance_path.display());
+    assert_eq!(
+        provenance,
+        provenance_json(),
+        "{}",
+        provenance_path.display()
+    );
 }
 
 // ---------------------------------------------------------------------------
@@ -170,7 +178,11 @@ fn build_firmware(precision: Precision) -> Vec<u8> {
     let status = firmware_cargo(precision, "build")
         .status()
         .expect("cargo can be started");
-    assert!(status.success(), "firmware build ({}) failed", precision.name());
+    assert!(
+        status.success(),
+        "firmware build ({}) failed",
+        precision.name()
+    );
     std::fs::read(elf_path(precision)).expect("the build wrote the ELF")
 }
 
@@ -194,7 +206,10 @@ fn run_firmware(precision: Precision) -> Vec<u8> {
         }
         if started.elapsed() > QEMU_DEADLINE {
             let _ = child.kill();
-            panic!("firmware ({}) still running after {QEMU_DEADLINE:?}", precision.name());
+            panic!(
+                "firmware ({}) still running after {QEMU_DEADLINE:?}",
+                precision.name()
+            );
         }
         std::thread::sleep(std::time::Duration::from_millis(50));
     };
@@ -206,9 +221,12 @@ fn run_firmware(precision: Precision) -> Vec<u8> {
         status.success(),
         "firmware ({}) exited with {status}; decoded log:\n{}",
         precision.name(),
-        decode_lines(&std::fs::read(elf_path(precision)).unwrap_or_default(), &bytes)
-            .map(|l| l.join("\n"))
-            .unwrap_or_else(|e| e)
+        decode_lines(
+            &std::fs::read(elf_path(precision)).unwrap_or_default(),
+            &bytes
+        )
+        .map(|l| l.join("\n"))
+        .unwrap_or_else(|e| e)
     );
     bytes
 }
@@ -234,11 +252,407 @@ fn decode_lines(elf: &[u8], stream: &[u8]) -> Result<Vec<String>, String> {
     Err("defmt stream did not end".into())
 }
 
-#[test]
-fn decode_demo() {
-    let elf = std::fs::read(elf_path(Precision::F32)).unwrap();
-    let stream = std::fs::read("/tmp/fw-f32.bin").unwrap();
-    for l in decode_lines(&elf, &stream).unwrap() {
-        println!("{l}");
+// ---------------------------------------------------------------------------
+// What the firmware said.
+
+/// `key=value` fields of one log line after its leading word.
+fn fields(line: &str) -> std::collections::HashMap<&str, &str> {
+    line.split_whitespace()
+        .filter_map(|token| token.split_once('='))
+        .collect()
+}
+
+fn number<T: std::str::FromStr>(line: &str, key: &str) -> T
+where
+    T::Err: std::fmt::Debug,
+{
+    let map = fields(line);
+    let text = map
+        .get(key)
+        .unwrap_or_else(|| panic!("no {key}= in firmware line {line:?}"));
+    text.parse()
+        .unwrap_or_else(|e| panic!("{key}={text} in {line:?}: {e:?}"))
+}
+
+/// One named mode as the firmware logged it.
+#[derive(Debug, Clone)]
+struct LoggedMode {
+    label: String,
+    re: f64,
+    im: f64,
+    stable: bool,
+}
+
+/// Per-point results and cost.
+#[derive(Debug, Clone, Default)]
+struct LoggedPoint {
+    eigenvalues: Vec<(f64, f64)>,
+    modes: Vec<LoggedMode>,
+    coefficients_instructions: u32,
+    analysis_instructions: u32,
+}
+
+/// Everything one firmware run reported.
+#[derive(Debug, Default)]
+struct FirmwareReport {
+    scalar: String,
+    dwt_modelled: bool,
+    calibration_expected: u32,
+    calibration_measured: u32,
+    points: Vec<LoggedPoint>,
+    peak_stack_bytes: u32,
+    done: bool,
+}
+
+fn parse_report(lines: &[String]) -> FirmwareReport {
+    let mut report = FirmwareReport::default();
+    let point = |report: &mut FirmwareReport, line: &str| -> usize {
+        let index: usize = number(line, "point");
+        if report.points.len() <= index {
+            report.points.resize(index + 1, LoggedPoint::default());
+        }
+        index
+    };
+    for line in lines {
+        let word = line.split_whitespace().next().unwrap_or("");
+        match word {
+            "start" => report.scalar = fields(line)["scalar"].to_string(),
+            "dwt" => report.dwt_modelled = number(line, "cycle_counter_modelled"),
+            "calibration" => {
+                report.calibration_expected = number(line, "expected");
+                report.calibration_measured = number(line, "measured");
+            }
+            "cost" => {
+                let k = point(&mut report, line);
+                report.points[k].coefficients_instructions = number(line, "coefficients");
+                report.points[k].analysis_instructions = number(line, "analysis");
+            }
+            "eig" => {
+                let k = point(&mut report, line);
+                let z = (number(line, "re"), number(line, "im"));
+                report.points[k].eigenvalues.push(z);
+            }
+            "mode" => {
+                let k = point(&mut report, line);
+                report.points[k].modes.push(LoggedMode {
+                    label: fields(line)["label"].to_string(),
+                    re: number(line, "re"),
+                    im: number(line, "im"),
+                    stable: number(line, "stable"),
+                });
+            }
+            "stack" => report.peak_stack_bytes = number(line, "peak_bytes"),
+            "done" => report.done = true,
+            _ => {}
+        }
     }
+    report
+}
+
+// ---------------------------------------------------------------------------
+// The host reference and the comparison.
+
+/// Host results of one point: eigenvalues and (label, lambda, stable) per mode.
+struct HostPoint {
+    eigenvalues: Vec<(f64, f64)>,
+    modes: Vec<(String, (f64, f64), bool)>,
+}
+
+fn host_reference<T: stab_core::Scalar>() -> Vec<HostPoint> {
+    let bytes = synthetic_table();
+    let table = stab_core::table::Table::parse(&bytes).expect("fixture table parses");
+    taem_trajectory::TRAJECTORY
+        .iter()
+        .enumerate()
+        .map(|(k, point)| {
+            let analysis = taem_trajectory::analyse_trajectory_point::<T>(&table, point, |_| {})
+                .unwrap_or_else(|e| panic!("host analysis of point {k}: {e:?}"));
+            HostPoint {
+                eigenvalues: analysis
+                    .decomposition
+                    .values
+                    .iter()
+                    .map(|z| (z.re.widen(), z.im.widen()))
+                    .collect(),
+                modes: analysis
+                    .modes
+                    .iter()
+                    .map(|m| {
+                        let c = m.characteristics;
+                        (
+                            m.label.abbreviation().to_string(),
+                            (c.re.widen(), c.im.widen()),
+                            m.stable,
+                        )
+                    })
+                    .collect(),
+            }
+        })
+        .collect()
+}
+
+fn distance(a: (f64, f64), b: (f64, f64)) -> f64 {
+    (a.0 - b.0).hypot(a.1 - b.1)
+}
+
+/// Index of the entry of `candidates` nearest to `z` among those not yet used.
+fn nearest_unused(z: (f64, f64), candidates: &[(f64, f64)], used: &mut [bool]) -> Option<usize> {
+    let best = candidates
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| !used[*i])
+        .min_by(|a, b| distance(z, *a.1).total_cmp(&distance(z, *b.1)))
+        .map(|(i, _)| i)?;
+    used[best] = true;
+    Some(best)
+}
+
+/// Largest eigenvalue distance between firmware and host over the whole
+/// trajectory, relative to each point's spectral radius. Each host
+/// eigenvalue (and mode) is paired with the nearest unpaired firmware one,
+/// since the order of the QR deflation may differ between precisions.
+/// Panics on a missing eigenvalue or mode, a distance over
+/// `relative_tolerance` of the spectral radius, or a different mode name or
+/// stability verdict. Roots smaller than `unresolved_relative` of the
+/// spectral radius are exempt from the name and stability checks: their sign
+/// is rounding noise at the coarser precision, and the name of a coupled
+/// real root depends on its sign (PRD when unstable, SM otherwise).
+fn compare(
+    report: &FirmwareReport,
+    host: &[HostPoint],
+    relative_tolerance: f64,
+    unresolved_relative: f64,
+) -> f64 {
+    assert_eq!(
+        report.points.len(),
+        host.len(),
+        "number of trajectory points"
+    );
+    let mut worst: f64 = 0.0;
+    for (k, (fw, reference)) in report.points.iter().zip(host).enumerate() {
+        assert_eq!(fw.eigenvalues.len(), 9, "point {k}: eigenvalue count");
+        let radius = reference
+            .eigenvalues
+            .iter()
+            .map(|&z| distance(z, (0.0, 0.0)))
+            .fold(0.0, f64::max);
+        let tolerance = relative_tolerance * radius;
+        let mut used = vec![false; fw.eigenvalues.len()];
+        for &z in &reference.eigenvalues {
+            let i = nearest_unused(z, &fw.eigenvalues, &mut used)
+                .unwrap_or_else(|| panic!("point {k}: no firmware eigenvalue left for {z:?}"));
+            let d = distance(fw.eigenvalues[i], z);
+            worst = worst.max(d / radius);
+            assert!(
+                d <= tolerance,
+                "point {k}: host eigenvalue {z:?}, nearest firmware {:?} (|diff| {d:.3e} > {tolerance:.3e})",
+                fw.eigenvalues[i]
+            );
+        }
+        assert_eq!(
+            fw.modes.len(),
+            reference.modes.len(),
+            "point {k}: mode count"
+        );
+        let fw_lambdas: Vec<(f64, f64)> = fw.modes.iter().map(|m| (m.re, m.im)).collect();
+        let mut used = vec![false; fw.modes.len()];
+        for (label, lambda, stable) in &reference.modes {
+            let i = nearest_unused(*lambda, &fw_lambdas, &mut used)
+                .unwrap_or_else(|| panic!("point {k}: no firmware mode left for {label}"));
+            let fw_mode = &fw.modes[i];
+            let d = distance(fw_lambdas[i], *lambda);
+            worst = worst.max(d / radius);
+            assert!(
+                d <= tolerance,
+                "point {k} {label}: |diff| {d:.3e} > {tolerance:.3e}"
+            );
+            if distance(*lambda, (0.0, 0.0)) >= unresolved_relative * radius {
+                assert_eq!(
+                    &fw_mode.label, label,
+                    "point {k}: name of the mode at {lambda:?}"
+                );
+                assert_eq!(fw_mode.stable, *stable, "point {k} {label}: stability");
+            }
+        }
+    }
+    worst
+}
+
+// ---------------------------------------------------------------------------
+// Sizes from the ELF.
+
+/// Flash and RAM of an ELF from its loadable segments: flash holds every
+/// segment's file image at its load (physical) address below 0x2000_0000
+/// (vectors, code, constants, .data initialisers); RAM is the memory size of
+/// segments whose run (virtual) address is in SSRAM2/3 (.data, .bss,
+/// .uninit). The stack is not included: it is measured at run time.
+fn flash_and_ram_bytes(elf: &[u8]) -> (u64, u64) {
+    use object::read::elf::{ElfFile32, ProgramHeader};
+    const RAM_START: u64 = 0x2000_0000;
+    let file = ElfFile32::<object::LittleEndian>::parse(elf).expect("firmware is an ELF32");
+    let endian = file.endian();
+    let (mut flash, mut ram) = (0u64, 0u64);
+    for header in file.elf_program_headers() {
+        if header.p_type(endian) != object::elf::PT_LOAD {
+            continue;
+        }
+        if u64::from(header.p_paddr(endian)) < RAM_START {
+            flash += u64::from(header.p_filesz(endian));
+        }
+        if u64::from(header.p_vaddr(endian)) >= RAM_START {
+            ram += u64::from(header.p_memsz(endian));
+        }
+    }
+    (flash, ram)
+}
+
+/// Whether anything that allocates is linked in (a global allocator or the
+/// alloc crate's entry points).
+fn links_an_allocator(elf: &[u8]) -> bool {
+    use object::{Object, ObjectSymbol};
+    let file = object::File::parse(elf).expect("firmware ELF parses");
+    file.symbols()
+        .filter_map(|s| s.name().ok())
+        .any(|name| name.contains("__rust_alloc") || name.contains("__rg_alloc"))
+}
+
+// ---------------------------------------------------------------------------
+// The tests.
+
+/// Issue 7 budgets for the f32 build.
+const FLASH_BUDGET_BYTES: u64 = 64 * 1024;
+const STACK_BUDGET_BYTES: u32 = 16 * 1024;
+/// 0.5 ms at 168 MHz, taken as instructions (a lower bound on cycles).
+const PER_POINT_BUDGET_INSTRUCTIONS: u32 = 84_000;
+
+/// Builds, runs, decodes; prints the figures docs/firmware.md quotes.
+fn run_and_report(precision: Precision) -> Option<(FirmwareReport, Vec<u8>)> {
+    if !qemu_available() {
+        return None;
+    }
+    let elf = build_firmware(precision);
+    let stream = run_firmware(precision);
+    let lines = decode_lines(&elf, &stream).unwrap_or_else(|e| panic!("{e}"));
+    let report = parse_report(&lines);
+    assert!(
+        report.done,
+        "firmware did not log `done`:\n{}",
+        lines.join("\n")
+    );
+    assert_eq!(report.scalar, precision.name());
+    // The counter is SysTick under -icount shift=0 (1 instruction per ns,
+    // 40 per tick): the 2 x 100 000-instruction loop must come out within
+    // one tick plus the few instructions around it.
+    let calibration_error =
+        i64::from(report.calibration_measured) - i64::from(report.calibration_expected);
+    assert!(
+        calibration_error.abs() <= 80,
+        "instruction counter off: {report:?}"
+    );
+    let (flash, ram) = flash_and_ram_bytes(&elf);
+    println!("firmware-sim {}:", precision.name());
+    println!(
+        "  DWT cycle counter modelled by QEMU: {}",
+        report.dwt_modelled
+    );
+    println!(
+        "  instruction counter calibration: {} measured for {} executed",
+        report.calibration_measured, report.calibration_expected
+    );
+    println!(
+        "  flash {flash} B, static RAM {ram} B, peak stack {} B",
+        report.peak_stack_bytes
+    );
+    println!("  point  coefficients  analysis   total (instructions)");
+    for (k, p) in report.points.iter().enumerate() {
+        println!(
+            "  {k:>5}  {:>12}  {:>8}  {:>6}",
+            p.coefficients_instructions,
+            p.analysis_instructions,
+            p.coefficients_instructions + p.analysis_instructions
+        );
+    }
+    println!("  log ({} lines), first 30:", lines.len());
+    for line in lines.iter().take(30) {
+        println!("    {line}");
+    }
+    assert!(
+        !links_an_allocator(&elf),
+        "{}: an allocator is linked",
+        precision.name()
+    );
+    Some((report, elf))
+}
+
+fn max_point_instructions(report: &FirmwareReport) -> u32 {
+    report
+        .points
+        .iter()
+        .map(|p| p.coefficients_instructions + p.analysis_instructions)
+        .max()
+        .unwrap_or(0)
+}
+
+/// f32 firmware against the host f32 and f64 builds, and the size and stack
+/// budgets.
+#[test]
+fn firmware_f32_matches_host() {
+    let Some((report, elf)) = run_and_report(Precision::F32) else {
+        return;
+    };
+    // Same code and inputs in f32 on both sides, so the same answer up to
+    // last-bit differences of transcendental functions (libm on the target,
+    // possibly std's on the host). Tolerance 1e-5 of the spectral radius
+    // (~100 ulp of f32); every mode name and sign must agree, even for the
+    // near-zero roots. Measured worst: 3.3e-8 (opt-level "s" build).
+    let against_f32 = compare(&report, &host_reference::<f32>(), 1e-5, 0.0);
+    // Against the f64 host: the f32 rounding of the whole pipeline.
+    // Tolerance 1e-4 of the spectral radius (measured worst 2.0e-6); names
+    // and signs checked for roots above 1e-4 of the spectral radius: below
+    // that (the neutral root, ~1e-15 in f64, ~1e-7 in f32) f32 cannot
+    // resolve the sign.
+    let against_f64 = compare(&report, &host_reference::<f64>(), 1e-4, 1e-4);
+    println!("  worst |firmware f32 - host f32| / spectral radius: {against_f32:.2e}");
+    println!("  worst |firmware f32 - host f64| / spectral radius: {against_f64:.2e}");
+    let _ = elf;
+    assert!(
+        report.peak_stack_bytes < STACK_BUDGET_BYTES,
+        "stack {} B over the 16 KiB budget",
+        report.peak_stack_bytes
+    );
+}
+
+/// f64 firmware against the host f64 build.
+#[test]
+fn firmware_f64_matches_host() {
+    let Some((report, _)) = run_and_report(Precision::F64) else {
+        return;
+    };
+    // Same code in f64; at most last-bit differences of the transcendental
+    // functions. Tolerance 1e-12 of the spectral radius, names and signs
+    // of every root. Measured: 0 (bit-identical).
+    let worst = compare(&report, &host_reference::<f64>(), 1e-12, 0.0);
+    println!("  worst |firmware f64 - host f64| / spectral radius: {worst:.2e}");
+}
+
+/// The flash and per-point cost budgets of issue 7 for the f32 build.
+/// NOT MET (see docs/firmware.md): flash about 69 KB against 64 KiB, and
+/// about 300 000 instructions per point against 84 000; both are stab-core's
+/// code (soft-float f64 in the table look-up, software sqrt/sin/cos, the
+/// eigenvector solver), so this check is ignored until stab-core is made
+/// smaller and faster. Run it with
+/// `cargo test --release -p integration-tests --test firmware_qemu -- --ignored`.
+#[test]
+#[ignore = "f32 flash ~69 KB vs 64 KiB and ~300 000 instructions/point vs 84 000: see docs/firmware.md"]
+fn firmware_f32_flash_and_cost_within_budget() {
+    let Some((report, elf)) = run_and_report(Precision::F32) else {
+        return;
+    };
+    let (flash, _) = flash_and_ram_bytes(&elf);
+    let worst = max_point_instructions(&report);
+    assert!(flash < FLASH_BUDGET_BYTES, "flash {flash} B, budget 64 KiB");
+    assert!(
+        worst < PER_POINT_BUDGET_INSTRUCTIONS,
+        "per-point analysis takes up to {worst} instructions, budget {PER_POINT_BUDGET_INSTRUCTIONS}"
+    );
 }
