@@ -37,6 +37,8 @@ use cortex_m_rt::{entry, exception, ExceptionFrame};
 use defmt_semihosting as _;
 use stab_core::analysis::PointAnalysis;
 use stab_core::table::Table;
+#[cfg(feature = "profile-steps")]
+use taem_trajectory::TrajectoryPoint;
 use taem_trajectory::{analyse_trajectory_point, Stage, TRAJECTORY};
 
 /// The scalar type of the whole analysis (cargo feature `f64`, default f32).
@@ -189,6 +191,41 @@ fn log_analysis(index: u8, analysis: &PointAnalysis<Real>) {
     }
 }
 
+/// (Cargo feature `profile-steps`.) Instruction cost of each step of the pipeline at one point, for finding
+/// where the time goes. It calls the stab-core steps one by one, which is
+/// what `analyse_point` does inside; the results are discarded (the
+/// analysis that is checked and logged is the one above).
+#[cfg(feature = "profile-steps")]
+fn profile_point(
+    table: &Table<'_>,
+    point: &TrajectoryPoint,
+    counter: &InstructionCounter,
+) -> Result<[u32; 5], taem_trajectory::PointError> {
+    use stab_core::{earth::Planet, eigen, model, modes};
+    use taem_trajectory::PointError;
+    let mut spent = [0u32; 5];
+    let mut start = counter.ticks();
+    let lap = |slot: &mut u32, start: &mut u32| {
+        *slot = counter.instructions_since(*start);
+        *start = counter.ticks();
+    };
+    let reference = taem_trajectory::reference_state::<Real>(point)?;
+    lap(&mut spent[0], &mut start);
+    let aero = taem_trajectory::derivatives::<Real>(table, point)?;
+    lap(&mut spent[1], &mut start);
+    let vehicle = model::Vehicle::<Real>::from_f64(&model::Vehicle::HORUS_2B);
+    let linear = model::linearise(&vehicle, &reference, &aero, &Planet::earth())
+        .map_err(|e| PointError::Analysis(e.into()))?;
+    lap(&mut spent[2], &mut start);
+    let decomposition = eigen::decompose(&linear.a, &eigen::EigenOptions::default())
+        .map_err(|e| PointError::Analysis(e.into()))?;
+    lap(&mut spent[3], &mut start);
+    let named = modes::analyse_modes(&decomposition, reference.velocity);
+    lap(&mut spent[4], &mut start);
+    core::hint::black_box(named);
+    Ok(spent)
+}
+
 fn fail(code: i32) -> ! {
     semihosting::process::exit(code)
 }
@@ -275,6 +312,25 @@ fn main() -> ! {
             }
             Err(e) => {
                 defmt::error!("point {=u8} failed: {}", index, e);
+                fail(exit_code::POINT)
+            }
+        }
+    }
+
+    #[cfg(feature = "profile-steps")]
+    for (index, point) in TRAJECTORY.iter().enumerate() {
+        match profile_point(&table, point, &counter) {
+            Ok([atmosphere, look_up, linearise, decompose, name_modes]) => defmt::info!(
+                "profile point={=u8} atmosphere={=u32} table_lookup={=u32} linearise={=u32} eigen={=u32} modes={=u32} unit=instructions",
+                index as u8,
+                atmosphere,
+                look_up,
+                linearise,
+                decompose,
+                name_modes
+            ),
+            Err(e) => {
+                defmt::error!("profile of point {=u8} failed: {}", index as u8, e);
                 fail(exit_code::POINT)
             }
         }

@@ -97,20 +97,50 @@ fn synthetic_table_matches_fixture() {
     );
 }
 
+/// The trajectory the firmware walks is a TAEM descent from Mach 2.5 to 0.8
+/// (issue 7) inside the table's domain, and the host pipeline handles every
+/// point (the same code runs in the firmware).
+#[test]
+fn trajectory_is_a_taem_descent_the_host_can_analyse() {
+    let points = taem_trajectory::TRAJECTORY;
+    assert_eq!(points.first().map(|p| p.mach), Some(2.5));
+    assert_eq!(points.last().map(|p| p.mach), Some(0.8));
+    for pair in points.windows(2) {
+        assert!(pair[1].mach < pair[0].mach, "Mach must decrease: {pair:?}");
+        assert!(
+            pair[1].altitude < pair[0].altitude,
+            "altitude must decrease: {pair:?}"
+        );
+    }
+    let host = host_reference::<f64>();
+    assert!(host
+        .iter()
+        .all(|p| p.eigenvalues.len() == 9 && !p.modes.is_empty()));
+}
+
 // ---------------------------------------------------------------------------
 // Building and running the firmware.
 
-/// The two builds of the firmware.
+/// The builds of the firmware: f32, f64, and f32 with per-step profiling.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Precision {
     F32,
     F64,
+    F32Profiled,
 }
 
 impl Precision {
     fn name(self) -> &'static str {
         match self {
             Self::F32 => "f32",
+            Self::F64 => "f64",
+            Self::F32Profiled => "f32-profile-steps",
+        }
+    }
+
+    fn scalar(self) -> &'static str {
+        match self {
+            Self::F32 | Self::F32Profiled => "f32",
             Self::F64 => "f64",
         }
     }
@@ -156,8 +186,14 @@ fn firmware_cargo(precision: Precision, subcommand: &str) -> std::process::Comma
         .env_remove("CARGO_ENCODED_RUSTFLAGS")
         .env_remove("CARGO_BUILD_RUSTFLAGS")
         .env_remove("CARGO_BUILD_TARGET");
-    if precision == Precision::F64 {
-        command.args(["--features", "f64"]);
+    match precision {
+        Precision::F32 => {}
+        Precision::F64 => {
+            command.args(["--features", "f64"]);
+        }
+        Precision::F32Profiled => {
+            command.args(["--features", "profile-steps"]);
+        }
     }
     command
 }
@@ -290,7 +326,12 @@ struct LoggedPoint {
     modes: Vec<LoggedMode>,
     coefficients_instructions: u32,
     analysis_instructions: u32,
+    /// Atmosphere, table look-up, linearise, eigen, modes (instructions).
+    profile: [u32; 5],
 }
+
+/// Keys of the `profile` line, in [`LoggedPoint::profile`] order.
+const PROFILE_STEPS: [&str; 5] = ["atmosphere", "table_lookup", "linearise", "eigen", "modes"];
 
 /// Everything one firmware run reported.
 #[derive(Debug, Default)]
@@ -340,6 +381,10 @@ fn parse_report(lines: &[String]) -> FirmwareReport {
                     im: number(line, "im"),
                     stable: number(line, "stable"),
                 });
+            }
+            "profile" => {
+                let k = point(&mut report, line);
+                report.points[k].profile = PROFILE_STEPS.map(|key| number(line, key));
             }
             "stack" => report.peak_stack_bytes = number(line, "peak_bytes"),
             "done" => report.done = true,
@@ -539,7 +584,7 @@ fn run_and_report(precision: Precision) -> Option<(FirmwareReport, Vec<u8>)> {
         "firmware did not log `done`:\n{}",
         lines.join("\n")
     );
-    assert_eq!(report.scalar, precision.name());
+    assert_eq!(report.scalar, precision.scalar());
     // The counter is SysTick under -icount shift=0 (1 instruction per ns,
     // 40 per tick): the 2 x 100 000-instruction loop must come out within
     // one tick plus the few instructions around it.
@@ -572,8 +617,28 @@ fn run_and_report(precision: Precision) -> Option<(FirmwareReport, Vec<u8>)> {
             p.coefficients_instructions + p.analysis_instructions
         );
     }
-    println!("  log ({} lines), first 30:", lines.len());
-    for line in lines.iter().take(30) {
+    if precision == Precision::F32Profiled {
+        println!("  per step, mean over the points (instructions):");
+        for (i, step) in PROFILE_STEPS.iter().enumerate() {
+            let sum: u64 = report.points.iter().map(|p| u64::from(p.profile[i])).sum();
+            println!(
+                "    {step:<13} {:>8}",
+                sum / report.points.len().max(1) as u64
+            );
+        }
+    }
+    // STAB_FIRMWARE_LOG=full prints the whole decoded log.
+    let shown = if std::env::var("STAB_FIRMWARE_LOG").as_deref() == Ok("full") {
+        lines.len()
+    } else {
+        30
+    };
+    println!(
+        "  log ({} lines), first {}:",
+        lines.len(),
+        shown.min(lines.len())
+    );
+    for line in lines.iter().take(shown) {
         println!("    {line}");
     }
     assert!(
@@ -636,7 +701,7 @@ fn firmware_f64_matches_host() {
 }
 
 /// The flash and per-point cost budgets of issue 7 for the f32 build.
-/// NOT MET (see docs/firmware.md): flash about 69 KB against 64 KiB, and
+/// Also prints the cost per pipeline step. NOT MET (see docs/firmware.md): flash about 69 KB against 64 KiB, and
 /// about 300 000 instructions per point against 84 000; both are stab-core's
 /// code (soft-float f64 in the table look-up, software sqrt/sin/cos, the
 /// eigenvector solver), so this check is ignored until stab-core is made
@@ -648,6 +713,8 @@ fn firmware_f32_flash_and_cost_within_budget() {
     let Some((report, elf)) = run_and_report(Precision::F32) else {
         return;
     };
+    // Where the instructions go (printed; the budget applies to the build above).
+    let _ = run_and_report(Precision::F32Profiled);
     let (flash, _) = flash_and_ram_bytes(&elf);
     let worst = max_point_instructions(&report);
     assert!(flash < FLASH_BUDGET_BYTES, "flash {flash} B, budget 64 KiB");
