@@ -2,8 +2,8 @@
 //! of stab-core.
 //!
 //! Builds the firmware in f32 and f64 (`cargo build --release` in
-//! `firmware-sim/`, its own target directory `target/firmware/<scalar>` so
-//! the inner cargo never waits for the outer `cargo test`'s lock), runs it
+//! `firmware-sim/`, its own target directory `target/firmware` so the inner
+//! cargo never waits for the outer `cargo test`'s lock), runs it
 //! with `cargo run --release` (QEMU `mps2-an386` under `timeout`, see
 //! `firmware-sim/.cargo/config.toml`), decodes the defmt stream with
 //! `defmt-decoder` from the ELF's own defmt table, and compares every
@@ -181,7 +181,7 @@ fn firmware_cargo(precision: Precision, subcommand: &str) -> std::process::Comma
         .arg(subcommand)
         .arg("--release")
         .arg("--quiet")
-        .env("CARGO_TARGET_DIR", target_dir(precision))
+        .env("CARGO_TARGET_DIR", target_dir())
         .env_remove("RUSTFLAGS")
         .env_remove("CARGO_ENCODED_RUSTFLAGS")
         .env_remove("CARGO_BUILD_RUSTFLAGS")
@@ -198,15 +198,17 @@ fn firmware_cargo(precision: Precision, subcommand: &str) -> std::process::Comma
     command
 }
 
-fn target_dir(precision: Precision) -> PathBuf {
-    workspace_root()
-        .join("target")
-        .join("firmware")
-        .join(precision.name())
+/// One target directory for every build, so the dependencies are compiled
+/// once; [`FIRMWARE_LOCK`] keeps one build-and-run at a time, since every
+/// build writes the same ELF path.
+fn target_dir() -> PathBuf {
+    workspace_root().join("target").join("firmware")
 }
 
-fn elf_path(precision: Precision) -> PathBuf {
-    target_dir(precision).join("thumbv7em-none-eabihf/release/firmware-sim")
+static FIRMWARE_LOCK: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
+fn elf_path() -> PathBuf {
+    target_dir().join("thumbv7em-none-eabihf/release/firmware-sim")
 }
 
 /// Builds the firmware and returns its ELF.
@@ -219,7 +221,7 @@ fn build_firmware(precision: Precision) -> Vec<u8> {
         "firmware build ({}) failed",
         precision.name()
     );
-    std::fs::read(elf_path(precision)).expect("the build wrote the ELF")
+    std::fs::read(elf_path()).expect("the build wrote the ELF")
 }
 
 /// Runs the firmware through `cargo run` (the QEMU runner) under a deadline
@@ -258,7 +260,7 @@ fn run_firmware(precision: Precision) -> Vec<u8> {
         "firmware ({}) exited with {status}; decoded log:\n{}",
         precision.name(),
         decode_lines(
-            &std::fs::read(elf_path(precision)).unwrap_or_default(),
+            &std::fs::read(elf_path()).unwrap_or_default(),
             &bytes
         )
         .map(|l| l.join("\n"))
@@ -575,8 +577,10 @@ fn run_and_report(precision: Precision) -> Option<(FirmwareReport, Vec<u8>)> {
     if !qemu_available() {
         return None;
     }
-    let elf = build_firmware(precision);
-    let stream = run_firmware(precision);
+    let (elf, stream) = {
+        let _one_at_a_time = FIRMWARE_LOCK.lock().unwrap_or_else(|e| e.into_inner());
+        (build_firmware(precision), run_firmware(precision))
+    };
     let lines = decode_lines(&elf, &stream).unwrap_or_else(|e| panic!("{e}"));
     let report = parse_report(&lines);
     assert!(
