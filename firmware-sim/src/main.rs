@@ -226,6 +226,15 @@ fn profile_point(
     Ok(spent)
 }
 
+/// Faults or panics on purpose in the `inject-*` builds (host test of the
+/// failure paths); does nothing otherwise.
+fn inject_failure() {
+    #[cfg(feature = "inject-hard-fault")]
+    cortex_m::asm::udf();
+    #[cfg(feature = "inject-panic")]
+    panic!("injected panic");
+}
+
 fn fail(code: i32) -> ! {
     semihosting::process::exit(code)
 }
@@ -258,6 +267,7 @@ fn main() -> ! {
         TABLE.len() as u32
     );
     defmt::info!("dwt cycle_counter_modelled={=bool}", dwt_runs);
+    inject_failure();
 
     let before = counter.ticks();
     busy_loop(CALIBRATION_ITERATIONS);

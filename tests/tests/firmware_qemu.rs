@@ -121,12 +121,15 @@ fn trajectory_is_a_taem_descent_the_host_can_analyse() {
 // ---------------------------------------------------------------------------
 // Building and running the firmware.
 
-/// The builds of the firmware: f32, f64, and f32 with per-step profiling.
+/// The builds of the firmware: f32, f64, f32 with per-step profiling, and
+/// two that fail on purpose.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Precision {
     F32,
     F64,
     F32Profiled,
+    F32InjectedHardFault,
+    F32InjectedPanic,
 }
 
 impl Precision {
@@ -135,13 +138,25 @@ impl Precision {
             Self::F32 => "f32",
             Self::F64 => "f64",
             Self::F32Profiled => "f32-profile-steps",
+            Self::F32InjectedHardFault => "f32-inject-hard-fault",
+            Self::F32InjectedPanic => "f32-inject-panic",
         }
     }
 
     fn scalar(self) -> &'static str {
         match self {
-            Self::F32 | Self::F32Profiled => "f32",
             Self::F64 => "f64",
+            _ => "f32",
+        }
+    }
+
+    fn features(self) -> Option<&'static str> {
+        match self {
+            Self::F32 => None,
+            Self::F64 => Some("f64"),
+            Self::F32Profiled => Some("profile-steps"),
+            Self::F32InjectedHardFault => Some("inject-hard-fault"),
+            Self::F32InjectedPanic => Some("inject-panic"),
         }
     }
 }
@@ -186,14 +201,8 @@ fn firmware_cargo(precision: Precision, subcommand: &str) -> std::process::Comma
         .env_remove("CARGO_ENCODED_RUSTFLAGS")
         .env_remove("CARGO_BUILD_RUSTFLAGS")
         .env_remove("CARGO_BUILD_TARGET");
-    match precision {
-        Precision::F32 => {}
-        Precision::F64 => {
-            command.args(["--features", "f64"]);
-        }
-        Precision::F32Profiled => {
-            command.args(["--features", "profile-steps"]);
-        }
+    if let Some(features) = precision.features() {
+        command.args(["--features", features]);
     }
     command
 }
@@ -225,8 +234,9 @@ fn build_firmware(precision: Precision) -> Vec<u8> {
 }
 
 /// Runs the firmware through `cargo run` (the QEMU runner) under a deadline
-/// and returns the raw defmt bytes it wrote to semihosting stdout.
-fn run_firmware(precision: Precision) -> Vec<u8> {
+/// and returns its exit status and the raw defmt bytes it wrote to
+/// semihosting stdout.
+fn run_firmware(precision: Precision) -> (std::process::ExitStatus, Vec<u8>) {
     use std::io::Read;
     let mut child = firmware_cargo(precision, "run")
         .stdout(std::process::Stdio::piped())
@@ -255,18 +265,17 @@ fn run_firmware(precision: Precision) -> Vec<u8> {
         .join()
         .expect("reader thread")
         .expect("reading QEMU output");
-    assert!(
-        status.success(),
-        "firmware ({}) exited with {status}; decoded log:\n{}",
-        precision.name(),
-        decode_lines(
-            &std::fs::read(elf_path()).unwrap_or_default(),
-            &bytes
-        )
-        .map(|l| l.join("\n"))
-        .unwrap_or_else(|e| e)
-    );
-    bytes
+    (status, bytes)
+}
+
+/// Builds and runs one firmware; returns its exit status, ELF and decoded log.
+fn build_and_run(precision: Precision) -> (std::process::ExitStatus, Vec<u8>, Vec<String>) {
+    let (elf, (status, stream)) = {
+        let _one_at_a_time = FIRMWARE_LOCK.lock().unwrap_or_else(|e| e.into_inner());
+        (build_firmware(precision), run_firmware(precision))
+    };
+    let lines = decode_lines(&elf, &stream).unwrap_or_else(|e| panic!("{e}"));
+    (status, elf, lines)
 }
 
 /// Decodes a defmt stream with the ELF's defmt table into message lines.
@@ -577,11 +586,13 @@ fn run_and_report(precision: Precision) -> Option<(FirmwareReport, Vec<u8>)> {
     if !qemu_available() {
         return None;
     }
-    let (elf, stream) = {
-        let _one_at_a_time = FIRMWARE_LOCK.lock().unwrap_or_else(|e| e.into_inner());
-        (build_firmware(precision), run_firmware(precision))
-    };
-    let lines = decode_lines(&elf, &stream).unwrap_or_else(|e| panic!("{e}"));
+    let (status, elf, lines) = build_and_run(precision);
+    assert!(
+        status.success(),
+        "firmware ({}) exited with {status}; decoded log:\n{}",
+        precision.name(),
+        lines.join("\n")
+    );
     let report = parse_report(&lines);
     assert!(
         report.done,
@@ -726,4 +737,36 @@ fn firmware_f32_flash_and_cost_within_budget() {
         worst < PER_POINT_BUDGET_INSTRUCTIONS,
         "per-point analysis takes up to {worst} instructions, budget {PER_POINT_BUDGET_INSTRUCTIONS}"
     );
+}
+
+/// A HardFault and a panic each end the run with a non-zero exit status
+/// (the HardFault handler and the panic handler exit through semihosting)
+/// after logging what happened.
+#[test]
+fn firmware_exits_non_zero_on_hard_fault_and_panic() {
+    if !qemu_available() {
+        return;
+    }
+    for (precision, message) in [
+        (Precision::F32InjectedHardFault, "hard fault at pc="),
+        (Precision::F32InjectedPanic, "panic at "),
+    ] {
+        let (status, _, lines) = build_and_run(precision);
+        assert!(
+            !status.success(),
+            "{}: exit status {status}",
+            precision.name()
+        );
+        assert!(
+            lines.iter().any(|l| l.starts_with(message)),
+            "{}: no {message:?} in the log:\n{}",
+            precision.name(),
+            lines.join("\n")
+        );
+        assert!(
+            !lines.iter().any(|l| l == "done"),
+            "{}: ran to the end",
+            precision.name()
+        );
+    }
 }
