@@ -227,7 +227,7 @@ fn build_firmware(precision: Precision) -> Vec<u8> {
         .expect("cargo can be started");
     assert!(
         status.success(),
-        "firmware build ({}) failed",
+        "firmware build ({}) failed (it needs the Rust target thumbv7em-none-eabihf: rustup target add thumbv7em-none-eabihf)",
         precision.name()
     );
     std::fs::read(elf_path()).expect("the build wrote the ELF")
