@@ -72,7 +72,7 @@ const PAINT_MARGIN: usize = 256;
 mod exit_code {
     pub const TABLE: i32 = 2;
     pub const POINT: i32 = 3;
-    pub const COUNTER: i32 = 4;
+    pub const PERIPHERALS: i32 = 4;
     pub const PANIC: i32 = 101;
     pub const HARD_FAULT: i32 = 102;
 }
@@ -86,7 +86,8 @@ extern "C" {
 
 /// Instruction counter built on SysTick (see the crate docs).
 struct InstructionCounter {
-    syst: SYST,
+    /// Owned so nothing else reprograms SysTick while it counts.
+    _syst: SYST,
 }
 
 impl InstructionCounter {
@@ -95,7 +96,7 @@ impl InstructionCounter {
         syst.set_reload(SYSTICK_RELOAD);
         syst.clear_current();
         syst.enable_counter();
-        Self { syst }
+        Self { _syst: syst }
     }
 
     fn ticks(&self) -> u32 {
@@ -107,11 +108,6 @@ impl InstructionCounter {
     fn instructions_since(&self, earlier: u32) -> u32 {
         let elapsed = earlier.wrapping_sub(self.ticks()) & SYSTICK_RELOAD;
         elapsed * INSTRUCTIONS_PER_TICK
-    }
-
-    /// Whether the counter is wrapping (it never should within one span).
-    fn wrapped(&mut self) -> bool {
-        self.syst.has_wrapped()
     }
 }
 
@@ -255,10 +251,10 @@ fn main() -> ! {
     let painted = paint_stack();
     let Some(mut core) = cortex_m::Peripherals::take() else {
         defmt::error!("core peripherals already taken");
-        fail(exit_code::COUNTER)
+        fail(exit_code::PERIPHERALS)
     };
     let dwt_runs = dwt_cycle_counter_runs(&mut core.DCB, &mut core.DWT);
-    let mut counter = InstructionCounter::start(core.SYST);
+    let counter = InstructionCounter::start(core.SYST);
 
     defmt::info!(
         "start scalar={=str} points={=u8} table_bytes={=u32}",
@@ -297,7 +293,6 @@ fn main() -> ! {
             point.gamma_deg,
             point.bank_deg
         );
-        let _ = counter.wrapped();
         let start = counter.ticks();
         let mut coefficients = 0;
         let mut modes = 0;
