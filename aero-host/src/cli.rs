@@ -25,6 +25,29 @@ pub enum Command {
     Modes(ModesArgs),
     /// Analyse stability along a TAEM trajectory from a coefficient table.
     Analyze(AnalyzeArgs),
+    /// Run a plan (default: built-in HORUS-2B thesis plan): mesh, Euler and
+    /// boundary layer per case, derivatives, tables and stability summary.
+    Sweep(SweepArgs),
+}
+
+/// `aero-host sweep`.
+#[derive(Debug, Args)]
+pub struct SweepArgs {
+    /// Plan TOML (default: the built-in HORUS-2B thesis plan).
+    #[arg(long)]
+    pub plan: Option<PathBuf>,
+    /// Cases computed at the same time.
+    #[arg(long, default_value_t = 2)]
+    pub jobs: usize,
+    /// Output directory: cache/, tables/, report/.
+    #[arg(long, default_value = "out")]
+    pub out: PathBuf,
+    /// Override the plan's mesh level (coarse, medium, fine).
+    #[arg(long)]
+    pub level: Option<String>,
+    /// No progress bars.
+    #[arg(long)]
+    pub quiet: bool,
 }
 
 /// `aero-host analyze`.
@@ -221,10 +244,48 @@ pub fn run_analyze(args: &AnalyzeArgs) -> Result<String, CliError> {
     })
 }
 
+/// Runs `sweep` and returns the summary to print.
+pub fn run_sweep_command(args: &SweepArgs) -> Result<String, CliError> {
+    use crate::plan::{Plan, BUILTIN_HORUS_PLAN};
+    let analysis = |path: &str, message: String| CliError::Analysis { path: path.to_string(), message };
+    let (mut plan, text, name) = match &args.plan {
+        Some(path) => {
+            let name = path.display().to_string();
+            let text = std::fs::read_to_string(path).map_err(|source| PointError::Io { path: name.clone(), source })?;
+            (Plan::read(path).map_err(|e| analysis(&name, e.to_string()))?, text, name)
+        }
+        None => (
+            Plan::builtin_horus().map_err(|e| analysis("builtin", e.to_string()))?,
+            BUILTIN_HORUS_PLAN.to_string(),
+            "builtin:horus-2b-thesis".to_string(),
+        ),
+    };
+    if let Some(level) = &args.level {
+        plan.mesh.level = crate::mesh::job::MeshLevel::parse(level).map_err(|e| analysis("--level", e.to_string()))?;
+    }
+    let options = crate::pipeline::JobOptions { out_dir: args.out.clone(), jobs: args.jobs, show_progress: !args.quiet };
+    let report = crate::pipeline::run_job(&plan, &text, &options).map_err(|m| analysis(&name, m))?;
+    let mut out = crate::report::trajectory_text(&report.trajectory);
+    out.push_str(&format!(
+        "\nplan {name}: {} cases computed, {} reused, {} failed in {:.0} s\ntable: {}\nreport: {}\n",
+        report.counts.computed,
+        report.counts.reused,
+        report.counts.failed,
+        report.seconds,
+        report.table_path.display(),
+        args.out.join("report").display()
+    ));
+    for (label, message) in &report.failures {
+        out.push_str(&format!("FAILED {label}: {message}\n"));
+    }
+    Ok(out)
+}
+
 /// Dispatches a parsed command line.
 pub fn run(cli: &Cli) -> Result<String, CliError> {
     match &cli.command {
         Command::Modes(args) => run_modes(args),
         Command::Analyze(args) => run_analyze(args),
+        Command::Sweep(args) => run_sweep_command(args),
     }
 }

@@ -10,6 +10,7 @@
 //! The CLI (`main.rs`, `cli`) is a thin layer over these modules.
 
 pub mod boundary_layer;
+pub mod chain;
 pub mod cli;
 pub mod derivatives;
 pub mod euler;
@@ -17,6 +18,7 @@ pub mod exact;
 pub mod forces;
 pub mod geometry;
 pub mod mesh;
+pub mod pipeline;
 pub mod plan;
 pub mod point;
 pub mod report;

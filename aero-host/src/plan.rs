@@ -374,6 +374,20 @@ impl Plan {
         elevons
     }
 
+    /// A neutral case used to print the resolved solver settings.
+    pub fn placeholder_case() -> CaseSpec {
+        CaseSpec {
+            purpose: CasePurpose::Clean,
+            condition: 0,
+            mach: 0.0,
+            altitudes: Vec::new(),
+            alpha_deg: 0.0,
+            beta_deg: 0.0,
+            deflections_deg: BTreeMap::new(),
+            symmetry: Symmetry::Half,
+        }
+    }
+
     /// Every case of the plan, in a deterministic order.
     pub fn cases(&self) -> Vec<CaseSpec> {
         let mut cases = Vec::new();

@@ -1,0 +1,200 @@
+//! The thesis's flow chain for one sweep case: parametric geometry with the
+//! case's deflections, gmsh volume mesh, Euler solution, boundary layer per
+//! altitude, and pressure plus friction coefficients (thesis chapter 5).
+//!
+//! One Euler solution serves every altitude of a case: the inviscid
+//! solution in coefficient form depends only on Mach, attitude, geometry
+//! and gamma, so the wall state is rescaled to each altitude's free stream
+//! (pressure and density by the pressure ratio, velocity by the
+//! speed-of-sound ratio) before the boundary layer runs there.
+//!
+//! Half models: the integrated loads cover y >= 0, so C_D, C_L, C_m are
+//! doubled and C_S, C_l, C_n are zero by symmetry.
+
+use crate::boundary_layer::{friction_loads, solve_boundary_layer, BoundaryLayerSettings};
+use crate::euler::{self, EulerSettings, Freestream};
+use crate::forces::{coefficients, AeroCoefficients, ForceReference};
+use crate::geometry::{Deflections, GeometrySpec, Symmetry as GeometrySymmetry};
+use crate::mesh::gmsh::Domain;
+use crate::mesh::job::generate_volume_mesh_in;
+use crate::plan::{CaseSpec, Plan, Symmetry};
+use crate::surface::{GasModel, SurfaceFlow};
+use crate::sweep::{AltitudeResult, CaseResult, CaseRunner, CaseStats, CoefficientRecord};
+use serde::de::DeserializeOwned;
+use serde::Serialize;
+use stab_core::atmosphere::us76;
+use std::path::Path;
+
+/// Code version entering every cache key.
+pub const CHAIN_VERSION: &str = concat!("aero-host ", env!("CARGO_PKG_VERSION"), " chain 1");
+
+/// Overlays `overrides` on the serialised `defaults` and deserialises;
+/// unknown keys are errors naming `section.key`.
+pub fn overlay_settings<T: Serialize + DeserializeOwned>(defaults: &T, overrides: &toml::Table, section: &str) -> Result<T, String> {
+    let mut base = toml::Table::try_from(defaults).map_err(|e| format!("{section}: {e}"))?;
+    merge_table(&mut base, overrides, section)?;
+    toml::Value::Table(base).try_into().map_err(|e| format!("{section}: {e}"))
+}
+
+fn merge_table(base: &mut toml::Table, overrides: &toml::Table, path: &str) -> Result<(), String> {
+    for (key, value) in overrides {
+        let field = format!("{path}.{key}");
+        match (base.get_mut(key), value) {
+            (Some(toml::Value::Table(inner)), toml::Value::Table(over)) => merge_table(inner, over, &field)?,
+            (Some(slot), _) => *slot = value.clone(),
+            // Optional fields serialise as absent; accept them when the target type does.
+            (None, _) => {
+                base.insert(key.clone(), value.clone());
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The chain with the plan's settings resolved.
+#[derive(Debug, Clone)]
+pub struct ChainRunner {
+    geometry_half: GeometrySpec,
+    geometry_full: GeometrySpec,
+    level: crate::mesh::job::MeshLevel,
+    euler: EulerSettings,
+    boundary_layer: BoundaryLayerSettings,
+    reference: ForceReference,
+    /// Text identifying the geometry input in cache keys.
+    geometry_key: String,
+}
+
+impl ChainRunner {
+    /// Resolves geometry and settings of a plan; errors name the field.
+    pub fn from_plan(plan: &Plan) -> Result<Self, String> {
+        let (half, full, geometry_key) = if plan.vehicle.geometry == "builtin:horus-2b" {
+            (
+                GeometrySpec::default_horus(GeometrySymmetry::Half),
+                GeometrySpec::default_horus(GeometrySymmetry::Full),
+                "builtin:horus-2b".to_string(),
+            )
+        } else {
+            let path = plan.base_dir.join(&plan.vehicle.geometry);
+            let text = std::fs::read_to_string(&path).map_err(|e| format!("vehicle.geometry {}: {e}", path.display()))?;
+            let load = |s| GeometrySpec::from_file(&path, s).map_err(|e| format!("vehicle.geometry: {e}"));
+            (load(GeometrySymmetry::Half)?, load(GeometrySymmetry::Full)?, text)
+        };
+        let reference = ForceReference {
+            area: plan.reference.s_ref,
+            pitch_length: plan.reference.c_ref,
+            lateral_length: plan.reference.b_ref,
+            moment_point: plan.reference.moment_reference,
+        };
+        let mut euler = overlay_settings(&EulerSettings::default(), &plan.solver, "solver")?;
+        euler.reference = reference;
+        let boundary_layer = overlay_settings(&BoundaryLayerSettings::default(), &plan.boundary_layer, "boundary_layer")?;
+        Ok(Self { geometry_half: half, geometry_full: full, level: plan.mesh.level, euler, boundary_layer, reference, geometry_key })
+    }
+
+    fn deflections(case: &CaseSpec) -> Deflections {
+        case.deflections_deg.iter().fold(Deflections::none(), |d, (part, deg)| d.with_deg(part, *deg))
+    }
+}
+
+fn record(c: &AeroCoefficients, symmetry: Symmetry) -> CoefficientRecord {
+    match symmetry {
+        Symmetry::Full => CoefficientRecord { drag: c.c_d, lift: c.c_l, side: c.c_s, roll: c.c_roll, pitch: c.c_m, yaw: c.c_n },
+        Symmetry::Half => CoefficientRecord { drag: 2.0 * c.c_d, lift: 2.0 * c.c_l, side: 0.0, roll: 0.0, pitch: 2.0 * c.c_m, yaw: 0.0 },
+    }
+}
+
+/// The wall solution rescaled to another free-stream pressure and temperature.
+fn rescale(flow: &SurfaceFlow, pressure: f64, temperature: f64) -> SurfaceFlow {
+    let f = flow.freestream;
+    let pressure_ratio = pressure / f.pressure;
+    let speed_ratio = (temperature / f.temperature).sqrt();
+    let density_ratio = pressure_ratio / (temperature / f.temperature);
+    let mut out = flow.clone();
+    out.pressure.iter_mut().for_each(|p| *p *= pressure_ratio);
+    out.density.iter_mut().for_each(|r| *r *= density_ratio);
+    out.velocity.iter_mut().for_each(|v| v.iter_mut().for_each(|c| *c *= speed_ratio));
+    out.freestream.pressure = pressure;
+    out.freestream.temperature = temperature;
+    out.freestream.density = f.density * density_ratio;
+    out.freestream.velocity = f.velocity.map(|c| c * speed_ratio);
+    out
+}
+
+impl CaseRunner for ChainRunner {
+    fn key_material(&self, case: &CaseSpec) -> String {
+        let settings = serde_json::json!({
+            "version": CHAIN_VERSION,
+            "geometry": self.geometry_key,
+            "level": self.level,
+            "euler": self.euler,
+            "boundary_layer": self.boundary_layer,
+            "case": case,
+        });
+        settings.to_string()
+    }
+
+    fn run(&self, case: &CaseSpec, work_dir: &Path, progress: &(dyn Fn(f64, &str) + Sync)) -> Result<CaseResult, String> {
+        let spec = match case.symmetry {
+            Symmetry::Half => &self.geometry_half,
+            Symmetry::Full => &self.geometry_full,
+        };
+        let domain = if case.mach > 1.0 { Domain::Supersonic { mach: case.mach } } else { Domain::Subsonic };
+        progress(0.0, "meshing");
+        let mesh = generate_volume_mesh_in(spec, &Self::deflections(case), self.level, domain).map_err(|e| format!("mesh: {e}"))?;
+        let nominal = *case.altitudes.first().ok_or("case without altitude")?;
+        let atmosphere = us76(nominal).map_err(|e| format!("altitude: {e}"))?;
+        let freestream = Freestream {
+            mach: case.mach,
+            alpha: case.alpha_deg.to_radians(),
+            beta: case.beta_deg.to_radians(),
+            pressure: atmosphere.pressure,
+            temperature: atmosphere.temperature,
+            gas: GasModel::default(),
+        };
+        let max_iterations = self.euler.convergence.max_iterations.max(1) as f64;
+        let mut on_iteration = |r: &euler::IterationReport| {
+            if r.iteration % 10 == 0 {
+                progress(
+                    0.1 + 0.7 * (r.iteration as f64 / max_iterations).min(1.0),
+                    &format!("Euler it {} drop {:.2} CL {:.4}", r.iteration, r.residual_drop_orders, r.coefficients.c_l),
+                );
+            }
+        };
+        let solution = euler::solve(&mesh, &freestream, &self.euler, &mut on_iteration).map_err(|e| format!("euler: {e}"))?;
+        let _ = euler::output::write_history_csv(&solution.history, &work_dir.join("history.csv"));
+        let pressure = record(&solution.forces.total.coefficients, case.symmetry);
+        let parts = solution
+            .forces
+            .parts
+            .iter()
+            .map(|p| (p.name.clone(), record(&p.coefficients, case.symmetry)))
+            .collect();
+        let mut altitudes = Vec::new();
+        for (k, &altitude) in case.altitudes.iter().enumerate() {
+            progress(0.8 + 0.2 * k as f64 / case.altitudes.len() as f64, &format!("boundary layer at {altitude} m"));
+            let air = us76(altitude).map_err(|e| format!("altitude: {e}"))?;
+            let flow = rescale(solution.surface_flow(), air.pressure, air.temperature);
+            let layer = solve_boundary_layer(&flow, &self.boundary_layer).map_err(|e| format!("boundary layer at {altitude} m: {e}"))?;
+            let loads = friction_loads(&flow, &layer, self.reference.moment_point);
+            let v = flow.freestream.velocity;
+            let q = 0.5 * flow.freestream.density * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+            let friction = record(
+                &coefficients(loads.total.force, loads.total.moment, &self.reference, q, freestream.alpha, freestream.beta),
+                case.symmetry,
+            );
+            let total = CoefficientRecord::from_array(std::array::from_fn(|i| pressure.to_array()[i] + friction.to_array()[i]));
+            altitudes.push(AltitudeResult { altitude, total, pressure, friction });
+        }
+        Ok(CaseResult {
+            altitudes,
+            parts,
+            stats: CaseStats {
+                mesh_nodes: mesh.nodes.len(),
+                mesh_cells: mesh.tetrahedra.len(),
+                iterations: solution.history.reports.len(),
+                residual_drop: solution.history.reports.last().map(|r| r.residual_drop_orders).unwrap_or(0.0),
+                wall_seconds: 0.0,
+            },
+        })
+    }
+}

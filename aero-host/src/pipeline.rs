@@ -1,0 +1,125 @@
+//! The main job: a plan through the sweep to derivatives, coefficient tables
+//! (with provenance) and the stability summary along the TAEM trajectory.
+
+use crate::chain::{ChainRunner, CHAIN_VERSION};
+use crate::derivatives::{all_derivatives, ConditionDerivatives, ResultIndex};
+use crate::plan::Plan;
+use crate::sweep::{run_sweep, write_atomic, CaseStatus, SweepCounts, SweepOptions};
+use crate::tables::{assemble_grids, encode_table, utc_date_today};
+use crate::trajectory::{analyse_trajectory, parse_trajectory, TrajectoryReport, TrajectorySettings, BUILTIN_TAEM};
+use serde_json::json;
+use sha2::{Digest, Sha256};
+use stab_core::coefficients::MomentReference;
+use stab_core::model::{MassProperties, ReferenceGeometry, Vehicle};
+use stab_core::table::Table;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::AtomicBool;
+use std::sync::Arc;
+use std::time::Instant;
+
+/// Options of the main job.
+#[derive(Debug, Clone)]
+pub struct JobOptions {
+    /// Output directory (cache, tables, report).
+    pub out_dir: PathBuf,
+    /// Cases in parallel.
+    pub jobs: usize,
+    /// Show progress bars.
+    pub show_progress: bool,
+}
+
+/// What the main job produced.
+#[derive(Debug)]
+pub struct JobReport {
+    /// Case counts.
+    pub counts: SweepCounts,
+    /// Failed cases: label and message.
+    pub failures: Vec<(String, String)>,
+    /// Written table.
+    pub table_path: PathBuf,
+    /// Derivatives per condition, altitude and centre of mass.
+    pub derivatives: Vec<ConditionDerivatives>,
+    /// Trajectory analysis at the first centre of mass.
+    pub trajectory: TrajectoryReport,
+    /// Wall time, s.
+    pub seconds: f64,
+}
+
+/// Runs the whole job.
+pub fn run_job(plan: &Plan, plan_text: &str, options: &JobOptions) -> Result<JobReport, String> {
+    let started = Instant::now();
+    let runner = ChainRunner::from_plan(plan)?;
+    let cases = plan.cases();
+    let sweep_options = SweepOptions {
+        jobs: options.jobs,
+        cache_dir: options.out_dir.join("cache"),
+        show_progress: options.show_progress,
+        cancel: Arc::new(AtomicBool::new(false)),
+    };
+    let (outcomes, counts) = run_sweep(&cases, &runner, &sweep_options).map_err(|e| e.to_string())?;
+    let failures: Vec<(String, String)> = outcomes
+        .iter()
+        .filter_map(|o| match &o.status {
+            CaseStatus::Failed(message) => Some((o.case.label(), message.clone())),
+            _ => None,
+        })
+        .collect();
+    let index = ResultIndex::from_outcomes(&outcomes);
+    let derivatives = all_derivatives(plan, &index);
+    let grids = assemble_grids(plan, &index);
+
+    let mut hasher = Sha256::new();
+    hasher.update(plan_text.as_bytes());
+    hasher.update(CHAIN_VERSION.as_bytes());
+    let input_hash: [u8; 32] = hasher.finalize().into();
+    let note = format!("plan {}; {} cases, {} failed", plan.name, cases.len(), failures.len());
+    let bytes = encode_table(plan, &grids, CHAIN_VERSION, input_hash, &utc_date_today(), &note).map_err(|e| e.to_string())?;
+    let tables_dir = options.out_dir.join("tables");
+    let table_path = tables_dir.join(format!("{}.stab", plan.name));
+    write_atomic(&table_path, &bytes).map_err(|e| format!("{}: {e}", table_path.display()))?;
+    let seconds = started.elapsed().as_secs_f64();
+    let case_stats: Vec<_> = outcomes
+        .iter()
+        .map(|o| json!({ "case": o.case.label(), "status": format!("{:?}", o.status), "stats": o.result.as_ref().map(|r| &r.stats) }))
+        .collect();
+    let provenance = json!({
+        "generator": CHAIN_VERSION,
+        "input_hash_sha256": input_hash.iter().map(|b| format!("{b:02x}")).collect::<String>(),
+        "created": utc_date_today(),
+        "plan": plan_text,
+        "mesh_level": plan.mesh.level,
+        "solver_settings": runner_settings(&runner),
+        "cases": case_stats,
+        "clean_nodes_valid": grids.clean.valid_nodes(),
+        "clean_nodes_total": grids.clean.valid.len(),
+        "failures": failures,
+        "wall_time_s": seconds,
+    });
+    write_json(&tables_dir.join(format!("{}.provenance.json", plan.name)), &provenance)?;
+    write_json(&tables_dir.join(format!("{}.derivatives.json", plan.name)), &serde_json::to_value(&derivatives).unwrap_or_default())?;
+
+    let table = Table::parse(&bytes).map_err(|e| format!("written table does not parse: {e}"))?;
+    let mut settings = TrajectorySettings::horus();
+    settings.vehicle = Vehicle {
+        mass: MassProperties { mass: plan.vehicle.mass, ixx: plan.vehicle.ixx, iyy: plan.vehicle.iyy, izz: plan.vehicle.izz },
+        reference: ReferenceGeometry { s_ref: plan.reference.s_ref, b_ref: plan.reference.b_ref, c_ref: plan.reference.c_ref },
+    };
+    if let Some(com) = plan.vehicle.centers_of_mass.first() {
+        settings.moments = MomentReference::CenterOfMass(*com);
+    }
+    let points = parse_trajectory(BUILTIN_TAEM, "builtin").map_err(|e| e.to_string())?;
+    let trajectory = analyse_trajectory(&table, &points, &settings);
+    let summary_path = options.out_dir.join("report").join("stability.txt");
+    write_atomic(&summary_path, crate::report::trajectory_text(&trajectory).as_bytes()).map_err(|e| e.to_string())?;
+    write_json(&options.out_dir.join("report").join("stability.json"), &crate::report::trajectory_json(&trajectory))?;
+    Ok(JobReport { counts, failures, table_path, derivatives, trajectory, seconds })
+}
+
+fn runner_settings(runner: &ChainRunner) -> serde_json::Value {
+    serde_json::from_str(&crate::sweep::CaseRunner::key_material(runner, &Plan::placeholder_case())).unwrap_or_default()
+}
+
+fn write_json(path: &Path, value: &serde_json::Value) -> Result<(), String> {
+    let text = serde_json::to_vec_pretty(value).map_err(|e| e.to_string())?;
+    write_atomic(path, &text).map_err(|e| format!("{}: {e}", path.display()))
+}
