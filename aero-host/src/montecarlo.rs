@@ -1,0 +1,717 @@
+//! Monte Carlo sensitivity of the stability picture to coefficient errors
+//! (thesis 7.4).
+//!
+//! Two sampling models:
+//!
+//! * [`SamplingModel::BetweenTables`]: the thesis's method ("for each
+//!   stability derivative a random value is chosen that lies between the
+//!   simulation value and reference value"): at each flight condition both
+//!   tables are evaluated and every model derivative of
+//!   [`AeroDerivatives`] is drawn independently and uniformly between the
+//!   two values.
+//! * [`SamplingModel::NodeSigma`]: every valid node's stored coefficients
+//!   are perturbed by independent Gaussian noise of the stored per-node
+//!   sigma, the perturbed table is re-encoded, and the derivatives follow
+//!   from its interpolant (so a derivative's spread reflects the node
+//!   spacing as well as the sigma).
+//!
+//! Each sample runs [`analyse_point`]; the modes are aggregated per
+//! [`ModeLabel`]: share of samples in which the mode is unstable, mean/std
+//! and histograms of the signed half-amplitude time (positive: half time,
+//! negative: minus the doubling time), damping ratio and natural frequency.
+//!
+//! Determinism: sample `n` draws from its own generator seeded from
+//! `(seed, n)`, so results do not depend on rayon's thread count or
+//! scheduling.
+//!
+//! [`sigma_between_tables`] writes the uniform model's standard deviation
+//! `|a - b| / sqrt(12)` per node back into a table.
+
+use rayon::prelude::*;
+use stab_core::analysis::{analyse_point, AnalysisError};
+use stab_core::coefficients::{evaluate_derivatives, MomentReference};
+use stab_core::earth::Planet;
+use stab_core::eigen::EigenOptions;
+use stab_core::model::{AeroDerivatives, ReferenceState, Vehicle};
+use stab_core::modes::ModeLabel;
+use stab_core::table::{
+    encode, encoded_len, CoefficientSet, DomainPolicy, GridId, GridSpec, Provenance, Query,
+    ReferenceQuantities, Table, TableError, TableSpec, SURFACE_COUNT,
+};
+
+/// Why a Monte Carlo run failed.
+#[derive(Debug, thiserror::Error)]
+pub enum MonteCarloError {
+    /// A table does not decode, encode or evaluate.
+    #[error("{what}: {error}")]
+    Table {
+        /// Which table or step.
+        what: String,
+        /// What stab-core reported.
+        error: TableError,
+    },
+    /// The deterministic analysis of a condition failed.
+    #[error("condition {condition}: nominal analysis failed: {error}")]
+    Nominal {
+        /// Condition name.
+        condition: String,
+        /// What stab-core reported.
+        error: AnalysisError,
+    },
+    /// The two tables of [`sigma_between_tables`] differ in shape.
+    #[error("tables differ in shape: {0}")]
+    ShapeMismatch(String),
+    /// The table has no sigma block for [`SamplingModel::NodeSigma`].
+    #[error("grid {0} has no sigma block")]
+    NoSigma(String),
+}
+
+fn table_error(what: impl Into<String>) -> impl FnOnce(TableError) -> MonteCarloError {
+    let what = what.into();
+    move |error| MonteCarloError::Table { what, error }
+}
+
+/// SplitMix64 (Steele, Lea & Flood 2014): small, fast, statistically sound
+/// for this use and fully reproducible.
+#[derive(Debug, Clone)]
+pub struct SampleRng {
+    state: u64,
+}
+
+impl SampleRng {
+    /// Generator of sample `index` of a run seeded with `seed`.
+    pub fn for_sample(seed: u64, index: u64) -> Self {
+        let mut mixer = Self {
+            state: seed ^ 0x5851_f42d_4c95_7f2d,
+        };
+        let base = mixer.next_u64();
+        Self {
+            state: base.wrapping_add(index.wrapping_mul(0x9e37_79b9_7f4a_7c15)),
+        }
+    }
+
+    /// Next 64 random bits.
+    pub fn next_u64(&mut self) -> u64 {
+        self.state = self.state.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = self.state;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        z ^ (z >> 31)
+    }
+
+    /// Uniform in [0, 1) with 53 random bits.
+    pub fn uniform(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
+    }
+
+    /// Standard normal (Box-Muller; one of the pair is discarded for
+    /// simplicity).
+    pub fn normal(&mut self) -> f64 {
+        let u1 = 1.0 - self.uniform(); // (0, 1]: ln is finite
+        let u2 = self.uniform();
+        (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
+    }
+}
+
+/// Draws every field uniformly between `a` and `b` (`a + u (b - a)`, so
+/// equal inputs give exactly that value).
+pub fn sample_between(
+    a: &AeroDerivatives<f64>,
+    b: &AeroDerivatives<f64>,
+    rng: &mut SampleRng,
+) -> AeroDerivatives<f64> {
+    let mut fields_a = derivative_fields(a);
+    let fields_b = derivative_fields(b);
+    for (x, y) in fields_a.iter_mut().zip(fields_b) {
+        *x += rng.uniform() * (y - *x);
+    }
+    derivatives_from_fields(&fields_a)
+}
+
+/// Number of fields of [`AeroDerivatives`].
+pub const DERIVATIVE_COUNT: usize = 16;
+
+/// Field names of [`AeroDerivatives`] in [`derivative_fields`] order.
+pub const DERIVATIVE_NAMES: [&str; DERIVATIVE_COUNT] = [
+    "C_D",
+    "C_L",
+    "C_D_alpha",
+    "C_L_alpha",
+    "C_S_beta",
+    "C_m_alpha",
+    "C_l_beta",
+    "C_n_beta",
+    "C_m_beta",
+    "C_D_M",
+    "C_L_M",
+    "C_m_M",
+    "C_m_delta_e",
+    "C_l_delta_a",
+    "C_n_delta_a",
+    "C_n_delta_r",
+];
+
+/// The fields of `d` as an array (order of [`DERIVATIVE_NAMES`]).
+pub fn derivative_fields(d: &AeroDerivatives<f64>) -> [f64; DERIVATIVE_COUNT] {
+    [
+        d.drag,
+        d.lift,
+        d.drag_alpha,
+        d.lift_alpha,
+        d.side_beta,
+        d.pitch_alpha,
+        d.roll_beta,
+        d.yaw_beta,
+        d.pitch_beta,
+        d.drag_mach,
+        d.lift_mach,
+        d.pitch_mach,
+        d.pitch_elevator,
+        d.roll_aileron,
+        d.yaw_aileron,
+        d.yaw_rudder,
+    ]
+}
+
+/// Inverse of [`derivative_fields`].
+pub fn derivatives_from_fields(f: &[f64; DERIVATIVE_COUNT]) -> AeroDerivatives<f64> {
+    AeroDerivatives {
+        drag: f[0],
+        lift: f[1],
+        drag_alpha: f[2],
+        lift_alpha: f[3],
+        side_beta: f[4],
+        pitch_alpha: f[5],
+        roll_beta: f[6],
+        yaw_beta: f[7],
+        pitch_beta: f[8],
+        drag_mach: f[9],
+        lift_mach: f[10],
+        pitch_mach: f[11],
+        pitch_elevator: f[12],
+        roll_aileron: f[13],
+        yaw_aileron: f[14],
+        yaw_rudder: f[15],
+    }
+}
+
+/// An owned copy of one grid, for perturbing and re-encoding.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OwnedGrid {
+    /// Mach axis.
+    pub mach: Vec<f64>,
+    /// Alpha axis, rad.
+    pub alpha: Vec<f64>,
+    /// Beta or deflection axis, rad.
+    pub third: Vec<f64>,
+    /// Values per node (storage order); zero at invalid nodes.
+    pub values: Vec<CoefficientSet<f32>>,
+    /// Validity per node.
+    pub valid: Vec<bool>,
+    /// Sigma per node, if any.
+    pub sigma: Option<Vec<CoefficientSet<f32>>>,
+}
+
+impl OwnedGrid {
+    fn spec(&self) -> GridSpec<'_> {
+        GridSpec {
+            mach: &self.mach,
+            alpha: &self.alpha,
+            beta_or_deflection: &self.third,
+            values: &self.values,
+            valid: &self.valid,
+            sigma: self.sigma.as_deref(),
+        }
+    }
+}
+
+/// An owned copy of a whole table.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OwnedTable {
+    /// Reference quantities.
+    pub reference: ReferenceQuantities,
+    /// Provenance: generator.
+    pub generator: String,
+    /// Provenance: input hash.
+    pub input_hash: [u8; 32],
+    /// Provenance: creation date.
+    pub created: String,
+    /// Provenance: note.
+    pub note: String,
+    /// Clean grid.
+    pub clean: OwnedGrid,
+    /// Surface grids by [`stab_core::table::ControlSurface::index`].
+    pub surfaces: [Option<OwnedGrid>; SURFACE_COUNT],
+}
+
+fn owned_grid(table: &Table<'_>, grid: GridId) -> Result<OwnedGrid, TableError> {
+    let nodes = crate::exports::grid_nodes(table, grid)?;
+    let axes = crate::exports::grids(table)
+        .into_iter()
+        .find(|(id, _)| *id == grid)
+        .map(|(_, axes)| crate::exports::axis_values(&axes))
+        .ok_or(TableError::NoSuchNode {
+            grid,
+            indices: [0; 3],
+        })?;
+    let [mach, alpha, third] = axes;
+    let has_sigma = nodes.iter().any(|n| n.sigma.is_some());
+    let zero = CoefficientSet::from_array([0.0f32; 6]);
+    Ok(OwnedGrid {
+        mach,
+        alpha,
+        third,
+        values: nodes.iter().map(|n| n.values.unwrap_or(zero)).collect(),
+        valid: nodes.iter().map(|n| n.values.is_some()).collect(),
+        sigma: has_sigma.then(|| nodes.iter().map(|n| n.sigma.unwrap_or(zero)).collect()),
+    })
+}
+
+impl OwnedTable {
+    /// Copies everything out of a decoded table.
+    pub fn from_table(table: &Table<'_>) -> Result<Self, TableError> {
+        let provenance = table.provenance();
+        let mut surfaces: [Option<OwnedGrid>; SURFACE_COUNT] = Default::default();
+        for (grid, _) in crate::exports::grids(table) {
+            if let GridId::Surface(surface) = grid {
+                surfaces[surface.index()] = Some(owned_grid(table, grid)?);
+            }
+        }
+        Ok(Self {
+            reference: table.reference(),
+            generator: provenance.generator.to_string(),
+            input_hash: provenance.input_hash,
+            created: provenance.created.to_string(),
+            note: provenance.note.to_string(),
+            clean: owned_grid(table, GridId::Clean)?,
+            surfaces,
+        })
+    }
+
+    /// All grids, clean first, mutable.
+    pub fn grids_mut(&mut self) -> impl Iterator<Item = &mut OwnedGrid> {
+        std::iter::once(&mut self.clean).chain(self.surfaces.iter_mut().flatten())
+    }
+
+    /// Encodes into stab-core's binary format.
+    pub fn encode(&self) -> Result<Vec<u8>, TableError> {
+        let spec = TableSpec {
+            reference: self.reference,
+            provenance: Provenance {
+                generator: &self.generator,
+                input_hash: self.input_hash,
+                created: &self.created,
+                note: &self.note,
+            },
+            clean: self.clean.spec(),
+            surfaces: [0, 1, 2, 3].map(|s| self.surfaces[s].as_ref().map(OwnedGrid::spec)),
+        };
+        let mut bytes = vec![0u8; encoded_len(&spec)?];
+        let written = encode(&spec, &mut bytes)?;
+        bytes.truncate(written);
+        Ok(bytes)
+    }
+}
+
+/// Adds independent N(0, sigma) noise to every valid node value of every
+/// grid with a sigma block. Errors if no grid has one.
+pub fn perturb_nodes(table: &mut OwnedTable, rng: &mut SampleRng) -> Result<(), MonteCarloError> {
+    let mut any = false;
+    for grid in table.grids_mut() {
+        let Some(sigma) = &grid.sigma else { continue };
+        any = true;
+        for ((value, s), &valid) in grid.values.iter_mut().zip(sigma).zip(&grid.valid) {
+            if !valid {
+                continue;
+            }
+            let mut v = value.to_array();
+            for (x, sd) in v.iter_mut().zip(s.to_array()) {
+                *x = (f64::from(*x) + f64::from(sd) * rng.normal()) as f32;
+            }
+            *value = CoefficientSet::from_array(v);
+        }
+    }
+    if any {
+        Ok(())
+    } else {
+        Err(MonteCarloError::NoSigma("clean".into()))
+    }
+}
+
+/// Per-node standard deviation of the uniform-between-two-tables model,
+/// `|a - b| / sqrt(12)`, written as the sigma block of a copy of `a`
+/// (values of `a` kept). Both tables must have the same grids and axes; a
+/// node invalid in either is invalid in the result.
+pub fn sigma_between_tables(a: &Table<'_>, b: &Table<'_>) -> Result<OwnedTable, MonteCarloError> {
+    let mut out = OwnedTable::from_table(a).map_err(table_error("table A"))?;
+    let other = OwnedTable::from_table(b).map_err(table_error("table B"))?;
+    let pairs = std::iter::once((&mut out.clean, Some(&other.clean))).chain(
+        out.surfaces
+            .iter_mut()
+            .zip(other.surfaces.iter())
+            .filter_map(|(x, y)| x.as_mut().map(|x| (x, y.as_ref()))),
+    );
+    let inv_sqrt12 = 1.0 / 12f64.sqrt();
+    for (index, (grid, other_grid)) in pairs.enumerate() {
+        let other_grid = other_grid.ok_or_else(|| {
+            MonteCarloError::ShapeMismatch(format!("grid {index} missing in table B"))
+        })?;
+        if grid.mach != other_grid.mach
+            || grid.alpha != other_grid.alpha
+            || grid.third != other_grid.third
+        {
+            return Err(MonteCarloError::ShapeMismatch(format!(
+                "grid {index}: axes differ"
+            )));
+        }
+        let sigma = grid
+            .values
+            .iter()
+            .zip(&other_grid.values)
+            .map(|(x, y)| {
+                let (x, y) = (x.to_array(), y.to_array());
+                CoefficientSet::from_array(std::array::from_fn(|c| {
+                    ((f64::from(x[c]) - f64::from(y[c])).abs() * inv_sqrt12) as f32
+                }))
+            })
+            .collect();
+        for (valid, other_valid) in grid.valid.iter_mut().zip(&other_grid.valid) {
+            *valid &= other_valid;
+        }
+        grid.sigma = Some(sigma);
+    }
+    Ok(out)
+}
+
+/// One flight condition to analyse.
+#[derive(Debug, Clone)]
+pub struct Condition {
+    /// Name used in reports, e.g. `M2.0`.
+    pub name: String,
+    /// Table query (Mach, angles, deflections), rad.
+    pub query: Query<f64>,
+    /// Reference state for the linear model.
+    pub reference: ReferenceState<f64>,
+    /// Where moments are taken.
+    pub moments: MomentReference,
+}
+
+/// How coefficients are sampled.
+#[derive(Debug, Clone, Copy)]
+pub enum SamplingModel<'a> {
+    /// Each derivative uniform between the main table's and this table's
+    /// values (thesis 7.4).
+    BetweenTables(&'a [u8]),
+    /// Gaussian node perturbation with the main table's sigma.
+    NodeSigma,
+}
+
+/// Run settings.
+#[derive(Debug, Clone, Copy)]
+pub struct MonteCarloSettings {
+    /// Samples per condition.
+    pub samples: usize,
+    /// Seed of the run.
+    pub seed: u64,
+    /// Histogram bins.
+    pub bins: usize,
+    /// Domain policy of the table look-ups.
+    pub policy: DomainPolicy,
+}
+
+/// One mode of one sample.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ModeSample {
+    /// Label.
+    pub label: ModeLabel,
+    /// Real part, 1/s.
+    pub re: f64,
+    /// Imaginary part, rad/s.
+    pub im: f64,
+    /// Signed half-amplitude time ln(1/2)/Re, s: negative is minus the
+    /// doubling time.
+    pub half_time_s: f64,
+    /// Damping ratio.
+    pub damping_ratio: f64,
+    /// Natural frequency, rad/s.
+    pub natural_frequency: f64,
+    /// Stable.
+    pub stable: bool,
+}
+
+/// A histogram over `[lower, upper]` with equal bins.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Histogram {
+    /// Lower edge.
+    pub lower: f64,
+    /// Upper edge.
+    pub upper: f64,
+    /// Counts per bin.
+    pub counts: Vec<u64>,
+}
+
+impl Histogram {
+    /// Histogram of the finite values (range from their min and max; a
+    /// zero-width range is widened by 1e-9 relative so the bin is valid).
+    pub fn of(values: &[f64], bins: usize) -> Self {
+        let finite: Vec<f64> = values.iter().copied().filter(|v| v.is_finite()).collect();
+        let bins = bins.max(1);
+        let lower = finite.iter().copied().fold(f64::INFINITY, f64::min);
+        let upper = finite.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+        if finite.is_empty() {
+            return Self {
+                lower: 0.0,
+                upper: 0.0,
+                counts: vec![0; bins],
+            };
+        }
+        let (lower, upper) = if upper > lower {
+            (lower, upper)
+        } else {
+            let pad = lower.abs().max(1.0) * 1e-9;
+            (lower - pad, upper + pad)
+        };
+        let mut counts = vec![0u64; bins];
+        let width = (upper - lower) / bins as f64;
+        for v in finite {
+            let bin = (((v - lower) / width) as usize).min(bins - 1);
+            counts[bin] += 1;
+        }
+        Self {
+            lower,
+            upper,
+            counts,
+        }
+    }
+
+    /// Width of one bin.
+    pub fn bin_width(&self) -> f64 {
+        (self.upper - self.lower) / self.counts.len().max(1) as f64
+    }
+}
+
+/// Mean, standard deviation (n - 1) and histogram of one quantity.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Summary {
+    /// Finite values counted.
+    pub count: usize,
+    /// Mean.
+    pub mean: f64,
+    /// Sample standard deviation.
+    pub std: f64,
+    /// Histogram.
+    pub histogram: Histogram,
+}
+
+impl Summary {
+    /// Summary of the finite values.
+    pub fn of(values: &[f64], bins: usize) -> Self {
+        let (mean, std, count) = mean_std(values);
+        Self {
+            count,
+            mean,
+            std,
+            histogram: Histogram::of(values, bins),
+        }
+    }
+}
+
+/// Mean, sample standard deviation and count of the finite values.
+pub fn mean_std(values: &[f64]) -> (f64, f64, usize) {
+    let finite: Vec<f64> = values.iter().copied().filter(|v| v.is_finite()).collect();
+    let n = finite.len();
+    if n == 0 {
+        return (f64::NAN, f64::NAN, 0);
+    }
+    let mean = finite.iter().sum::<f64>() / n as f64;
+    let var = if n > 1 {
+        finite.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1) as f64
+    } else {
+        0.0
+    };
+    (mean, var.sqrt(), n)
+}
+
+/// Aggregate of one mode label over the samples of a condition.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModeStatistics {
+    /// Label.
+    pub label: ModeLabel,
+    /// Samples in which the label occurs.
+    pub samples_with_mode: usize,
+    /// Share of the successful samples in which some mode of this label is
+    /// unstable.
+    pub unstable_share: f64,
+    /// Signed half-amplitude time, s.
+    pub half_time_s: Summary,
+    /// Damping ratio.
+    pub damping_ratio: Summary,
+    /// Natural frequency, rad/s.
+    pub natural_frequency: Summary,
+}
+
+/// Result for one condition.
+#[derive(Debug, Clone)]
+pub struct ConditionResult {
+    /// Condition name.
+    pub name: String,
+    /// Modes of the main table without sampling.
+    pub nominal: Vec<ModeSample>,
+    /// Modes per successful sample, in sample order.
+    pub samples: Vec<Vec<ModeSample>>,
+    /// Samples whose analysis failed (e.g. eigen-decomposition).
+    pub failed_samples: usize,
+    /// Per-label aggregates, in order of first appearance.
+    pub modes: Vec<ModeStatistics>,
+}
+
+fn mode_samples(
+    vehicle: &Vehicle<f64>,
+    reference: &ReferenceState<f64>,
+    aero: &AeroDerivatives<f64>,
+) -> Result<Vec<ModeSample>, AnalysisError> {
+    let analysis = analyse_point(
+        vehicle,
+        reference,
+        aero,
+        &Planet::earth(),
+        &EigenOptions::default(),
+    )?;
+    Ok(analysis
+        .modes
+        .iter()
+        .map(|m| {
+            let c = m.characteristics;
+            ModeSample {
+                label: m.label,
+                re: c.re,
+                im: c.im,
+                half_time_s: c.half_amplitude_time,
+                damping_ratio: c.damping_ratio,
+                natural_frequency: c.natural_frequency,
+                stable: m.stable,
+            }
+        })
+        .collect())
+}
+
+/// Aggregates samples per label.
+pub fn aggregate(samples: &[Vec<ModeSample>], bins: usize) -> Vec<ModeStatistics> {
+    let mut labels: Vec<ModeLabel> = Vec::new();
+    for mode in samples.iter().flatten() {
+        if !labels.contains(&mode.label) {
+            labels.push(mode.label);
+        }
+    }
+    let total = samples.len().max(1) as f64;
+    labels
+        .into_iter()
+        .map(|label| {
+            let of_label = || samples.iter().flatten().filter(move |m| m.label == label);
+            let with_mode = samples
+                .iter()
+                .filter(|s| s.iter().any(|m| m.label == label))
+                .count();
+            let unstable = samples
+                .iter()
+                .filter(|s| s.iter().any(|m| m.label == label && !m.stable))
+                .count();
+            let collect = |f: fn(&ModeSample) -> f64| of_label().map(f).collect::<Vec<_>>();
+            ModeStatistics {
+                label,
+                samples_with_mode: with_mode,
+                unstable_share: unstable as f64 / total,
+                half_time_s: Summary::of(&collect(|m| m.half_time_s), bins),
+                damping_ratio: Summary::of(&collect(|m| m.damping_ratio), bins),
+                natural_frequency: Summary::of(&collect(|m| m.natural_frequency), bins),
+            }
+        })
+        .collect()
+}
+
+fn derivatives_at(
+    bytes: &[u8],
+    condition: &Condition,
+    policy: DomainPolicy,
+    what: &str,
+) -> Result<AeroDerivatives<f64>, MonteCarloError> {
+    let table = Table::parse(bytes).map_err(table_error(what))?;
+    evaluate_derivatives(&table, &condition.query, policy, condition.moments)
+        .map(|(d, _)| d)
+        .map_err(table_error(format!("{what} at {}", condition.name)))
+}
+
+/// Runs the Monte Carlo analysis of `table` at every condition.
+pub fn run(
+    table: &[u8],
+    model: SamplingModel<'_>,
+    vehicle: &Vehicle<f64>,
+    conditions: &[Condition],
+    settings: &MonteCarloSettings,
+) -> Result<Vec<ConditionResult>, MonteCarloError> {
+    let owned = match model {
+        SamplingModel::NodeSigma => {
+            let parsed = Table::parse(table).map_err(table_error("table"))?;
+            let owned = OwnedTable::from_table(&parsed).map_err(table_error("table"))?;
+            if !std::iter::once(&owned.clean)
+                .chain(owned.surfaces.iter().flatten())
+                .any(|g| g.sigma.is_some())
+            {
+                return Err(MonteCarloError::NoSigma("any".into()));
+            }
+            Some(owned)
+        }
+        SamplingModel::BetweenTables(_) => None,
+    };
+    conditions
+        .iter()
+        .enumerate()
+        .map(|(condition_index, condition)| {
+            let nominal_aero = derivatives_at(table, condition, settings.policy, "table")?;
+            let nominal = mode_samples(vehicle, &condition.reference, &nominal_aero).map_err(
+                |error| MonteCarloError::Nominal {
+                    condition: condition.name.clone(),
+                    error,
+                },
+            )?;
+            let other_aero = match model {
+                SamplingModel::BetweenTables(other) => Some(derivatives_at(
+                    other,
+                    condition,
+                    settings.policy,
+                    "reference table",
+                )?),
+                SamplingModel::NodeSigma => None,
+            };
+            let condition_seed = settings
+                .seed
+                .wrapping_add((condition_index as u64).wrapping_mul(0xd1b5_4a32_d192_ed03));
+            let outcomes: Vec<Option<Vec<ModeSample>>> = (0..settings.samples)
+                .into_par_iter()
+                .map(|n| {
+                    let mut rng = SampleRng::for_sample(condition_seed, n as u64);
+                    let aero = match (&other_aero, &owned) {
+                        (Some(other), _) => sample_between(&nominal_aero, other, &mut rng),
+                        (None, Some(owned)) => {
+                            let mut perturbed = owned.clone();
+                            perturb_nodes(&mut perturbed, &mut rng).ok()?;
+                            let bytes = perturbed.encode().ok()?;
+                            derivatives_at(&bytes, condition, settings.policy, "sample").ok()?
+                        }
+                        (None, None) => return None,
+                    };
+                    mode_samples(vehicle, &condition.reference, &aero).ok()
+                })
+                .collect();
+            let failed_samples = outcomes.iter().filter(|o| o.is_none()).count();
+            let samples: Vec<Vec<ModeSample>> = outcomes.into_iter().flatten().collect();
+            Ok(ConditionResult {
+                name: condition.name.clone(),
+                modes: aggregate(&samples, settings.bins),
+                nominal,
+                samples,
+                failed_samples,
+            })
+        })
+        .collect()
+}
