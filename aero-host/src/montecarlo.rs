@@ -523,24 +523,35 @@ pub fn mean_std(values: &[f64]) -> (f64, f64, usize) {
     if n == 0 {
         return (f64::NAN, f64::NAN, 0);
     }
-    let mean = finite.iter().sum::<f64>() / n as f64;
+    // Shifted by the first value: exact zero spread for identical values
+    // and no cancellation when the spread is small against the mean.
+    let shift = finite[0];
+    let offset = finite.iter().map(|v| v - shift).sum::<f64>() / n as f64;
     let var = if n > 1 {
-        finite.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1) as f64
+        finite
+            .iter()
+            .map(|v| (v - shift - offset).powi(2))
+            .sum::<f64>()
+            / (n - 1) as f64
     } else {
         0.0
     };
-    (mean, var.sqrt(), n)
+    (shift + offset, var.sqrt(), n)
 }
 
-/// Aggregate of one mode label over the samples of a condition.
+/// Aggregate of one mode over the samples of a condition. A label can
+/// occur more than once in a sample (the former short period is two real
+/// roots); its occurrences are told apart by `ordinal`, their rank within
+/// the label in the mode set's order (decreasing natural frequency).
 #[derive(Debug, Clone, PartialEq)]
 pub struct ModeStatistics {
     /// Label.
     pub label: ModeLabel,
-    /// Samples in which the label occurs.
+    /// Rank among the modes of this label in a sample (0 first).
+    pub ordinal: usize,
+    /// Samples in which this (label, ordinal) occurs.
     pub samples_with_mode: usize,
-    /// Share of the successful samples in which some mode of this label is
-    /// unstable.
+    /// Share of the successful samples in which this mode is unstable.
     pub unstable_share: f64,
     /// Signed half-amplitude time, s.
     pub half_time_s: Summary,
@@ -548,6 +559,18 @@ pub struct ModeStatistics {
     pub damping_ratio: Summary,
     /// Natural frequency, rad/s.
     pub natural_frequency: Summary,
+}
+
+impl ModeStatistics {
+    /// Report name: the abbreviation, with `#2`, `#3`... for later
+    /// occurrences.
+    pub fn name(&self) -> String {
+        if self.ordinal == 0 {
+            self.label.abbreviation().to_string()
+        } else {
+            format!("{} #{}", self.label.abbreviation(), self.ordinal + 1)
+        }
+    }
 }
 
 /// Result for one condition.
@@ -595,31 +618,38 @@ fn mode_samples(
         .collect())
 }
 
-/// Aggregates samples per label.
+/// The `ordinal`-th mode labelled `label` in `sample`.
+fn nth_mode(sample: &[ModeSample], label: ModeLabel, ordinal: usize) -> Option<&ModeSample> {
+    sample.iter().filter(|m| m.label == label).nth(ordinal)
+}
+
+/// Aggregates samples per (label, ordinal), in order of first appearance.
 pub fn aggregate(samples: &[Vec<ModeSample>], bins: usize) -> Vec<ModeStatistics> {
-    let mut labels: Vec<ModeLabel> = Vec::new();
-    for mode in samples.iter().flatten() {
-        if !labels.contains(&mode.label) {
-            labels.push(mode.label);
+    let mut keys: Vec<(ModeLabel, usize)> = Vec::new();
+    for sample in samples {
+        for (index, mode) in sample.iter().enumerate() {
+            let ordinal = sample[..index]
+                .iter()
+                .filter(|m| m.label == mode.label)
+                .count();
+            if !keys.contains(&(mode.label, ordinal)) {
+                keys.push((mode.label, ordinal));
+            }
         }
     }
     let total = samples.len().max(1) as f64;
-    labels
-        .into_iter()
-        .map(|label| {
-            let of_label = || samples.iter().flatten().filter(move |m| m.label == label);
-            let with_mode = samples
+    keys.into_iter()
+        .map(|(label, ordinal)| {
+            let modes: Vec<&ModeSample> = samples
                 .iter()
-                .filter(|s| s.iter().any(|m| m.label == label))
-                .count();
-            let unstable = samples
-                .iter()
-                .filter(|s| s.iter().any(|m| m.label == label && !m.stable))
-                .count();
-            let collect = |f: fn(&ModeSample) -> f64| of_label().map(f).collect::<Vec<_>>();
+                .filter_map(|s| nth_mode(s, label, ordinal))
+                .collect();
+            let unstable = modes.iter().filter(|m| !m.stable).count();
+            let collect = |f: fn(&ModeSample) -> f64| modes.iter().map(|m| f(m)).collect::<Vec<_>>();
             ModeStatistics {
                 label,
-                samples_with_mode: with_mode,
+                ordinal,
+                samples_with_mode: modes.len(),
                 unstable_share: unstable as f64 / total,
                 half_time_s: Summary::of(&collect(|m| m.half_time_s), bins),
                 damping_ratio: Summary::of(&collect(|m| m.damping_ratio), bins),

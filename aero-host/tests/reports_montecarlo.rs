@@ -1,0 +1,222 @@
+//! Monte Carlo: zero-width sampling reproduces the deterministic analysis,
+//! sampled derivatives follow the uniform / Gaussian models, sigma
+//! write-back round-trips.
+
+#[path = "reports_fixture/mod.rs"]
+mod reports_fixture;
+
+use aero_host::montecarlo::{
+    derivative_fields, mean_std, perturb_nodes, run, sample_between, sigma_between_tables,
+    MonteCarloSettings, OwnedTable, SampleRng, SamplingModel,
+};
+use reports_fixture::{condition, table, Options};
+use stab_core::model::{AeroDerivatives, Vehicle};
+use stab_core::table::{DomainPolicy, GridId, Table};
+
+fn settings(samples: usize) -> MonteCarloSettings {
+    MonteCarloSettings {
+        samples,
+        seed: 42,
+        bins: 20,
+        policy: DomainPolicy::Error,
+    }
+}
+
+/// Identical tables: every sample is a + u (a - a) = a exactly, so every
+/// sample's modes equal the nominal (deterministic) analysis bit for bit.
+#[test]
+fn zero_width_sampling_reproduces_the_deterministic_analysis() {
+    let bytes = table(&Options::default());
+    let results = run(
+        &bytes,
+        SamplingModel::BetweenTables(&bytes),
+        &Vehicle::HORUS_2B,
+        &[condition("M2.5")],
+        &settings(16),
+    )
+    .unwrap();
+    let r = &results[0];
+    assert_eq!(r.failed_samples, 0);
+    assert_eq!(r.samples.len(), 16);
+    assert!(!r.nominal.is_empty());
+    for sample in &r.samples {
+        assert_eq!(sample, &r.nominal);
+    }
+    for stats in &r.modes {
+        assert_eq!(stats.damping_ratio.std, 0.0, "{:?}", stats.label);
+        let nominal = r
+            .nominal
+            .iter()
+            .filter(|m| m.label == stats.label)
+            .nth(stats.ordinal)
+            .unwrap();
+        assert_eq!(stats.damping_ratio.mean, nominal.damping_ratio);
+        assert_eq!(stats.samples_with_mode, 16);
+        let share = if nominal.stable { 0.0 } else { 1.0 };
+        assert_eq!(stats.unstable_share, share, "{}", stats.name());
+    }
+}
+
+/// Results do not depend on the thread count: a one-thread pool gives the
+/// same samples as the default pool.
+#[test]
+fn results_are_independent_of_thread_count() {
+    let a = table(&Options::default());
+    let b = table(&Options {
+        scale: 1.3,
+        ..Options::default()
+    });
+    let go = || {
+        run(
+            &a,
+            SamplingModel::BetweenTables(&b),
+            &Vehicle::HORUS_2B,
+            &[condition("M2.5")],
+            &settings(24),
+        )
+        .unwrap()
+    };
+    let many = go();
+    let one = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap()
+        .install(go);
+    assert_eq!(many[0].samples, one[0].samples);
+    // Different tables do spread the modes.
+    assert!(many[0].modes.iter().any(|m| m.natural_frequency.std > 0.0));
+}
+
+/// Uniform model: for U(a, b) the mean is (a + b)/2 and the std
+/// |b - a|/sqrt(12). With N = 20000 the standard error of the mean is
+/// sigma/sqrt(N) = 0.7 % of sigma; we allow 4 standard errors. The sample
+/// std has relative standard error sqrt((kurtosis - 1)/(4N)) = 0.32 % for
+/// the uniform (kurtosis 1.8); we allow 1.5 % (4.7 standard errors).
+#[test]
+fn uniform_samples_match_the_model() {
+    let a = AeroDerivatives {
+        lift_alpha: 1.9,
+        pitch_alpha: -0.05,
+        ..AeroDerivatives::default()
+    };
+    let b = AeroDerivatives {
+        lift_alpha: 2.4,
+        pitch_alpha: 0.02,
+        ..AeroDerivatives::default()
+    };
+    let n = 20_000;
+    let draws: Vec<[f64; 16]> = (0..n)
+        .map(|i| derivative_fields(&sample_between(&a, &b, &mut SampleRng::for_sample(7, i))))
+        .collect();
+    for field in [3usize, 5] {
+        let (lo, hi) = (derivative_fields(&a)[field], derivative_fields(&b)[field]);
+        let values: Vec<f64> = draws.iter().map(|d| d[field]).collect();
+        let (mean, std, _) = mean_std(&values);
+        let sigma = (hi - lo).abs() / 12f64.sqrt();
+        assert!(
+            (mean - 0.5 * (lo + hi)).abs() < 4.0 * sigma / (n as f64).sqrt(),
+            "field {field}: mean {mean}"
+        );
+        assert!((std / sigma - 1.0).abs() < 0.015, "field {field}: std {std} vs {sigma}");
+        assert!(values.iter().all(|v| *v >= lo.min(hi) && *v <= lo.max(hi)));
+    }
+    // Untouched (equal) fields stay exact.
+    assert!(draws.iter().all(|d| d[0] == 0.0));
+}
+
+/// Gaussian node model: one node's C_L over N = 4000 perturbations has
+/// mean = stored value (tolerance 4 standard errors, 4 sigma/sqrt(N)) and
+/// std = stored sigma (relative standard error 1/sqrt(2N) = 1.1 %; we
+/// allow 5 %). f32 storage rounds by ~1e-7, far below these tolerances.
+#[test]
+fn node_sigma_perturbation_matches_the_gaussian_model() {
+    let sigma = 0.01f32;
+    let bytes = table(&Options {
+        sigma: Some(sigma),
+        ..Options::default()
+    });
+    let parsed = Table::parse(&bytes).unwrap();
+    let owned = OwnedTable::from_table(&parsed).unwrap();
+    let node = 2 * 15 + 3 * 3 + 1; // [2, 3, 1]
+    let stored = f64::from(owned.clean.values[node].lift);
+    let n = 4000;
+    let values: Vec<f64> = (0..n)
+        .map(|i| {
+            let mut copy = owned.clone();
+            perturb_nodes(&mut copy, &mut SampleRng::for_sample(3, i)).unwrap();
+            f64::from(copy.clean.values[node].lift)
+        })
+        .collect();
+    let (mean, std, _) = mean_std(&values);
+    let s = f64::from(sigma);
+    assert!((mean - stored).abs() < 4.0 * s / (n as f64).sqrt(), "mean {mean} vs {stored}");
+    assert!((std / s - 1.0).abs() < 0.05, "std {std} vs {s}");
+}
+
+/// The node-sigma run works end to end and spreads the modes.
+#[test]
+fn node_sigma_run_spreads_the_modes() {
+    let bytes = table(&Options {
+        sigma: Some(0.002),
+        ..Options::default()
+    });
+    let results = run(
+        &bytes,
+        SamplingModel::NodeSigma,
+        &Vehicle::HORUS_2B,
+        &[condition("M2.5")],
+        &settings(32),
+    )
+    .unwrap();
+    assert_eq!(results[0].samples.len() + results[0].failed_samples, 32);
+    assert!(results[0].samples.len() >= 30);
+    assert!(results[0].modes.iter().any(|m| m.damping_ratio.std > 0.0));
+    // No sigma block: a typed error, not a panic.
+    let plain = table(&Options::default());
+    assert!(run(
+        &plain,
+        SamplingModel::NodeSigma,
+        &Vehicle::HORUS_2B,
+        &[condition("M2.5")],
+        &settings(4)
+    )
+    .is_err());
+}
+
+/// sigma = |a - b|/sqrt(12) is encoded, decodes, and equals the f32 of
+/// that expression at every node (exact: the same f32 rounding).
+#[test]
+fn sigma_write_back_round_trips() {
+    let a_bytes = table(&Options::default());
+    let b_bytes = table(&Options {
+        scale: 1.2,
+        invalid_node: true,
+        ..Options::default()
+    });
+    let a = Table::parse(&a_bytes).unwrap();
+    let b = Table::parse(&b_bytes).unwrap();
+    let encoded = sigma_between_tables(&a, &b).unwrap().encode().unwrap();
+    let back = Table::parse(&encoded).unwrap();
+    for (grid, _) in aero_host::exports::grids(&back) {
+        for node in aero_host::exports::grid_nodes(&back, grid).unwrap() {
+            let va = a.node_values(grid, node.indices).unwrap().unwrap();
+            match b.node_values(grid, node.indices).unwrap() {
+                None => {
+                    assert!(node.values.is_none() && node.sigma.is_none());
+                    assert_eq!(grid, GridId::Clean);
+                }
+                Some(vb) => {
+                    assert_eq!(node.values.unwrap(), va, "values of table A kept");
+                    let sigma = node.sigma.unwrap().to_array();
+                    for c in 0..6 {
+                        let expected = ((f64::from(va.to_array()[c])
+                            - f64::from(vb.to_array()[c]))
+                        .abs()
+                            / 12f64.sqrt()) as f32;
+                        assert_eq!(sigma[c], expected);
+                    }
+                }
+            }
+        }
+    }
+}
