@@ -211,11 +211,7 @@ pub fn csv_string(table: &Table<'_>, provenance: &ExportProvenance) -> Result<St
     Ok(out)
 }
 
-fn nested<T>(
-    shape: [usize; 3],
-    nodes: &[Node],
-    pick: impl Fn(&Node) -> Option<T>,
-) -> Value
+fn nested<T>(shape: [usize; 3], nodes: &[Node], pick: impl Fn(&Node) -> Option<T>) -> Value
 where
     T: Into<Value>,
 {
@@ -256,12 +252,16 @@ pub fn json_value(table: &Table<'_>, provenance: &ExportProvenance) -> Result<Va
         for (c, name) in COEFFICIENT_NAMES.iter().enumerate() {
             coefficients.insert(
                 (*name).to_string(),
-                nested(shape, &nodes, |n| n.values.map(|v| f64::from(v.to_array()[c]))),
+                nested(shape, &nodes, |n| {
+                    n.values.map(|v| f64::from(v.to_array()[c]))
+                }),
             );
             if has_sigma {
                 sigma.insert(
                     (*name).to_string(),
-                    nested(shape, &nodes, |n| n.sigma.map(|v| f64::from(v.to_array()[c]))),
+                    nested(shape, &nodes, |n| {
+                        n.sigma.map(|v| f64::from(v.to_array()[c]))
+                    }),
                 );
             }
         }
@@ -360,7 +360,11 @@ pub fn jsbsim_xml(table: &Table<'_>, provenance: &ExportProvenance) -> Result<St
             } else {
                 "increment"
             };
-            let _ = writeln!(out, "  <function name=\"{}\">", jsbsim_function_name(grid, c));
+            let _ = writeln!(
+                out,
+                "  <function name=\"{}\">",
+                jsbsim_function_name(grid, c)
+            );
             let _ = writeln!(
                 out,
                 "    <description>{name} {kind}, {} grid</description>",
@@ -368,7 +372,9 @@ pub fn jsbsim_xml(table: &Table<'_>, provenance: &ExportProvenance) -> Result<St
             );
             out.push_str("    <table>\n");
             out.push_str("      <independentVar lookup=\"row\">aero/alpha-deg</independentVar>\n");
-            out.push_str("      <independentVar lookup=\"column\">velocities/mach</independentVar>\n");
+            out.push_str(
+                "      <independentVar lookup=\"column\">velocities/mach</independentVar>\n",
+            );
             let _ = writeln!(
                 out,
                 "      <independentVar lookup=\"table\">{}</independentVar>",

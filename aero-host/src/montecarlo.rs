@@ -645,7 +645,8 @@ pub fn aggregate(samples: &[Vec<ModeSample>], bins: usize) -> Vec<ModeStatistics
                 .filter_map(|s| nth_mode(s, label, ordinal))
                 .collect();
             let unstable = modes.iter().filter(|m| !m.stable).count();
-            let collect = |f: fn(&ModeSample) -> f64| modes.iter().map(|m| f(m)).collect::<Vec<_>>();
+            let collect =
+                |f: fn(&ModeSample) -> f64| modes.iter().map(|m| f(m)).collect::<Vec<_>>();
             ModeStatistics {
                 label,
                 ordinal,
@@ -698,12 +699,13 @@ pub fn run(
         .enumerate()
         .map(|(condition_index, condition)| {
             let nominal_aero = derivatives_at(table, condition, settings.policy, "table")?;
-            let nominal = mode_samples(vehicle, &condition.reference, &nominal_aero).map_err(
-                |error| MonteCarloError::Nominal {
-                    condition: condition.name.clone(),
-                    error,
-                },
-            )?;
+            let nominal =
+                mode_samples(vehicle, &condition.reference, &nominal_aero).map_err(|error| {
+                    MonteCarloError::Nominal {
+                        condition: condition.name.clone(),
+                        error,
+                    }
+                })?;
             let other_aero = match model {
                 SamplingModel::BetweenTables(other) => Some(derivatives_at(
                     other,

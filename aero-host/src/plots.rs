@@ -65,9 +65,8 @@ impl From<TableError> for PlotError {
 
 fn ensure_font() -> Result<(), PlotError> {
     static REGISTERED: OnceLock<bool> = OnceLock::new();
-    let ok = *REGISTERED.get_or_init(|| {
-        plotters::style::register_font(FAMILY, FontStyle::Normal, FONT).is_ok()
-    });
+    let ok = *REGISTERED
+        .get_or_init(|| plotters::style::register_font(FAMILY, FontStyle::Normal, FONT).is_ok());
     if ok {
         Ok(())
     } else {
@@ -141,6 +140,24 @@ pub fn save<P: Plot>(plot: &P, path: &Path, size: (u32, u32)) -> Result<(), Plot
         }
         _ => Err(PlotError::Format(path.to_path_buf())),
     }
+}
+
+/// Renders `plot` into an RGB buffer (3 bytes per pixel, row-major), e.g.
+/// to inspect pixels.
+pub fn render_rgb<P: Plot>(plot: &P, size: (u32, u32)) -> Result<Vec<u8>, PlotError> {
+    ensure_font()?;
+    let mut buffer = vec![0u8; size.0 as usize * size.1 as usize * 3];
+    {
+        let draw_error = |message: String| PlotError::Draw {
+            path: PathBuf::from("<buffer>"),
+            message,
+        };
+        let root = BitMapBackend::with_buffer(&mut buffer, size).into_drawing_area();
+        root.fill(&WHITE).map_err(text).map_err(draw_error)?;
+        plot.draw(&root).map_err(draw_error)?;
+        root.present().map_err(text).map_err(draw_error)?;
+    }
+    Ok(buffer)
 }
 
 /// One named curve or point group.
@@ -279,7 +296,11 @@ where
                 .label(label)
                 .legend(move |(x, y)| Circle::new((x + 10, y), 4, c.filled())),
             1 => chart
-                .draw_series(points.iter().map(|&p| TriangleMarker::new(p, 6, c.filled())))
+                .draw_series(
+                    points
+                        .iter()
+                        .map(|&p| TriangleMarker::new(p, 6, c.filled())),
+                )
                 .map_err(text)?
                 .label(label)
                 .legend(move |(x, y)| TriangleMarker::new((x + 10, y), 6, c.filled())),
@@ -302,7 +323,6 @@ where
     }
     Ok(())
 }
-
 
 impl Plot for LineChart {
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult
@@ -369,7 +389,10 @@ impl Plot for HistogramChart {
         chart
             .draw_series(h.counts.iter().enumerate().map(|(i, &n)| {
                 let left = h.lower + i as f64 * width;
-                Rectangle::new([(left, 0.0), (left + width, n as f64)], BLACK.stroke_width(1))
+                Rectangle::new(
+                    [(left, 0.0), (left + width, n as f64)],
+                    BLACK.stroke_width(1),
+                )
             }))
             .map_err(text)?;
         Ok(())
@@ -493,8 +516,8 @@ fn clean_curves(
 pub fn eigenvalue_map(title: &str, conditions: &[Vec<ModeSample>]) -> ScatterChart {
     let mut series: Vec<(ModeLabel, Series)> = Vec::new();
     for mode in conditions.iter().flatten() {
-        let entry = match series.iter_mut().position(|(l, _)| *l == mode.label) {
-            Some(i) => &mut series[i].1,
+        let index = match series.iter().position(|(l, _)| *l == mode.label) {
+            Some(i) => i,
             None => {
                 series.push((
                     mode.label,
@@ -503,12 +526,13 @@ pub fn eigenvalue_map(title: &str, conditions: &[Vec<ModeSample>]) -> ScatterCha
                         points: Vec::new(),
                     },
                 ));
-                &mut series.last_mut().expect("just pushed").1
+                series.len() - 1
             }
         };
-        entry.points.push((mode.re, mode.im));
+        let points = &mut series[index].1.points;
+        points.push((mode.re, mode.im));
         if mode.im != 0.0 {
-            entry.points.push((mode.re, -mode.im));
+            points.push((mode.re, -mode.im));
         }
     }
     ScatterChart {

@@ -52,7 +52,10 @@ fn csv_rows_equal_valid_nodes() {
     }
     assert_eq!(rows.len(), expected_rows, "one row per valid node");
     let invalid = ["clean", "0", "4", "2"];
-    assert!(!rows.iter().any(|r| r[..4] == invalid), "invalid node omitted");
+    assert!(
+        !rows.iter().any(|r| r[..4] == invalid),
+        "invalid node omitted"
+    );
     for row in &rows {
         let grid = grids(&t)
             .into_iter()
@@ -85,7 +88,11 @@ fn json_values_and_nulls() {
     assert_eq!(clean["grid"], "clean");
     let [i, j, k] = INVALID_NODE;
     assert!(clean["coefficients"]["C_L"][i][j][k].is_null());
-    let lift = t.node_values(GridId::Clean, [1, 2, 0]).unwrap().unwrap().lift;
+    let lift = t
+        .node_values(GridId::Clean, [1, 2, 0])
+        .unwrap()
+        .unwrap()
+        .lift;
     assert_eq!(
         clean["coefficients"]["C_L"][1][2][0].as_f64().unwrap(),
         f64::from(lift)

@@ -117,7 +117,10 @@ fn uniform_samples_match_the_model() {
             (mean - 0.5 * (lo + hi)).abs() < 4.0 * sigma / (n as f64).sqrt(),
             "field {field}: mean {mean}"
         );
-        assert!((std / sigma - 1.0).abs() < 0.015, "field {field}: std {std} vs {sigma}");
+        assert!(
+            (std / sigma - 1.0).abs() < 0.015,
+            "field {field}: std {std} vs {sigma}"
+        );
         assert!(values.iter().all(|v| *v >= lo.min(hi) && *v <= lo.max(hi)));
     }
     // Untouched (equal) fields stay exact.
@@ -149,7 +152,10 @@ fn node_sigma_perturbation_matches_the_gaussian_model() {
         .collect();
     let (mean, std, _) = mean_std(&values);
     let s = f64::from(sigma);
-    assert!((mean - stored).abs() < 4.0 * s / (n as f64).sqrt(), "mean {mean} vs {stored}");
+    assert!(
+        (mean - stored).abs() < 4.0 * s / (n as f64).sqrt(),
+        "mean {mean} vs {stored}"
+    );
     assert!((std / s - 1.0).abs() < 0.05, "std {std} vs {s}");
 }
 
@@ -208,12 +214,10 @@ fn sigma_write_back_round_trips() {
                 Some(vb) => {
                     assert_eq!(node.values.unwrap(), va, "values of table A kept");
                     let sigma = node.sigma.unwrap().to_array();
-                    for c in 0..6 {
-                        let expected = ((f64::from(va.to_array()[c])
-                            - f64::from(vb.to_array()[c]))
-                        .abs()
-                            / 12f64.sqrt()) as f32;
-                        assert_eq!(sigma[c], expected);
+                    let (xa, xb) = (va.to_array(), vb.to_array());
+                    for ((s, x), y) in sigma.iter().zip(xa).zip(xb) {
+                        let expected = ((f64::from(x) - f64::from(y)).abs() / 12f64.sqrt()) as f32;
+                        assert_eq!(*s, expected);
                     }
                 }
             }
