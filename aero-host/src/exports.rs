@@ -445,17 +445,29 @@ pub struct TudatFile {
 /// The reader takes one file per component: force files (C_D, C_S, C_L)
 /// with `areCoefficientsInAerodynamicFrame = true` and negative axis
 /// direction, moment files (C_l, C_m, C_n) about the table's moment
-/// reference point (in [`provenance_json`]). The files hold no comments
-/// (the reader does not skip them); the provenance goes into the sidecar
-/// `PROVENANCE.json` written by [`write_all`]. Invalid nodes are `nan`.
-pub fn tudat_files(table: &Table<'_>) -> Result<Vec<TudatFile>, TableError> {
+/// reference point (in [`provenance_json`]). The reader skips empty lines
+/// and lines starting with `#` (`readCoefficientsFile`), so each file
+/// opens with `#` lines naming its content and the provenance; the sidecar
+/// `PROVENANCE.json` written by [`write_all`] repeats it. Invalid nodes are
+/// `nan` (read by `std::stod` as NaN).
+pub fn tudat_files(
+    table: &Table<'_>,
+    provenance: &ExportProvenance,
+) -> Result<Vec<TudatFile>, TableError> {
+    let provenance_line = comment_block("#", table, provenance);
     let mut files = Vec::new();
     for (grid, axes) in grids(table) {
         let [mach, alpha, third] = axis_values(&axes);
         let nodes = grid_nodes(table, grid)?;
         let at = |i: usize, j: usize, k: usize| &nodes[(i * alpha.len() + j) * third.len() + k];
         for (c, name) in COEFFICIENT_NAMES.iter().enumerate() {
-            let mut text = String::from("3\n\n");
+            let [v1, v2, v3] = tudat_independent_variables(grid);
+            let mut text = format!(
+                "# {name} {} grid; independent variables {v1}, {v2} (rad), {v3} (rad)\n\
+                 # blocks: one per {v3} value, rows = Mach, columns = angle of attack\n\
+                 {provenance_line}3\n\n",
+                grid_slug(grid)
+            );
             for axis in [&mach, &alpha, &third] {
                 let line: Vec<String> = axis.iter().map(|x| x.to_string()).collect();
                 text.push_str(&line.join(" "));
@@ -521,7 +533,7 @@ pub fn write_all(
     write_file(&jsbsim, &jsbsim_xml(&table, provenance)?)?;
     let tudat_dir = out_dir.join("tudat");
     let mut tudat_paths = Vec::new();
-    for file in tudat_files(&table)? {
+    for file in tudat_files(&table, provenance)? {
         let path = tudat_dir.join(&file.name);
         write_file(&path, &file.text)?;
         tudat_paths.push(path);

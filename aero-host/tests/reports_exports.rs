@@ -181,30 +181,36 @@ fn jsbsim_xml_is_well_formed_and_matches_nodes() {
 fn tudat_files_follow_the_multi_array_layout() {
     let bytes = bytes();
     let t = Table::parse(&bytes).unwrap();
-    let files = tudat_files(&t).unwrap();
+    let files = tudat_files(&t, &provenance()).unwrap();
     assert_eq!(files.len(), 5 * 6);
     for (grid, axes) in grids(&t) {
         let [mach, alpha, third] = aero_host::exports::axis_values(&axes);
         for (c, name) in COEFFICIENT_NAMES.iter().enumerate() {
             let file_name = format!("{}_{name}.txt", aero_host::exports::grid_slug(grid));
             let file = files.iter().find(|f| f.name == file_name).unwrap();
-            // Independent reader of the documented layout: line 1 = N, then
-            // N axis lines, then N3 blocks of N1 rows x N2 columns, blank
-            // lines separating.
-            let lines: Vec<&str> = file.text.lines().collect();
+            assert!(file.text.contains("# provenance: {"));
+            assert!(file.text.contains("aero-host test"));
+            // Independent reader following Tudat's readCoefficientsFile
+            // rules: skip empty and '#' lines; the first line is N, the next
+            // N lines the axes, then N3 blocks of N1 rows x N2 columns.
+            let lines: Vec<&str> = file
+                .text
+                .lines()
+                .map(str::trim)
+                .filter(|l| !l.is_empty() && !l.starts_with('#'))
+                .collect();
             assert_eq!(lines[0], "3");
-            assert_eq!(lines[1], "");
             let axis = |l: &str| -> Vec<f64> {
                 l.split_whitespace().map(|x| x.parse().unwrap()).collect()
             };
-            assert_eq!(axis(lines[2]), mach);
-            assert_eq!(axis(lines[3]), alpha);
-            assert_eq!(axis(lines[4]), third);
-            assert_eq!(lines[5], "");
-            let mut at = 6;
+            assert_eq!(axis(lines[1]), mach);
+            assert_eq!(axis(lines[2]), alpha);
+            assert_eq!(axis(lines[3]), third);
+            let data = &lines[4..];
+            assert_eq!(data.len(), third.len() * mach.len());
             for k in 0..third.len() {
                 for i in 0..mach.len() {
-                    let row: Vec<&str> = lines[at].split_whitespace().collect();
+                    let row: Vec<&str> = data[k * mach.len() + i].split_whitespace().collect();
                     assert_eq!(row.len(), alpha.len());
                     for (j, text) in row.iter().enumerate() {
                         match t.node_values(grid, [i, j, k]).unwrap() {
@@ -214,12 +220,8 @@ fn tudat_files_follow_the_multi_array_layout() {
                             None => assert_eq!(*text, "nan"),
                         }
                     }
-                    at += 1;
                 }
-                assert_eq!(lines[at], "", "blank line after block {k}");
-                at += 1;
             }
-            assert_eq!(at, lines.len());
         }
     }
 }
