@@ -28,6 +28,7 @@
 //! `|a - b| / sqrt(12)` per node back into a table.
 
 use rayon::prelude::*;
+use serde_json::{json, Value};
 use stab_core::analysis::{analyse_point, AnalysisError};
 use stab_core::coefficients::{evaluate_derivatives, MomentReference};
 use stab_core::earth::Planet;
@@ -746,4 +747,61 @@ pub fn run(
             })
         })
         .collect()
+}
+
+fn finite_or_null(x: f64) -> Value {
+    if x.is_finite() {
+        json!(x)
+    } else {
+        Value::Null
+    }
+}
+
+fn summary_json(s: &Summary) -> Value {
+    json!({
+        "count": s.count,
+        "mean": finite_or_null(s.mean),
+        "std": finite_or_null(s.std),
+        "histogram": {
+            "lower": finite_or_null(s.histogram.lower),
+            "upper": finite_or_null(s.histogram.upper),
+            "counts": s.histogram.counts,
+        },
+    })
+}
+
+/// Machine-readable summary of a run (per condition: nominal modes,
+/// sample counts and per-mode statistics), for the report directory.
+pub fn results_json(results: &[ConditionResult]) -> Value {
+    Value::Array(
+        results
+            .iter()
+            .map(|r| {
+                json!({
+                    "condition": r.name,
+                    "samples": r.samples.len(),
+                    "failed_samples": r.failed_samples,
+                    "nominal": r.nominal.iter().map(|m| json!({
+                        "label": m.label.abbreviation(),
+                        "re": m.re,
+                        "im": m.im,
+                        "half_time_s": finite_or_null(m.half_time_s),
+                        "damping_ratio": m.damping_ratio,
+                        "natural_frequency_rad_s": m.natural_frequency,
+                        "stable": m.stable,
+                    })).collect::<Vec<_>>(),
+                    "modes": r.modes.iter().map(|m| json!({
+                        "mode": m.name(),
+                        "label": m.label.abbreviation(),
+                        "ordinal": m.ordinal,
+                        "samples_with_mode": m.samples_with_mode,
+                        "unstable_share": m.unstable_share,
+                        "half_time_s": summary_json(&m.half_time_s),
+                        "damping_ratio": summary_json(&m.damping_ratio),
+                        "natural_frequency_rad_s": summary_json(&m.natural_frequency),
+                    })).collect::<Vec<_>>(),
+                })
+            })
+            .collect(),
+    )
 }

@@ -10,7 +10,7 @@
 //! (`.png` or `.svg`); files are written atomically.
 
 use crate::exports::grids;
-use crate::montecarlo::{Histogram, ModeSample};
+use crate::montecarlo::{ConditionResult, Histogram, ModeSample};
 use crate::sweep::write_atomic;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -573,4 +573,41 @@ pub fn mode_characteristic_vs_mach(
         y_label: y_label.to_string(),
         series: series.into_iter().map(|(_, s)| s).collect(),
     }
+}
+
+/// Monte Carlo histograms of one condition: for every mode, its signed
+/// half-amplitude time (negative: minus the doubling time) and its damping
+/// ratio, with the share of unstable samples in the caption. Returned with
+/// a file-name stem, e.g. `M2.0_LO_half_time`.
+pub fn mode_histograms(result: &ConditionResult) -> Vec<(String, HistogramChart)> {
+    let mut out = Vec::new();
+    for mode in &result.modes {
+        let slug = mode.name().replace([' ', '#'], "");
+        let unstable = 100.0 * mode.unstable_share;
+        out.push((
+            format!("{}_{slug}_half_time", result.name),
+            HistogramChart {
+                title: format!(
+                    "{} {}: half time ({unstable:.0} % unstable)",
+                    result.name,
+                    mode.name()
+                ),
+                x_label: "t_1/2 [s] (negative: -doubling time)".to_string(),
+                histogram: mode.half_time_s.histogram.clone(),
+            },
+        ));
+        out.push((
+            format!("{}_{slug}_damping", result.name),
+            HistogramChart {
+                title: format!(
+                    "{} {}: damping ratio ({unstable:.0} % unstable)",
+                    result.name,
+                    mode.name()
+                ),
+                x_label: "damping ratio [-]".to_string(),
+                histogram: mode.damping_ratio.histogram.clone(),
+            },
+        ));
+    }
+    out
 }

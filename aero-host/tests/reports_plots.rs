@@ -7,7 +7,7 @@ mod reports_fixture;
 use aero_host::montecarlo::{run, Histogram, ModeSample, MonteCarloSettings, SamplingModel};
 use aero_host::plots::{
     coefficient_vs_alpha, coefficient_vs_beta, eigenvalue_map, mode_characteristic_vs_mach,
-    render_rgb, save, BarChart, HistogramChart, LineChart, Plot, DEFAULT_SIZE,
+    mode_histograms, render_rgb, save, BarChart, HistogramChart, LineChart, Plot, DEFAULT_SIZE,
 };
 use reports_fixture::{condition, table, Options};
 use stab_core::model::Vehicle;
@@ -122,6 +122,32 @@ fn every_plot_kind_writes_valid_png_and_svg() {
     };
     check_files(&bars, &dir, "friction");
     assert!(save(&bars, &dir.join("x.jpg"), DEFAULT_SIZE).is_err());
+    // Monte Carlo histograms straight from a run.
+    let a = table(&Options::default());
+    let b = table(&Options {
+        scale: 1.2,
+        ..Options::default()
+    });
+    let mc = run(
+        &a,
+        SamplingModel::BetweenTables(&b),
+        &Vehicle::HORUS_2B,
+        &[condition("M2.5")],
+        &MonteCarloSettings {
+            samples: 64,
+            seed: 9,
+            bins: 12,
+            policy: DomainPolicy::Error,
+        },
+    )
+    .unwrap();
+    let charts = mode_histograms(&mc[0]);
+    assert_eq!(charts.len(), 2 * mc[0].modes.len());
+    let (stem, chart) = &charts[0];
+    assert_eq!(chart.histogram.counts.iter().sum::<u64>(), 64);
+    check_files(chart, &dir, stem);
+    let summary = aero_host::montecarlo::results_json(&mc);
+    assert_eq!(summary[0]["samples"], 64);
     let leftovers = std::fs::read_dir(&dir)
         .unwrap()
         .filter_map(|e| e.ok())
