@@ -63,8 +63,8 @@ pub enum MonteCarloError {
     #[error("tables differ in shape: {0}")]
     ShapeMismatch(String),
     /// The table has no sigma block for [`SamplingModel::NodeSigma`].
-    #[error("grid {0} has no sigma block")]
-    NoSigma(String),
+    #[error("the table has no sigma block (needed for node-sigma sampling)")]
+    NoSigma,
 }
 
 fn table_error(what: impl Into<String>) -> impl FnOnce(TableError) -> MonteCarloError {
@@ -335,7 +335,7 @@ pub fn perturb_nodes(table: &mut OwnedTable, rng: &mut SampleRng) -> Result<(), 
     if any {
         Ok(())
     } else {
-        Err(MonteCarloError::NoSigma("clean".into()))
+        Err(MonteCarloError::NoSigma)
     }
 }
 
@@ -689,7 +689,7 @@ pub fn run(
                 .chain(owned.surfaces.iter().flatten())
                 .any(|g| g.sigma.is_some())
             {
-                return Err(MonteCarloError::NoSigma("any".into()));
+                return Err(MonteCarloError::NoSigma);
             }
             Some(owned)
         }
@@ -804,4 +804,47 @@ pub fn results_json(results: &[ConditionResult]) -> Value {
             })
             .collect(),
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every finite value lands in a bin (the maximum in the last one);
+    /// non-finite values are not counted.
+    #[test]
+    fn histogram_counts_every_finite_value() {
+        let h = Histogram::of(&[0.0, 0.5, 1.0, 1.0, f64::INFINITY, f64::NAN], 4);
+        assert_eq!(h.counts, vec![1, 0, 1, 2]);
+        assert_eq!((h.lower, h.upper), (0.0, 1.0));
+        // Identical values: one valid, non-degenerate range.
+        let same = Histogram::of(&[2.0; 5], 3);
+        assert!(same.upper > same.lower);
+        assert_eq!(same.counts.iter().sum::<u64>(), 5);
+    }
+
+    /// Uniform draws stay in [0, 1); generators of different samples
+    /// differ, the same (seed, index) repeats.
+    #[test]
+    fn sample_generators_are_reproducible_and_distinct() {
+        let draw = |seed, index| {
+            let mut rng = SampleRng::for_sample(seed, index);
+            (0..100).map(|_| rng.uniform()).collect::<Vec<_>>()
+        };
+        let a = draw(1, 0);
+        assert_eq!(a, draw(1, 0));
+        assert_ne!(a, draw(1, 1));
+        assert_ne!(a, draw(2, 0));
+        assert!(a.iter().all(|u| (0.0..1.0).contains(u)));
+    }
+
+    /// mean_std against the textbook values of {2, 4, 4, 4, 5, 5, 7, 9}:
+    /// mean 5, sample variance 32/7.
+    #[test]
+    fn mean_std_matches_the_textbook_example() {
+        let (mean, std, n) = mean_std(&[2.0, 4.0, 4.0, 4.0, 5.0, 5.0, 7.0, 9.0]);
+        assert_eq!(n, 8);
+        assert!((mean - 5.0).abs() < 1e-15);
+        assert!((std - (32.0f64 / 7.0).sqrt()).abs() < 1e-15);
+    }
 }
