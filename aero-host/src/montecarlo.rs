@@ -34,7 +34,7 @@ use stab_core::coefficients::{evaluate_derivatives, MomentReference};
 use stab_core::earth::Planet;
 use stab_core::eigen::EigenOptions;
 use stab_core::model::{AeroDerivatives, ReferenceState, Vehicle};
-use stab_core::modes::ModeLabel;
+use stab_core::modes::{HandlingRating, ModeLabel};
 use stab_core::table::{
     encode, encoded_len, CoefficientSet, DomainPolicy, GridId, GridSpec, Provenance, Query,
     ReferenceQuantities, Table, TableError, TableSpec, SURFACE_COUNT,
@@ -430,14 +430,29 @@ pub struct ModeSample {
     /// Imaginary part, rad/s.
     pub im: f64,
     /// Signed half-amplitude time ln(1/2)/Re, s: negative is minus the
-    /// doubling time.
+    /// doubling time; infinite for a neutral (numerically zero) root, which
+    /// keeps such roots out of the half-time statistics.
     pub half_time_s: f64,
-    /// Damping ratio.
+    /// Damping ratio; NaN (undefined, left out of the statistics) for a
+    /// neutral root.
     pub damping_ratio: f64,
     /// Natural frequency, rad/s.
     pub natural_frequency: f64,
-    /// Stable.
+    /// Re < 0 and not neutral.
     pub stable: bool,
+    /// Handling rating (thesis 3.5).
+    pub rating: HandlingRating,
+}
+
+impl ModeSample {
+    /// Re > 0 and not numerically zero (neutral roots are neither stable
+    /// nor unstable).
+    pub fn unstable(&self) -> bool {
+        !matches!(
+            self.rating,
+            HandlingRating::Stable | HandlingRating::Neutral
+        )
+    }
 }
 
 /// A histogram over `[lower, upper]` with equal bins.
@@ -552,7 +567,8 @@ pub struct ModeStatistics {
     pub ordinal: usize,
     /// Samples in which this (label, ordinal) occurs.
     pub samples_with_mode: usize,
-    /// Share of the successful samples in which this mode is unstable.
+    /// Share of the successful samples in which this mode is unstable
+    /// (Re > 0, not neutral).
     pub unstable_share: f64,
     /// Signed half-amplitude time, s.
     pub half_time_s: Summary,
@@ -610,10 +626,19 @@ fn mode_samples(
                 label: m.label,
                 re: c.re,
                 im: c.im,
-                half_time_s: c.half_amplitude_time,
-                damping_ratio: c.damping_ratio,
+                half_time_s: if m.rating == HandlingRating::Neutral {
+                    f64::INFINITY
+                } else {
+                    c.half_amplitude_time
+                },
+                damping_ratio: if m.rating == HandlingRating::Neutral {
+                    f64::NAN
+                } else {
+                    c.damping_ratio
+                },
                 natural_frequency: c.natural_frequency,
                 stable: m.stable,
+                rating: m.rating,
             }
         })
         .collect())
@@ -645,7 +670,7 @@ pub fn aggregate(samples: &[Vec<ModeSample>], bins: usize) -> Vec<ModeStatistics
                 .iter()
                 .filter_map(|s| nth_mode(s, label, ordinal))
                 .collect();
-            let unstable = modes.iter().filter(|m| !m.stable).count();
+            let unstable = modes.iter().filter(|m| m.unstable()).count();
             let collect =
                 |f: fn(&ModeSample) -> f64| modes.iter().map(|m| f(m)).collect::<Vec<_>>();
             ModeStatistics {
@@ -786,9 +811,10 @@ pub fn results_json(results: &[ConditionResult]) -> Value {
                         "re": m.re,
                         "im": m.im,
                         "half_time_s": finite_or_null(m.half_time_s),
-                        "damping_ratio": m.damping_ratio,
+                        "damping_ratio": finite_or_null(m.damping_ratio),
                         "natural_frequency_rad_s": m.natural_frequency,
                         "stable": m.stable,
+                        "rating": m.rating.name(),
                     })).collect::<Vec<_>>(),
                     "modes": r.modes.iter().map(|m| json!({
                         "mode": m.name(),

@@ -13,6 +13,13 @@ use reports_fixture::{condition, table, Options};
 use stab_core::model::{AeroDerivatives, Vehicle};
 use stab_core::table::{DomainPolicy, GridId, Table};
 
+/// Exact textual form of a sample: Debug prints the shortest decimal that
+/// reads back to the same f64, and NaN (neutral roots' damping) as "NaN",
+/// so equal strings mean bit-equal values.
+fn exact(modes: &[aero_host::montecarlo::ModeSample]) -> String {
+    format!("{modes:?}")
+}
+
 fn settings(samples: usize) -> MonteCarloSettings {
     MonteCarloSettings {
         samples,
@@ -40,19 +47,28 @@ fn zero_width_sampling_reproduces_the_deterministic_analysis() {
     assert_eq!(r.samples.len(), 16);
     assert!(!r.nominal.is_empty());
     for sample in &r.samples {
-        assert_eq!(sample, &r.nominal);
+        assert_eq!(exact(sample), exact(&r.nominal));
     }
     for stats in &r.modes {
-        assert_eq!(stats.damping_ratio.std, 0.0, "{:?}", stats.label);
+        if stats.damping_ratio.count > 0 {
+            assert_eq!(stats.damping_ratio.std, 0.0, "{}", stats.name());
+        }
+        if stats.half_time_s.count > 0 {
+            assert_eq!(stats.half_time_s.std, 0.0, "{}", stats.name());
+        }
         let nominal = r
             .nominal
             .iter()
             .filter(|m| m.label == stats.label)
             .nth(stats.ordinal)
             .unwrap();
-        assert_eq!(stats.damping_ratio.mean, nominal.damping_ratio);
+        if nominal.damping_ratio.is_finite() {
+            assert_eq!(stats.damping_ratio.mean, nominal.damping_ratio);
+        } else {
+            assert_eq!(stats.damping_ratio.count, 0, "neutral roots left out");
+        }
         assert_eq!(stats.samples_with_mode, 16);
-        let share = if nominal.stable { 0.0 } else { 1.0 };
+        let share = if nominal.unstable() { 1.0 } else { 0.0 };
         assert_eq!(stats.unstable_share, share, "{}", stats.name());
     }
 }
@@ -82,7 +98,9 @@ fn results_are_independent_of_thread_count() {
         .build()
         .unwrap()
         .install(go);
-    assert_eq!(many[0].samples, one[0].samples);
+    for (x, y) in many[0].samples.iter().zip(&one[0].samples) {
+        assert_eq!(exact(x), exact(y));
+    }
     // Different tables do spread the modes.
     assert!(many[0].modes.iter().any(|m| m.natural_frequency.std > 0.0));
 }
@@ -221,6 +239,61 @@ fn sigma_write_back_round_trips() {
                     }
                 }
             }
+        }
+    }
+}
+
+/// Production-size run: 5000 samples at each of three Mach numbers with
+/// the thesis's between-tables model (the reference table's slopes 30 %
+/// larger). Run with
+/// `cargo test -p aero-host --release --test reports_montecarlo -- --ignored --nocapture`.
+/// Checks consistency of the aggregates (every sample analysed, shares in
+/// [0, 1], means inside the histogram range) and prints the per-mode
+/// statistics.
+#[test]
+#[ignore = "production-size Monte Carlo (15000 analyses)"]
+fn production_size_between_tables_run() {
+    let a = table(&Options::default());
+    let b = table(&Options {
+        scale: 1.3,
+        ..Options::default()
+    });
+    let conditions: Vec<_> = [1.2, 2.0, 2.5]
+        .iter()
+        .map(|&m| {
+            let mut c = condition(&format!("M{m}"));
+            c.query.mach = m;
+            c.reference.velocity = m * c.reference.speed_of_sound;
+            c
+        })
+        .collect();
+    let results = run(
+        &a,
+        SamplingModel::BetweenTables(&b),
+        &Vehicle::HORUS_2B,
+        &conditions,
+        &settings(5000),
+    )
+    .unwrap();
+    for r in &results {
+        assert_eq!(r.failed_samples, 0, "{}", r.name);
+        for m in &r.modes {
+            assert!((0.0..=1.0).contains(&m.unstable_share));
+            let h = &m.damping_ratio.histogram;
+            if m.damping_ratio.count > 0 {
+                assert!(m.damping_ratio.mean >= h.lower && m.damping_ratio.mean <= h.upper);
+            }
+            println!(
+                "{} {:8} n={:5} unstable {:5.1} %  zeta {:+.4} +- {:.4}  t_half {:+9.3} +- {:.3} s",
+                r.name,
+                m.name(),
+                m.samples_with_mode,
+                100.0 * m.unstable_share,
+                m.damping_ratio.mean,
+                m.damping_ratio.std,
+                m.half_time_s.mean,
+                m.half_time_s.std
+            );
         }
     }
 }
