@@ -180,6 +180,8 @@ pub struct LineChart {
     pub y_label: String,
     /// Curves.
     pub series: Vec<Series>,
+    /// Fixed y range; points outside are clipped. `None`: fit the data.
+    pub y_range: Option<(f64, f64)>,
 }
 
 /// Markers only, a distinct marker and colour per series.
@@ -255,12 +257,15 @@ fn draw_xy<DB: DrawingBackend>(
     y_label: &str,
     series: &[Series],
     lines: bool,
+    y_range: Option<(f64, f64)>,
 ) -> DrawResult
 where
     DB::ErrorType: 'static,
 {
     let (x0, x1) = padded_range(finite_points(series).map(|p| p.0), false);
-    let (y0, y1) = padded_range(finite_points(series).map(|p| p.1), !lines);
+    let (y0, y1) = y_range
+        .filter(|(lo, hi)| lo.is_finite() && hi.is_finite() && hi > lo)
+        .unwrap_or_else(|| padded_range(finite_points(series).map(|p| p.1), !lines));
     let mut chart = ChartBuilder::on(root)
         .caption(title, (FAMILY, 22))
         .margin(12)
@@ -277,16 +282,16 @@ where
         .map_err(text)?;
     for (index, s) in series.iter().enumerate() {
         let c = color(index);
-        let points: Vec<(f64, f64)> = s
-            .points
-            .iter()
-            .copied()
-            .filter(|(x, y)| x.is_finite() && y.is_finite())
-            .collect();
+        // Points outside a fixed range are left out (plotters would pin
+        // them to the edge), and lines are broken where they leave it.
+        let inside = |(x, y): (f64, f64)| x.is_finite() && y.is_finite() && (y0..=y1).contains(&y);
+        let points: Vec<(f64, f64)> = s.points.iter().copied().filter(|&p| inside(p)).collect();
         if lines {
-            chart
-                .draw_series(LineSeries::new(points.clone(), c.stroke_width(2)))
-                .map_err(text)?;
+            for run in s.points.split(|&p| !inside(p)).filter(|r| !r.is_empty()) {
+                chart
+                    .draw_series(LineSeries::new(run.to_vec(), c.stroke_width(2)))
+                    .map_err(text)?;
+            }
         }
         let label = s.label.clone();
         match index % 3 {
@@ -336,6 +341,7 @@ impl Plot for LineChart {
             &self.y_label,
             &self.series,
             true,
+            self.y_range,
         )
     }
 }
@@ -352,6 +358,7 @@ impl Plot for ScatterChart {
             &self.y_label,
             &self.series,
             false,
+            None,
         )
     }
 }
@@ -551,16 +558,27 @@ pub fn mode_characteristic_vs_mach(
     points: &[(f64, Vec<ModeSample>)],
     quantity: fn(&ModeSample) -> f64,
 ) -> LineChart {
-    let mut series: Vec<(ModeLabel, Series)> = Vec::new();
+    let mut series: Vec<((ModeLabel, usize), Series)> = Vec::new();
     for (mach, modes) in points {
-        for mode in modes {
+        for (index, mode) in modes.iter().enumerate() {
+            // Repeated labels (the two real roots of the former short
+            // period) are separate curves, by rank within the label.
+            let ordinal = modes[..index]
+                .iter()
+                .filter(|m| m.label == mode.label)
+                .count();
+            let key = (mode.label, ordinal);
             let value = (*mach, quantity(mode));
-            match series.iter_mut().find(|(l, _)| *l == mode.label) {
+            match series.iter_mut().find(|(k, _)| *k == key) {
                 Some((_, s)) => s.points.push(value),
                 None => series.push((
-                    mode.label,
+                    key,
                     Series {
-                        label: mode.label.abbreviation().to_string(),
+                        label: if ordinal == 0 {
+                            mode.label.abbreviation().to_string()
+                        } else {
+                            format!("{} #{}", mode.label.abbreviation(), ordinal + 1)
+                        },
                         points: vec![value],
                     },
                 )),
@@ -572,6 +590,7 @@ pub fn mode_characteristic_vs_mach(
         x_label: "Mach".to_string(),
         y_label: y_label.to_string(),
         series: series.into_iter().map(|(_, s)| s).collect(),
+        y_range: None,
     }
 }
 
@@ -610,4 +629,82 @@ pub fn mode_histograms(result: &ConditionResult) -> Vec<(String, HistogramChart)
         ));
     }
     out
+}
+
+/// The standard coefficient charts of a report, with file-name stems:
+/// C_L, C_D and C_m against alpha per Mach at the beta node nearest 0, and
+/// C_S, C_l and C_n against beta per Mach at the alpha node nearest
+/// `lateral_alpha_rad`.
+pub fn coefficient_charts(
+    table: &Table<'_>,
+    lateral_alpha_rad: f64,
+) -> Result<Vec<(String, LineChart)>, TableError> {
+    let names = crate::exports::COEFFICIENT_NAMES;
+    let mut out = Vec::new();
+    for c in [1usize, 0, 4] {
+        out.push((
+            format!("{}_vs_alpha", names[c]),
+            LineChart {
+                title: format!("{} against alpha (clean, beta = 0)", names[c]),
+                x_label: "alpha [deg]".to_string(),
+                y_label: names[c].to_string(),
+                series: coefficient_vs_alpha(table, c, 0.0)?,
+                y_range: None,
+            },
+        ));
+    }
+    for c in [2usize, 3, 5] {
+        out.push((
+            format!("{}_vs_beta", names[c]),
+            LineChart {
+                title: format!(
+                    "{} against beta (clean, alpha = {:.1} deg node)",
+                    names[c],
+                    lateral_alpha_rad.to_degrees()
+                ),
+                x_label: "beta [deg]".to_string(),
+                y_label: names[c].to_string(),
+                series: coefficient_vs_beta(table, c, lateral_alpha_rad)?,
+                y_range: None,
+            },
+        ));
+    }
+    Ok(out)
+}
+
+/// Window of the half-time chart, s: the handling ratings change at 1 and
+/// 10 s doubling time (thesis 3.5); slow modes of hundreds of seconds would
+/// flatten everything else, so they run off the chart (their values are in
+/// the JSON results).
+pub const HALF_TIME_WINDOW_S: f64 = 60.0;
+
+/// Half-amplitude time (clipped to [`HALF_TIME_WINDOW_S`]), damping ratio
+/// and natural frequency against Mach per mode, with file-name stems.
+pub fn mode_characteristic_charts(points: &[(f64, Vec<ModeSample>)]) -> Vec<(String, LineChart)> {
+    vec![
+        (
+            "modes_half_time".to_string(),
+            LineChart {
+                y_range: Some((-HALF_TIME_WINDOW_S, HALF_TIME_WINDOW_S)),
+                ..mode_characteristic_vs_mach(
+                    &format!(
+                        "Half-amplitude time (negative: -doubling time), clipped to +-{HALF_TIME_WINDOW_S} s"
+                    ),
+                    "t_1/2 [s]",
+                    points,
+                    |m| m.half_time_s,
+                )
+            },
+        ),
+        (
+            "modes_damping".to_string(),
+            mode_characteristic_vs_mach("Damping ratio", "zeta [-]", points, |m| m.damping_ratio),
+        ),
+        (
+            "modes_frequency".to_string(),
+            mode_characteristic_vs_mach("Natural frequency", "omega_n [rad/s]", points, |m| {
+                m.natural_frequency
+            }),
+        ),
+    ]
 }

@@ -6,8 +6,9 @@ mod reports_fixture;
 
 use aero_host::montecarlo::{run, Histogram, ModeSample, MonteCarloSettings, SamplingModel};
 use aero_host::plots::{
-    coefficient_vs_alpha, coefficient_vs_beta, eigenvalue_map, mode_characteristic_vs_mach,
-    mode_histograms, render_rgb, save, BarChart, HistogramChart, LineChart, Plot, DEFAULT_SIZE,
+    coefficient_charts, coefficient_vs_alpha, coefficient_vs_beta, eigenvalue_map,
+    mode_characteristic_charts, mode_characteristic_vs_mach, mode_histograms, render_rgb, save,
+    BarChart, HistogramChart, LineChart, Plot, DEFAULT_SIZE,
 };
 use reports_fixture::{condition, table, Options};
 use stab_core::model::Vehicle;
@@ -87,6 +88,7 @@ fn every_plot_kind_writes_valid_png_and_svg() {
         x_label: "alpha [deg]".into(),
         y_label: "C_L".into(),
         series: coefficient_vs_alpha(&t, 1, 0.0).unwrap(),
+        y_range: None,
     };
     assert_eq!(lift.series.len(), 4, "one curve per Mach");
     check_files(&lift, &dir, "cl_alpha");
@@ -95,6 +97,7 @@ fn every_plot_kind_writes_valid_png_and_svg() {
         x_label: "beta [deg]".into(),
         y_label: "C_l".into(),
         series: coefficient_vs_beta(&t, 3, 10f64.to_radians()).unwrap(),
+        y_range: None,
     };
     check_files(&roll, &dir, "cl_beta");
     let along = samples_along_mach();
@@ -122,6 +125,15 @@ fn every_plot_kind_writes_valid_png_and_svg() {
     };
     check_files(&bars, &dir, "friction");
     assert!(save(&bars, &dir.join("x.jpg"), DEFAULT_SIZE).is_err());
+    let standard = coefficient_charts(&t, 10f64.to_radians()).unwrap();
+    assert_eq!(standard.len(), 6);
+    for (stem, chart) in &standard {
+        assert_eq!(chart.series.len(), 4, "{stem}: one curve per Mach");
+    }
+    check_files(&standard[0].1, &dir, &standard[0].0);
+    let characteristic = mode_characteristic_charts(&along);
+    assert_eq!(characteristic.len(), 3);
+    check_files(&characteristic[0].1, &dir, &characteristic[0].0);
     // Monte Carlo histograms straight from a run.
     let a = table(&Options::default());
     let b = table(&Options {
@@ -178,6 +190,7 @@ fn rendered_plot_area_is_not_blank() {
                 .map(|i| (i as f64 / 20.0, i as f64 / 20.0))
                 .collect(),
         }],
+        y_range: None,
     };
     let (w, h) = (400u32, 300u32);
     let rgb = render_rgb(&plot, (w, h)).unwrap();
