@@ -30,17 +30,25 @@ pub const CHAIN_VERSION: &str = concat!("aero-host ", env!("CARGO_PKG_VERSION"),
 
 /// Overlays `overrides` on the serialised `defaults` and deserialises;
 /// unknown keys are errors naming `section.key`.
-pub fn overlay_settings<T: Serialize + DeserializeOwned>(defaults: &T, overrides: &toml::Table, section: &str) -> Result<T, String> {
+pub fn overlay_settings<T: Serialize + DeserializeOwned>(
+    defaults: &T,
+    overrides: &toml::Table,
+    section: &str,
+) -> Result<T, String> {
     let mut base = toml::Table::try_from(defaults).map_err(|e| format!("{section}: {e}"))?;
     merge_table(&mut base, overrides, section)?;
-    toml::Value::Table(base).try_into().map_err(|e| format!("{section}: {e}"))
+    toml::Value::Table(base)
+        .try_into()
+        .map_err(|e| format!("{section}: {e}"))
 }
 
 fn merge_table(base: &mut toml::Table, overrides: &toml::Table, path: &str) -> Result<(), String> {
     for (key, value) in overrides {
         let field = format!("{path}.{key}");
         match (base.get_mut(key), value) {
-            (Some(toml::Value::Table(inner)), toml::Value::Table(over)) => merge_table(inner, over, &field)?,
+            (Some(toml::Value::Table(inner)), toml::Value::Table(over)) => {
+                merge_table(inner, over, &field)?
+            }
             (Some(slot), _) => *slot = value.clone(),
             // Optional fields serialise as absent; accept them when the target type does.
             (None, _) => {
@@ -75,9 +83,15 @@ impl ChainRunner {
             )
         } else {
             let path = plan.base_dir.join(&plan.vehicle.geometry);
-            let text = std::fs::read_to_string(&path).map_err(|e| format!("vehicle.geometry {}: {e}", path.display()))?;
-            let load = |s| GeometrySpec::from_file(&path, s).map_err(|e| format!("vehicle.geometry: {e}"));
-            (load(GeometrySymmetry::Half)?, load(GeometrySymmetry::Full)?, text)
+            let text = std::fs::read_to_string(&path)
+                .map_err(|e| format!("vehicle.geometry {}: {e}", path.display()))?;
+            let load =
+                |s| GeometrySpec::from_file(&path, s).map_err(|e| format!("vehicle.geometry: {e}"));
+            (
+                load(GeometrySymmetry::Half)?,
+                load(GeometrySymmetry::Full)?,
+                text,
+            )
         };
         let reference = ForceReference {
             area: plan.reference.s_ref,
@@ -87,19 +101,47 @@ impl ChainRunner {
         };
         let mut euler = overlay_settings(&EulerSettings::default(), &plan.solver, "solver")?;
         euler.reference = reference;
-        let boundary_layer = overlay_settings(&BoundaryLayerSettings::default(), &plan.boundary_layer, "boundary_layer")?;
-        Ok(Self { geometry_half: half, geometry_full: full, level: plan.mesh.level, euler, boundary_layer, reference, geometry_key })
+        let boundary_layer = overlay_settings(
+            &BoundaryLayerSettings::default(),
+            &plan.boundary_layer,
+            "boundary_layer",
+        )?;
+        Ok(Self {
+            geometry_half: half,
+            geometry_full: full,
+            level: plan.mesh.level,
+            euler,
+            boundary_layer,
+            reference,
+            geometry_key,
+        })
     }
 
     fn deflections(case: &CaseSpec) -> Deflections {
-        case.deflections_deg.iter().fold(Deflections::none(), |d, (part, deg)| d.with_deg(part, *deg))
+        case.deflections_deg
+            .iter()
+            .fold(Deflections::none(), |d, (part, deg)| d.with_deg(part, *deg))
     }
 }
 
 fn record(c: &AeroCoefficients, symmetry: Symmetry) -> CoefficientRecord {
     match symmetry {
-        Symmetry::Full => CoefficientRecord { drag: c.c_d, lift: c.c_l, side: c.c_s, roll: c.c_roll, pitch: c.c_m, yaw: c.c_n },
-        Symmetry::Half => CoefficientRecord { drag: 2.0 * c.c_d, lift: 2.0 * c.c_l, side: 0.0, roll: 0.0, pitch: 2.0 * c.c_m, yaw: 0.0 },
+        Symmetry::Full => CoefficientRecord {
+            drag: c.c_d,
+            lift: c.c_l,
+            side: c.c_s,
+            roll: c.c_roll,
+            pitch: c.c_m,
+            yaw: c.c_n,
+        },
+        Symmetry::Half => CoefficientRecord {
+            drag: 2.0 * c.c_d,
+            lift: 2.0 * c.c_l,
+            side: 0.0,
+            roll: 0.0,
+            pitch: 2.0 * c.c_m,
+            yaw: 0.0,
+        },
     }
 }
 
@@ -112,7 +154,9 @@ fn rescale(flow: &SurfaceFlow, pressure: f64, temperature: f64) -> SurfaceFlow {
     let mut out = flow.clone();
     out.pressure.iter_mut().for_each(|p| *p *= pressure_ratio);
     out.density.iter_mut().for_each(|r| *r *= density_ratio);
-    out.velocity.iter_mut().for_each(|v| v.iter_mut().for_each(|c| *c *= speed_ratio));
+    out.velocity
+        .iter_mut()
+        .for_each(|v| v.iter_mut().for_each(|c| *c *= speed_ratio));
     out.freestream.pressure = pressure;
     out.freestream.temperature = temperature;
     out.freestream.density = f.density * density_ratio;
@@ -133,14 +177,24 @@ impl CaseRunner for ChainRunner {
         settings.to_string()
     }
 
-    fn run(&self, case: &CaseSpec, work_dir: &Path, progress: &(dyn Fn(f64, &str) + Sync)) -> Result<CaseResult, String> {
+    fn run(
+        &self,
+        case: &CaseSpec,
+        work_dir: &Path,
+        progress: &(dyn Fn(f64, &str) + Sync),
+    ) -> Result<CaseResult, String> {
         let spec = match case.symmetry {
             Symmetry::Half => &self.geometry_half,
             Symmetry::Full => &self.geometry_full,
         };
-        let domain = if case.mach > 1.0 { Domain::Supersonic { mach: case.mach } } else { Domain::Subsonic };
+        let domain = if case.mach > 1.0 {
+            Domain::Supersonic { mach: case.mach }
+        } else {
+            Domain::Subsonic
+        };
         progress(0.0, "meshing");
-        let mesh = generate_volume_mesh_in(spec, &Self::deflections(case), self.level, domain).map_err(|e| format!("mesh: {e}"))?;
+        let mesh = generate_volume_mesh_in(spec, &Self::deflections(case), self.level, domain)
+            .map_err(|e| format!("mesh: {e}"))?;
         let nominal = *case.altitudes.first().ok_or("case without altitude")?;
         let atmosphere = us76(nominal).map_err(|e| format!("altitude: {e}"))?;
         let freestream = Freestream {
@@ -156,11 +210,15 @@ impl CaseRunner for ChainRunner {
             if r.iteration % 10 == 0 {
                 progress(
                     0.1 + 0.7 * (r.iteration as f64 / max_iterations).min(1.0),
-                    &format!("Euler it {} drop {:.2} CL {:.4}", r.iteration, r.residual_drop_orders, r.coefficients.c_l),
+                    &format!(
+                        "Euler it {} drop {:.2} CL {:.4}",
+                        r.iteration, r.residual_drop_orders, r.coefficients.c_l
+                    ),
                 );
             }
         };
-        let solution = euler::solve(&mesh, &freestream, &self.euler, &mut on_iteration).map_err(|e| format!("euler: {e}"))?;
+        let solution = euler::solve(&mesh, &freestream, &self.euler, &mut on_iteration)
+            .map_err(|e| format!("euler: {e}"))?;
         let _ = euler::output::write_history_csv(&solution.history, &work_dir.join("history.csv"));
         let pressure = record(&solution.forces.total.coefficients, case.symmetry);
         let parts = solution
@@ -171,19 +229,37 @@ impl CaseRunner for ChainRunner {
             .collect();
         let mut altitudes = Vec::new();
         for (k, &altitude) in case.altitudes.iter().enumerate() {
-            progress(0.8 + 0.2 * k as f64 / case.altitudes.len() as f64, &format!("boundary layer at {altitude} m"));
+            progress(
+                0.8 + 0.2 * k as f64 / case.altitudes.len() as f64,
+                &format!("boundary layer at {altitude} m"),
+            );
             let air = us76(altitude).map_err(|e| format!("altitude: {e}"))?;
             let flow = rescale(solution.surface_flow(), air.pressure, air.temperature);
-            let layer = solve_boundary_layer(&flow, &self.boundary_layer).map_err(|e| format!("boundary layer at {altitude} m: {e}"))?;
+            let layer = solve_boundary_layer(&flow, &self.boundary_layer)
+                .map_err(|e| format!("boundary layer at {altitude} m: {e}"))?;
             let loads = friction_loads(&flow, &layer, self.reference.moment_point);
             let v = flow.freestream.velocity;
             let q = 0.5 * flow.freestream.density * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
             let friction = record(
-                &coefficients(loads.total.force, loads.total.moment, &self.reference, q, freestream.alpha, freestream.beta),
+                &coefficients(
+                    loads.total.force,
+                    loads.total.moment,
+                    &self.reference,
+                    q,
+                    freestream.alpha,
+                    freestream.beta,
+                ),
                 case.symmetry,
             );
-            let total = CoefficientRecord::from_array(std::array::from_fn(|i| pressure.to_array()[i] + friction.to_array()[i]));
-            altitudes.push(AltitudeResult { altitude, total, pressure, friction });
+            let total = CoefficientRecord::from_array(std::array::from_fn(|i| {
+                pressure.to_array()[i] + friction.to_array()[i]
+            }));
+            altitudes.push(AltitudeResult {
+                altitude,
+                total,
+                pressure,
+                friction,
+            });
         }
         Ok(CaseResult {
             altitudes,
@@ -192,7 +268,12 @@ impl CaseRunner for ChainRunner {
                 mesh_nodes: mesh.nodes.len(),
                 mesh_cells: mesh.tetrahedra.len(),
                 iterations: solution.history.reports.len(),
-                residual_drop: solution.history.reports.last().map(|r| r.residual_drop_orders).unwrap_or(0.0),
+                residual_drop: solution
+                    .history
+                    .reports
+                    .last()
+                    .map(|r| r.residual_drop_orders)
+                    .unwrap_or(0.0),
                 wall_seconds: 0.0,
             },
         })

@@ -25,9 +25,34 @@ pub enum Command {
     Modes(ModesArgs),
     /// Analyse stability along a TAEM trajectory from a coefficient table.
     Analyze(AnalyzeArgs),
+    /// Mesh a geometry (default: built-in HORUS-2B) with gmsh: MSH, VTU and statistics.
+    Mesh(MeshArgs),
     /// Run a plan (default: built-in HORUS-2B thesis plan): mesh, Euler and
     /// boundary layer per case, derivatives, tables and stability summary.
     Sweep(SweepArgs),
+}
+
+/// `aero-host mesh`.
+#[derive(Debug, Args)]
+pub struct MeshArgs {
+    /// Geometry TOML (HORUS parameters or a verification body); default built-in HORUS-2B.
+    #[arg(long)]
+    pub geometry: Option<PathBuf>,
+    /// Deflections in degrees, e.g. `body_flap=-20,elevon_left=5`.
+    #[arg(long, default_value = "", allow_hyphen_values = true)]
+    pub deflect: String,
+    /// Mesh level: coarse, medium or fine.
+    #[arg(long, default_value = "coarse")]
+    pub level: String,
+    /// Mesh the full model instead of the half model.
+    #[arg(long)]
+    pub full: bool,
+    /// Size a shock-enclosing domain for this supersonic Mach number.
+    #[arg(long)]
+    pub mach: Option<f64>,
+    /// Output directory.
+    #[arg(long)]
+    pub out: PathBuf,
 }
 
 /// `aero-host sweep`.
@@ -244,15 +269,45 @@ pub fn run_analyze(args: &AnalyzeArgs) -> Result<String, CliError> {
     })
 }
 
+/// Runs `mesh` and returns the statistics (JSON) to print.
+pub fn run_mesh_command(args: &MeshArgs) -> Result<String, CliError> {
+    use crate::mesh::job::{run_mesh_job, MeshRequest};
+    let fail = |message: String| CliError::Analysis {
+        path: "mesh".into(),
+        message,
+    };
+    let supersonic = args.mach.filter(|m| *m > 1.0);
+    let request = MeshRequest::from_args(
+        args.geometry.as_deref(),
+        &args.deflect,
+        &args.level,
+        args.full,
+        supersonic,
+    )
+    .map_err(|e| fail(e.to_string()))?;
+    let report = run_mesh_job(&request, &args.out).map_err(|e| fail(e.to_string()))?;
+    serde_json::to_string_pretty(&report).map_err(|e| fail(e.to_string()))
+}
+
 /// Runs `sweep` and returns the summary to print.
 pub fn run_sweep_command(args: &SweepArgs) -> Result<String, CliError> {
     use crate::plan::{Plan, BUILTIN_HORUS_PLAN};
-    let analysis = |path: &str, message: String| CliError::Analysis { path: path.to_string(), message };
+    let analysis = |path: &str, message: String| CliError::Analysis {
+        path: path.to_string(),
+        message,
+    };
     let (mut plan, text, name) = match &args.plan {
         Some(path) => {
             let name = path.display().to_string();
-            let text = std::fs::read_to_string(path).map_err(|source| PointError::Io { path: name.clone(), source })?;
-            (Plan::read(path).map_err(|e| analysis(&name, e.to_string()))?, text, name)
+            let text = std::fs::read_to_string(path).map_err(|source| PointError::Io {
+                path: name.clone(),
+                source,
+            })?;
+            (
+                Plan::read(path).map_err(|e| analysis(&name, e.to_string()))?,
+                text,
+                name,
+            )
         }
         None => (
             Plan::builtin_horus().map_err(|e| analysis("builtin", e.to_string()))?,
@@ -261,10 +316,16 @@ pub fn run_sweep_command(args: &SweepArgs) -> Result<String, CliError> {
         ),
     };
     if let Some(level) = &args.level {
-        plan.mesh.level = crate::mesh::job::MeshLevel::parse(level).map_err(|e| analysis("--level", e.to_string()))?;
+        plan.mesh.level = crate::mesh::job::MeshLevel::parse(level)
+            .map_err(|e| analysis("--level", e.to_string()))?;
     }
-    let options = crate::pipeline::JobOptions { out_dir: args.out.clone(), jobs: args.jobs, show_progress: !args.quiet };
-    let report = crate::pipeline::run_job(&plan, &text, &options).map_err(|m| analysis(&name, m))?;
+    let options = crate::pipeline::JobOptions {
+        out_dir: args.out.clone(),
+        jobs: args.jobs,
+        show_progress: !args.quiet,
+    };
+    let report =
+        crate::pipeline::run_job(&plan, &text, &options).map_err(|m| analysis(&name, m))?;
     let mut out = crate::report::trajectory_text(&report.trajectory);
     out.push_str(&format!(
         "\nplan {name}: {} cases computed, {} reused, {} failed in {:.0} s\ntable: {}\nreport: {}\n",
@@ -287,5 +348,6 @@ pub fn run(cli: &Cli) -> Result<String, CliError> {
         Command::Modes(args) => run_modes(args),
         Command::Analyze(args) => run_analyze(args),
         Command::Sweep(args) => run_sweep_command(args),
+        Command::Mesh(args) => run_mesh_command(args),
     }
 }

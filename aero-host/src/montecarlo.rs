@@ -445,6 +445,26 @@ pub struct ModeSample {
 }
 
 impl ModeSample {
+    /// The sample of one analysed mode.
+    pub fn of(m: &stab_core::modes::Mode<f64>) -> Self {
+        let c = m.characteristics;
+        let neutral = m.rating == HandlingRating::Neutral;
+        ModeSample {
+            label: m.label,
+            re: c.re,
+            im: c.im,
+            half_time_s: if neutral {
+                f64::INFINITY
+            } else {
+                c.half_amplitude_time
+            },
+            damping_ratio: if neutral { f64::NAN } else { c.damping_ratio },
+            natural_frequency: c.natural_frequency,
+            stable: m.stable,
+            rating: m.rating,
+        }
+    }
+
     /// Re > 0 and not numerically zero (neutral roots are neither stable
     /// nor unstable).
     pub fn unstable(&self) -> bool {
@@ -617,31 +637,7 @@ fn mode_samples(
         &Planet::earth(),
         &EigenOptions::default(),
     )?;
-    Ok(analysis
-        .modes
-        .iter()
-        .map(|m| {
-            let c = m.characteristics;
-            ModeSample {
-                label: m.label,
-                re: c.re,
-                im: c.im,
-                half_time_s: if m.rating == HandlingRating::Neutral {
-                    f64::INFINITY
-                } else {
-                    c.half_amplitude_time
-                },
-                damping_ratio: if m.rating == HandlingRating::Neutral {
-                    f64::NAN
-                } else {
-                    c.damping_ratio
-                },
-                natural_frequency: c.natural_frequency,
-                stable: m.stable,
-                rating: m.rating,
-            }
-        })
-        .collect())
+    Ok(analysis.modes.iter().map(ModeSample::of).collect())
 }
 
 /// The `ordinal`-th mode labelled `label` in `sample`.

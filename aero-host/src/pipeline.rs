@@ -6,7 +6,9 @@ use crate::derivatives::{all_derivatives, ConditionDerivatives, ResultIndex};
 use crate::plan::Plan;
 use crate::sweep::{run_sweep, write_atomic, CaseStatus, SweepCounts, SweepOptions};
 use crate::tables::{assemble_grids, encode_table, utc_date_today};
-use crate::trajectory::{analyse_trajectory, parse_trajectory, TrajectoryReport, TrajectorySettings, BUILTIN_TAEM};
+use crate::trajectory::{
+    analyse_trajectory, parse_trajectory, TrajectoryReport, TrajectorySettings, BUILTIN_TAEM,
+};
 use serde_json::json;
 use sha2::{Digest, Sha256};
 use stab_core::coefficients::MomentReference;
@@ -56,7 +58,8 @@ pub fn run_job(plan: &Plan, plan_text: &str, options: &JobOptions) -> Result<Job
         show_progress: options.show_progress,
         cancel: Arc::new(AtomicBool::new(false)),
     };
-    let (outcomes, counts) = run_sweep(&cases, &runner, &sweep_options).map_err(|e| e.to_string())?;
+    let (outcomes, counts) =
+        run_sweep(&cases, &runner, &sweep_options).map_err(|e| e.to_string())?;
     let failures: Vec<(String, String)> = outcomes
         .iter()
         .filter_map(|o| match &o.status {
@@ -72,8 +75,21 @@ pub fn run_job(plan: &Plan, plan_text: &str, options: &JobOptions) -> Result<Job
     hasher.update(plan_text.as_bytes());
     hasher.update(CHAIN_VERSION.as_bytes());
     let input_hash: [u8; 32] = hasher.finalize().into();
-    let note = format!("plan {}; {} cases, {} failed", plan.name, cases.len(), failures.len());
-    let bytes = encode_table(plan, &grids, CHAIN_VERSION, input_hash, &utc_date_today(), &note).map_err(|e| e.to_string())?;
+    let note = format!(
+        "plan {}; {} cases, {} failed",
+        plan.name,
+        cases.len(),
+        failures.len()
+    );
+    let bytes = encode_table(
+        plan,
+        &grids,
+        CHAIN_VERSION,
+        input_hash,
+        &utc_date_today(),
+        &note,
+    )
+    .map_err(|e| e.to_string())?;
     let tables_dir = options.out_dir.join("tables");
     let table_path = tables_dir.join(format!("{}.stab", plan.name));
     write_atomic(&table_path, &bytes).map_err(|e| format!("{}: {e}", table_path.display()))?;
@@ -95,28 +111,156 @@ pub fn run_job(plan: &Plan, plan_text: &str, options: &JobOptions) -> Result<Job
         "failures": failures,
         "wall_time_s": seconds,
     });
-    write_json(&tables_dir.join(format!("{}.provenance.json", plan.name)), &provenance)?;
-    write_json(&tables_dir.join(format!("{}.derivatives.json", plan.name)), &serde_json::to_value(&derivatives).unwrap_or_default())?;
+    write_json(
+        &tables_dir.join(format!("{}.provenance.json", plan.name)),
+        &provenance,
+    )?;
+    write_json(
+        &tables_dir.join(format!("{}.derivatives.json", plan.name)),
+        &serde_json::to_value(&derivatives).unwrap_or_default(),
+    )?;
 
     let table = Table::parse(&bytes).map_err(|e| format!("written table does not parse: {e}"))?;
     let mut settings = TrajectorySettings::horus();
     settings.vehicle = Vehicle {
-        mass: MassProperties { mass: plan.vehicle.mass, ixx: plan.vehicle.ixx, iyy: plan.vehicle.iyy, izz: plan.vehicle.izz },
-        reference: ReferenceGeometry { s_ref: plan.reference.s_ref, b_ref: plan.reference.b_ref, c_ref: plan.reference.c_ref },
+        mass: MassProperties {
+            mass: plan.vehicle.mass,
+            ixx: plan.vehicle.ixx,
+            iyy: plan.vehicle.iyy,
+            izz: plan.vehicle.izz,
+        },
+        reference: ReferenceGeometry {
+            s_ref: plan.reference.s_ref,
+            b_ref: plan.reference.b_ref,
+            c_ref: plan.reference.c_ref,
+        },
     };
     if let Some(com) = plan.vehicle.centers_of_mass.first() {
         settings.moments = MomentReference::CenterOfMass(*com);
     }
     let points = parse_trajectory(BUILTIN_TAEM, "builtin").map_err(|e| e.to_string())?;
     let trajectory = analyse_trajectory(&table, &points, &settings);
-    let summary_path = options.out_dir.join("report").join("stability.txt");
-    write_atomic(&summary_path, crate::report::trajectory_text(&trajectory).as_bytes()).map_err(|e| e.to_string())?;
-    write_json(&options.out_dir.join("report").join("stability.json"), &crate::report::trajectory_json(&trajectory))?;
-    Ok(JobReport { counts, failures, table_path, derivatives, trajectory, seconds })
+    let export_provenance = crate::exports::ExportProvenance {
+        plan: json!(plan_text),
+        mesh_statistics: json!({ "level": plan.mesh.level, "cases": provenance["cases"].clone() }),
+        solver_settings: runner_settings(&runner),
+        code_version: CHAIN_VERSION.to_string(),
+        run_time_s: seconds,
+    };
+    crate::exports::write_all(
+        &bytes,
+        &export_provenance,
+        &tables_dir.join(format!("{}-exports", plan.name)),
+    )
+    .map_err(|e| format!("exports: {e}"))?;
+    write_report(
+        &options.out_dir.join("report"),
+        &table,
+        &trajectory,
+        &derivatives,
+    )?;
+    Ok(JobReport {
+        counts,
+        failures,
+        table_path,
+        derivatives,
+        trajectory,
+        seconds,
+    })
+}
+
+/// The report directory: stability summary (text, JSON), coefficient
+/// curves, eigenvalue map, mode characteristics against Mach, skin-friction
+/// share, and an index page.
+pub fn write_report(
+    dir: &Path,
+    table: &Table<'_>,
+    trajectory: &TrajectoryReport,
+    derivatives: &[ConditionDerivatives],
+) -> Result<(), String> {
+    use crate::montecarlo::ModeSample;
+    use crate::plots::{
+        coefficient_charts, eigenvalue_map, mode_characteristic_charts, save, BarChart,
+        DEFAULT_SIZE,
+    };
+    let summary = crate::report::trajectory_text(trajectory);
+    write_atomic(&dir.join("stability.txt"), summary.as_bytes()).map_err(|e| e.to_string())?;
+    write_json(
+        &dir.join("stability.json"),
+        &crate::report::trajectory_json(trajectory),
+    )?;
+    let mut figures = Vec::new();
+    let mut plot =
+        |name: String, result: Result<(), crate::plots::PlotError>| -> Result<(), String> {
+            result.map_err(|e| format!("plot {name}: {e}"))?;
+            figures.push(name);
+            Ok(())
+        };
+    let charts = coefficient_charts(table, 10f64.to_radians()).map_err(|e| e.to_string())?;
+    for (name, chart) in &charts {
+        let file = format!("{name}.png");
+        plot(file.clone(), save(chart, &dir.join(&file), DEFAULT_SIZE))?;
+    }
+    let per_point: Vec<(f64, Vec<ModeSample>)> = trajectory
+        .points
+        .iter()
+        .flatten()
+        .map(|p| {
+            (
+                p.point.mach,
+                p.analysis.modes.iter().map(ModeSample::of).collect(),
+            )
+        })
+        .collect();
+    let samples: Vec<Vec<ModeSample>> = per_point.iter().map(|p| p.1.clone()).collect();
+    let map = eigenvalue_map("Eigenvalues along the TAEM trajectory", &samples);
+    plot(
+        "eigenvalue-map.png".into(),
+        save(&map, &dir.join("eigenvalue-map.png"), DEFAULT_SIZE),
+    )?;
+    for (name, chart) in mode_characteristic_charts(&per_point) {
+        let file = format!("{name}.png");
+        plot(file.clone(), save(&chart, &dir.join(&file), DEFAULT_SIZE))?;
+    }
+    let mut bars = Vec::new();
+    for d in derivatives
+        .iter()
+        .filter(|d| d.center_of_mass == derivatives[0].center_of_mass)
+    {
+        let share = |f: f64, t: f64| if t != 0.0 { 100.0 * f / t } else { 0.0 };
+        bars.push((
+            format!("CD M{:.1} {:.0}km", d.mach, d.altitude / 1000.0),
+            share(d.reference_friction.drag, d.reference.drag),
+        ));
+        bars.push((
+            format!("CL M{:.1} {:.0}km", d.mach, d.altitude / 1000.0),
+            share(d.reference_friction.lift, d.reference.lift),
+        ));
+    }
+    let friction = BarChart {
+        title: "Skin-friction share at alpha_ref [%]".into(),
+        y_label: "%".into(),
+        bars,
+    };
+    plot(
+        "friction-share.png".into(),
+        save(&friction, &dir.join("friction-share.png"), DEFAULT_SIZE),
+    )?;
+    let mut index = String::from("# Stability report\n\n```text\n");
+    index.push_str(&summary);
+    index.push_str("```\n\n");
+    for f in &figures {
+        index.push_str(&format!("![{f}]({f})\n\n"));
+    }
+    write_atomic(&dir.join("README.md"), index.as_bytes()).map_err(|e| e.to_string())
 }
 
 fn runner_settings(runner: &ChainRunner) -> serde_json::Value {
-    serde_json::from_str(&crate::sweep::CaseRunner::key_material(runner, &Plan::placeholder_case())).unwrap_or_default()
+    serde_json::from_str(&crate::sweep::CaseRunner::key_material(
+        runner,
+        &Plan::placeholder_case(),
+    ))
+    .unwrap_or_default()
 }
 
 fn write_json(path: &Path, value: &serde_json::Value) -> Result<(), String> {

@@ -38,7 +38,9 @@
 //! ## Ratings (thesis 3.5)
 //! Stable; or, for Re >= 0, by doubling time: above 10 s controllable, 1 to
 //! 10 s hazardous, below 1 s critical. A root whose |lambda| is below
-//! 1e-9 of the largest |lambda| is numerically zero and reported neutral.
+//! max(1e-9, 64 EPS) of the largest |lambda| is numerically zero and
+//! reported neutral (64 EPS: 7.6e-6 in f32, the decomposition's rounding
+//! level; 1e-9 in f64).
 
 use crate::eigen::EigenDecomposition;
 use crate::model::state;
@@ -51,7 +53,8 @@ pub const CONTROLLABLE_DOUBLING_TIME: f64 = 10.0;
 pub const CRITICAL_DOUBLING_TIME: f64 = 1.0;
 /// Coupling ratio beyond which a mode is purely lateral (its inverse: purely longitudinal).
 pub const DECOUPLED_RATIO: f64 = 10.0;
-/// |lambda| / max |lambda| below which a root is numerically zero.
+/// |lambda| / max |lambda| below which a root is numerically zero in f64
+/// (f32 uses 64 EPS, see the module docs).
 pub const NEUTRAL_RELATIVE: f64 = 1e-9;
 
 /// The named motions of thesis 3.4.3 and Tables 6.8-6.10.
@@ -372,7 +375,9 @@ pub fn analyse_modes<T: Scalar>(
         .iter()
         .map(|&z| modulus(z))
         .fold(T::zero(), T::max);
-    let neutral_limit = largest * T::lit(NEUTRAL_RELATIVE);
+    // A root this small relative to the spectrum is rounding noise of the
+    // decomposition, whose backward error is a few EPS * |A|.
+    let neutral_limit = largest * T::lit(NEUTRAL_RELATIVE).max(T::lit(64.0) * T::EPS);
     for (index, &lambda) in decomposition.values.iter().enumerate() {
         if lambda.im < T::zero() {
             continue;
