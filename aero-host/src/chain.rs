@@ -117,6 +117,43 @@ impl ChainRunner {
         })
     }
 
+    /// Euler solve with one retry: a run that hits the iteration limit with
+    /// its coefficients still moving is repeated with twice the iterations
+    /// and half the maximum CFL; a run whose coefficients stopped moving
+    /// within [`UNCONVERGED_SPREAD_LIMIT`] is accepted and its spread returned.
+    fn solve_euler(
+        &self,
+        mesh: &crate::mesh::VolumeMesh,
+        freestream: &Freestream,
+        on_iteration: &mut dyn FnMut(&euler::IterationReport),
+    ) -> Result<(euler::FlowSolution, Option<f64>), String> {
+        let mut settings = self.euler;
+        let mut last = String::new();
+        for attempt in 0..2 {
+            match euler::solve(mesh, freestream, &settings, on_iteration) {
+                Ok(solution) => return Ok((solution, None)),
+                Err(euler::EulerError::NotConverged {
+                    iterations,
+                    drop_orders,
+                    solution,
+                }) => {
+                    let spread = coefficient_spread(&solution.history, UNCONVERGED_WINDOW);
+                    if spread <= UNCONVERGED_SPREAD_LIMIT {
+                        return Ok((*solution, Some(spread)));
+                    }
+                    last = format!(
+                        "euler: not converged after {iterations} iterations (attempt {}, residual drop {drop_orders:.2} orders, C_L/C_D/C_m spread {spread:.1e} over the last {UNCONVERGED_WINDOW})",
+                        attempt + 1
+                    );
+                    settings.convergence.max_iterations *= 2;
+                    settings.cfl.max *= 0.5;
+                }
+                Err(e) => return Err(format!("euler: {e}")),
+            }
+        }
+        Err(last)
+    }
+
     fn deflections(case: &CaseSpec) -> Deflections {
         case.deflections_deg
             .iter()
@@ -162,6 +199,83 @@ fn rescale(flow: &SurfaceFlow, pressure: f64, temperature: f64) -> SurfaceFlow {
     out.freestream.density = f.density * density_ratio;
     out.freestream.velocity = f.velocity.map(|c| c * speed_ratio);
     out
+}
+
+/// Iterations over which a stalled (iteration-limited) run's coefficients
+/// are judged.
+pub const UNCONVERGED_WINDOW: usize = 200;
+/// A run that hit the iteration limit is still used when C_L, C_D and C_m
+/// stayed within this spread over the last [`UNCONVERGED_WINDOW`]
+/// iterations (ten times the plan's stabilisation tolerance: residual
+/// limit cycles on sliver cells at the nose); the spread is recorded in the
+/// case's statistics and the provenance.
+pub const UNCONVERGED_SPREAD_LIMIT: f64 = 1e-3;
+
+/// Largest max-min spread of C_L, C_D, C_m over the last `window` iterations.
+fn coefficient_spread(history: &euler::ConvergenceHistory, window: usize) -> f64 {
+    let reports = &history.reports;
+    let tail = &reports[reports.len().saturating_sub(window)..];
+    let spread = |f: fn(&euler::IterationReport) -> f64| {
+        let (lo, hi) = tail
+            .iter()
+            .map(f)
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+                (lo.min(v), hi.max(v))
+            });
+        if tail.is_empty() {
+            f64::INFINITY
+        } else {
+            hi - lo
+        }
+    };
+    spread(|r| r.coefficients.c_l)
+        .max(spread(|r| r.coefficients.c_d))
+        .max(spread(|r| r.coefficients.c_m))
+}
+
+/// Largest wall-area share whose friction may be non-finite before the case
+/// fails (such triangles are left out of the friction integral).
+pub const MAX_NONFINITE_FRICTION_AREA: f64 = 0.01;
+
+/// Zeroes non-finite per-triangle friction forces (a boundary-layer trace
+/// that broke down there) and returns how many there were; fails when they
+/// cover more than [`MAX_NONFINITE_FRICTION_AREA`] of the wall.
+fn drop_nonfinite_friction(
+    flow: &SurfaceFlow,
+    layer: &mut crate::boundary_layer::BoundaryLayerSolution,
+) -> Result<usize, String> {
+    let area = |t: &[u32; 3]| {
+        let p = t.map(|i| flow.nodes.get(i as usize).copied().unwrap_or([0.0; 3]));
+        let (u, v) = (
+            [p[1][0] - p[0][0], p[1][1] - p[0][1], p[1][2] - p[0][2]],
+            [p[2][0] - p[0][0], p[2][1] - p[0][1], p[2][2] - p[0][2]],
+        );
+        0.5 * ((u[1] * v[2] - u[2] * v[1]).powi(2)
+            + (u[2] * v[0] - u[0] * v[2]).powi(2)
+            + (u[0] * v[1] - u[1] * v[0]).powi(2))
+        .sqrt()
+    };
+    let (mut bad, mut bad_area, mut total_area) = (0usize, 0.0, 0.0);
+    for (force, triangle) in layer
+        .triangle_friction_force
+        .iter_mut()
+        .zip(&flow.triangles)
+    {
+        let a = area(triangle);
+        total_area += a;
+        if !force.iter().all(|c| c.is_finite()) {
+            *force = [0.0; 3];
+            bad += 1;
+            bad_area += a;
+        }
+    }
+    if bad_area > MAX_NONFINITE_FRICTION_AREA * total_area {
+        return Err(format!(
+            "boundary layer: friction non-finite on {bad} triangles ({:.1} % of the wall)",
+            100.0 * bad_area / total_area
+        ));
+    }
+    Ok(bad)
 }
 
 impl CaseRunner for ChainRunner {
@@ -217,8 +331,8 @@ impl CaseRunner for ChainRunner {
                 );
             }
         };
-        let solution = euler::solve(&mesh, &freestream, &self.euler, &mut on_iteration)
-            .map_err(|e| format!("euler: {e}"))?;
+        let (solution, unconverged_spread) =
+            self.solve_euler(&mesh, &freestream, &mut on_iteration)?;
         let _ = euler::output::write_history_csv(&solution.history, &work_dir.join("history.csv"));
         let pressure = record(&solution.forces.total.coefficients, case.symmetry);
         let parts = solution
@@ -228,6 +342,7 @@ impl CaseRunner for ChainRunner {
             .map(|p| (p.name.clone(), record(&p.coefficients, case.symmetry)))
             .collect();
         let mut altitudes = Vec::new();
+        let mut nonfinite_nominal = 0;
         for (k, &altitude) in case.altitudes.iter().enumerate() {
             progress(
                 0.8 + 0.2 * k as f64 / case.altitudes.len() as f64,
@@ -235,8 +350,12 @@ impl CaseRunner for ChainRunner {
             );
             let air = us76(altitude).map_err(|e| format!("altitude: {e}"))?;
             let flow = rescale(solution.surface_flow(), air.pressure, air.temperature);
-            let layer = solve_boundary_layer(&flow, &self.boundary_layer)
+            let mut layer = solve_boundary_layer(&flow, &self.boundary_layer)
                 .map_err(|e| format!("boundary layer at {altitude} m: {e}"))?;
+            let nonfinite = drop_nonfinite_friction(&flow, &mut layer)?;
+            if k == 0 {
+                nonfinite_nominal = nonfinite;
+            }
             let loads = friction_loads(&flow, &layer, self.reference.moment_point);
             let v = flow.freestream.velocity;
             let q = 0.5 * flow.freestream.density * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
@@ -275,6 +394,8 @@ impl CaseRunner for ChainRunner {
                     .map(|r| r.residual_drop_orders)
                     .unwrap_or(0.0),
                 wall_seconds: 0.0,
+                friction_nonfinite_triangles: nonfinite_nominal,
+                unconverged_coefficient_spread: unconverged_spread,
             },
         })
     }

@@ -36,7 +36,7 @@ use stab_core::eigen::EigenOptions;
 use stab_core::model::{AeroDerivatives, ReferenceState, Vehicle};
 use stab_core::modes::{HandlingRating, ModeLabel};
 use stab_core::table::{
-    encode, encoded_len, CoefficientSet, DomainPolicy, GridId, GridSpec, Provenance, Query,
+    encode, encoded_len, CoefficientSet, DomainPolicy, GridId, Provenance, Query,
     ReferenceQuantities, Table, TableError, TableSpec, SURFACE_COUNT,
 };
 
@@ -196,35 +196,9 @@ pub fn derivatives_from_fields(f: &[f64; DERIVATIVE_COUNT]) -> AeroDerivatives<f
     }
 }
 
-/// An owned copy of one grid, for perturbing and re-encoding.
-#[derive(Debug, Clone, PartialEq)]
-pub struct OwnedGrid {
-    /// Mach axis.
-    pub mach: Vec<f64>,
-    /// Alpha axis, rad.
-    pub alpha: Vec<f64>,
-    /// Beta or deflection axis, rad.
-    pub third: Vec<f64>,
-    /// Values per node (storage order); zero at invalid nodes.
-    pub values: Vec<CoefficientSet<f32>>,
-    /// Validity per node.
-    pub valid: Vec<bool>,
-    /// Sigma per node, if any.
-    pub sigma: Option<Vec<CoefficientSet<f32>>>,
-}
-
-impl OwnedGrid {
-    fn spec(&self) -> GridSpec<'_> {
-        GridSpec {
-            mach: &self.mach,
-            alpha: &self.alpha,
-            beta_or_deflection: &self.third,
-            values: &self.values,
-            valid: &self.valid,
-            sigma: self.sigma.as_deref(),
-        }
-    }
-}
+/// An owned copy of one grid, for perturbing and re-encoding (the table
+/// builder's grid type).
+pub use crate::tables::GridData as OwnedGrid;
 
 /// An owned copy of a whole table.
 #[derive(Debug, Clone, PartialEq)]

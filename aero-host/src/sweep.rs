@@ -105,6 +105,14 @@ pub struct CaseStats {
     pub residual_drop: f64,
     /// Wall time, s.
     pub wall_seconds: f64,
+    /// Wall triangles whose boundary-layer friction came out non-finite and
+    /// was left out of the friction integral (at the nominal altitude).
+    #[serde(default)]
+    pub friction_nonfinite_triangles: usize,
+    /// For a run that hit the Euler iteration limit but was accepted: the
+    /// C_L/C_D/C_m spread over its last iterations (see `chain`).
+    #[serde(default)]
+    pub unconverged_coefficient_spread: Option<f64>,
 }
 
 /// Everything a case produces.
@@ -117,6 +125,18 @@ pub struct CaseResult {
     pub parts: std::collections::BTreeMap<String, CoefficientRecord>,
     /// Cost figures.
     pub stats: CaseStats,
+}
+
+impl CaseResult {
+    /// Every coefficient of every altitude is finite (JSON stores NaN as
+    /// null, so a non-finite result must never be cached or tabulated).
+    pub fn is_finite(&self) -> bool {
+        self.altitudes.iter().all(|a| {
+            [a.total, a.pressure, a.friction]
+                .iter()
+                .all(|r| r.to_array().iter().all(|v| v.is_finite()))
+        })
+    }
 }
 
 /// The flow-solver chain as the sweep sees it.
@@ -245,7 +265,8 @@ fn entry_path(cache_dir: &Path, key: &str) -> PathBuf {
 fn load_entry(cache_dir: &Path, key: &str, key_material: &str) -> Option<CaseResult> {
     let text = std::fs::read_to_string(entry_path(cache_dir, key)).ok()?;
     let entry: CacheEntry = serde_json::from_str(&text).ok()?;
-    (entry.format == CACHE_FORMAT && entry.key_material == key_material).then_some(entry.result)
+    (entry.format == CACHE_FORMAT && entry.key_material == key_material && entry.result.is_finite())
+        .then_some(entry.result)
 }
 
 fn progress_style() -> ProgressStyle {
@@ -345,7 +366,14 @@ fn run_one(
     };
     let result = std::fs::create_dir_all(&work_dir)
         .map_err(|e| format!("work directory {}: {e}", work_dir.display()))
-        .and_then(|()| runner.run(case, &work_dir, &progress));
+        .and_then(|()| runner.run(case, &work_dir, &progress))
+        .and_then(|r| {
+            if r.is_finite() {
+                Ok(r)
+            } else {
+                Err("non-finite coefficients".to_string())
+            }
+        });
     bar.finish_and_clear();
     match result {
         Ok(mut result) => {

@@ -177,8 +177,8 @@ pub enum TableBuildError {
     Empty(usize),
 }
 
-/// One grid's data before encoding.
-#[derive(Debug, Clone, Default)]
+/// One grid's data before encoding (or decoded for re-encoding).
+#[derive(Debug, Clone, Default, PartialEq)]
 pub struct GridData {
     /// Mach axis.
     pub mach: Vec<f64>,
@@ -190,6 +190,8 @@ pub struct GridData {
     pub values: Vec<CoefficientSet<f32>>,
     /// Validity per node.
     pub valid: Vec<bool>,
+    /// Sigma per node, if any.
+    pub sigma: Option<Vec<CoefficientSet<f32>>>,
 }
 
 impl GridData {
@@ -201,6 +203,7 @@ impl GridData {
             third: third_deg.iter().map(|a| a.to_radians()).collect(),
             values: vec![CoefficientSet::default(); n],
             valid: vec![false; n],
+            sigma: None,
         }
     }
 
@@ -216,14 +219,15 @@ impl GridData {
         }
     }
 
-    fn spec(&self) -> GridSpec<'_> {
+    /// The borrowed view stab-core's encoder takes.
+    pub fn spec(&self) -> GridSpec<'_> {
         GridSpec {
             mach: &self.mach,
             alpha: &self.alpha,
             beta_or_deflection: &self.third,
             values: &self.values,
             valid: &self.valid,
-            sigma: None,
+            sigma: self.sigma.as_deref(),
         }
     }
 
