@@ -321,7 +321,7 @@ impl CaseRunner for ChainRunner {
         };
         let max_iterations = self.euler.convergence.max_iterations.max(1) as f64;
         let mut on_iteration = |r: &euler::IterationReport| {
-            if r.iteration % 10 == 0 {
+            if r.iteration.is_multiple_of(10) {
                 progress(
                     0.1 + 0.7 * (r.iteration as f64 / max_iterations).min(1.0),
                     &format!(
