@@ -27,9 +27,25 @@ pub enum Command {
     Analyze(AnalyzeArgs),
     /// Mesh a geometry (default: built-in HORUS-2B) with gmsh: MSH, VTU and statistics.
     Mesh(MeshArgs),
+    /// Solve one flow case (Euler, then boundary layer): forces.json, surface fields, VTU.
+    Solve(SolveArgs),
     /// Run a plan (default: built-in HORUS-2B thesis plan): mesh, Euler and
     /// boundary layer per case, derivatives, tables and stability summary.
     Sweep(SweepArgs),
+}
+
+/// `aero-host solve`.
+#[derive(Debug, Args)]
+pub struct SolveArgs {
+    /// Case file (schema in `aero_host::case`).
+    #[arg(long)]
+    pub case: PathBuf,
+    /// Skip the boundary layer.
+    #[arg(long)]
+    pub inviscid_only: bool,
+    /// No progress lines.
+    #[arg(long)]
+    pub quiet: bool,
 }
 
 /// `aero-host mesh`.
@@ -269,6 +285,29 @@ pub fn run_analyze(args: &AnalyzeArgs) -> Result<String, CliError> {
     })
 }
 
+/// Runs `solve` and returns forces.json's content.
+pub fn run_solve_command(args: &SolveArgs) -> Result<String, CliError> {
+    let bar = indicatif::ProgressBar::new_spinner();
+    if args.quiet {
+        bar.set_draw_target(indicatif::ProgressDrawTarget::hidden());
+    }
+    let mut progress = |m: &str| {
+        bar.set_message(m.to_string());
+        bar.tick();
+    };
+    let summary = crate::case::solve_case_file(&args.case, args.inviscid_only, &mut progress)
+        .map_err(|message| CliError::Analysis {
+            path: args.case.display().to_string(),
+            message,
+        })?;
+    bar.finish_and_clear();
+    Ok(format!(
+        "{}\nwritten to {}",
+        serde_json::to_string_pretty(&summary.forces).unwrap_or_default(),
+        summary.directory.display()
+    ))
+}
+
 /// Runs `mesh` and returns the statistics (JSON) to print.
 pub fn run_mesh_command(args: &MeshArgs) -> Result<String, CliError> {
     use crate::mesh::job::{run_mesh_job, MeshRequest};
@@ -349,5 +388,6 @@ pub fn run(cli: &Cli) -> Result<String, CliError> {
         Command::Analyze(args) => run_analyze(args),
         Command::Sweep(args) => run_sweep_command(args),
         Command::Mesh(args) => run_mesh_command(args),
+        Command::Solve(args) => run_solve_command(args),
     }
 }

@@ -10,6 +10,7 @@
 //! The CLI (`main.rs`, `cli`) is a thin layer over these modules.
 
 pub mod boundary_layer;
+pub mod case;
 pub mod chain;
 pub mod cli;
 pub mod derivatives;

@@ -1,0 +1,289 @@
+//! One flow case from a case file: `aero-host solve --case case.toml`.
+//!
+//! ```toml
+//! [geometry]       # geometry = "builtin:horus-2b" or a geometry TOML (HORUS
+//!                  # parameters or a verification body), deflect = "body_flap=-20",
+//!                  # full = false (half model), level = "coarse"
+//! [freestream]     # mach, alpha_deg, beta_deg = 0, and altitude (US76) or
+//!                  # pressure (Pa) + temperature (K)
+//! [reference]      # optional s_ref, b_ref, c_ref, moment_point = [x, y, z]
+//!                  # (default: the geometry's reference quantities)
+//! [solver]         # Euler settings (absent keys: defaults)
+//! [boundary_layer] # boundary-layer settings (absent keys: defaults)
+//! [output]         # directory = "solve-out"
+//! ```
+//! Writes `forces.json` (total, pressure and friction coefficients, per
+//! part), `surface.csv`, `surface.vtu`, `volume.vtu`, `boundary_layer.csv`,
+//! `history.csv` and `history.png` into the output directory.
+
+use crate::boundary_layer::{friction_loads, solve_boundary_layer, BoundaryLayerSettings};
+use crate::chain::overlay_settings;
+use crate::euler::{self, EulerSettings, Freestream};
+use crate::forces::{coefficients, ForceReference};
+use crate::geometry::{Deflections, GeometrySpec, Symmetry};
+use crate::mesh::gmsh::Domain;
+use crate::mesh::job::{generate_volume_mesh_in, MeshLevel};
+use crate::surface::GasModel;
+use crate::sweep::write_atomic;
+use serde::Deserialize;
+use serde_json::json;
+use stab_core::atmosphere::us76;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+/// `[geometry]`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CaseGeometry {
+    /// `builtin:horus-2b` or a geometry TOML path (relative to the case file).
+    pub geometry: String,
+    /// Deflections, degrees (`body_flap=-20,elevon_left=5`).
+    #[serde(default)]
+    pub deflect: String,
+    /// Full model instead of the half model.
+    #[serde(default)]
+    pub full: bool,
+    /// Mesh level.
+    #[serde(default)]
+    pub level: MeshLevel,
+}
+
+/// `[freestream]`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CaseFreestream {
+    /// Mach number.
+    pub mach: f64,
+    /// Angle of attack, deg.
+    pub alpha_deg: f64,
+    /// Sideslip, deg.
+    #[serde(default)]
+    pub beta_deg: f64,
+    /// Geometric altitude, m (US76).
+    pub altitude: Option<f64>,
+    /// Static pressure, Pa.
+    pub pressure: Option<f64>,
+    /// Static temperature, K.
+    pub temperature: Option<f64>,
+}
+
+/// `[reference]`.
+#[derive(Debug, Clone, Copy, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CaseReference {
+    /// m^2.
+    pub s_ref: f64,
+    /// m.
+    pub b_ref: f64,
+    /// m.
+    pub c_ref: f64,
+    /// Mesh frame, m.
+    pub moment_point: [f64; 3],
+}
+
+/// `[output]`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CaseOutput {
+    /// Output directory.
+    pub directory: PathBuf,
+}
+
+/// A case file.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CaseFile {
+    /// Geometry and mesh.
+    pub geometry: CaseGeometry,
+    /// Free stream.
+    pub freestream: CaseFreestream,
+    /// Reference quantities.
+    pub reference: Option<CaseReference>,
+    /// Euler settings.
+    #[serde(default)]
+    pub solver: toml::Table,
+    /// Boundary-layer settings.
+    #[serde(default)]
+    pub boundary_layer: toml::Table,
+    /// Output.
+    pub output: CaseOutput,
+}
+
+/// What `solve` produced.
+#[derive(Debug, Clone)]
+pub struct SolveSummary {
+    /// The forces document written to `forces.json`.
+    pub forces: serde_json::Value,
+    /// Output directory.
+    pub directory: PathBuf,
+}
+
+/// Reads, solves and writes one case; errors name the file and field.
+pub fn solve_case_file(
+    path: &Path,
+    inviscid_only: bool,
+    progress: &mut dyn FnMut(&str),
+) -> Result<SolveSummary, String> {
+    let name = path.display().to_string();
+    let text = std::fs::read_to_string(path).map_err(|e| format!("{name}: {e}"))?;
+    let case: CaseFile = toml::from_str(&text).map_err(|e| format!("{name}: {e}"))?;
+    let base = path.parent().unwrap_or(Path::new("."));
+    let symmetry = if case.geometry.full {
+        Symmetry::Full
+    } else {
+        Symmetry::Half
+    };
+    let spec = if case.geometry.geometry == "builtin:horus-2b" {
+        GeometrySpec::default_horus(symmetry)
+    } else {
+        GeometrySpec::from_file(&base.join(&case.geometry.geometry), symmetry)
+            .map_err(|e| format!("{name}: geometry.geometry: {e}"))?
+    };
+    let deflections = Deflections::parse_deg(&case.geometry.deflect)
+        .map_err(|e| format!("{name}: geometry.deflect: {e}"))?;
+    let f = &case.freestream;
+    let (pressure, temperature) = match (f.pressure, f.temperature, f.altitude) {
+        (Some(p), Some(t), _) => (p, t),
+        (_, _, Some(h)) => {
+            let air = us76(h).map_err(|e| format!("{name}: freestream.altitude: {e}"))?;
+            (air.pressure, air.temperature)
+        }
+        _ => {
+            return Err(format!(
+                "{name}: freestream: give altitude, or pressure and temperature"
+            ))
+        }
+    };
+    let reference = match case.reference {
+        Some(r) => ForceReference {
+            area: r.s_ref,
+            pitch_length: r.c_ref,
+            lateral_length: r.b_ref,
+            moment_point: r.moment_point,
+        },
+        None => {
+            let r = spec.reference();
+            ForceReference {
+                area: r.area,
+                pitch_length: r.length,
+                lateral_length: r.span,
+                moment_point: [r.moment_x, 0.0, r.moment_z],
+            }
+        }
+    };
+    let mut settings = overlay_settings(&EulerSettings::default(), &case.solver, "solver")
+        .map_err(|e| format!("{name}: {e}"))?;
+    settings.reference = reference;
+    let layer_settings = overlay_settings(
+        &BoundaryLayerSettings::default(),
+        &case.boundary_layer,
+        "boundary_layer",
+    )
+    .map_err(|e| format!("{name}: {e}"))?;
+    let out = base.join(&case.output.directory);
+    std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
+
+    progress("meshing");
+    let domain = if f.mach > 1.0 {
+        Domain::Supersonic { mach: f.mach }
+    } else {
+        Domain::Subsonic
+    };
+    let mesh = generate_volume_mesh_in(&spec, &deflections, case.geometry.level, domain)
+        .map_err(|e| format!("mesh: {e}"))?;
+    let freestream = Freestream {
+        mach: f.mach,
+        alpha: f.alpha_deg.to_radians(),
+        beta: f.beta_deg.to_radians(),
+        pressure,
+        temperature,
+        gas: GasModel::default(),
+    };
+    let mut on_iteration = |r: &euler::IterationReport| {
+        if r.iteration.is_multiple_of(25) {
+            progress(&format!(
+                "Euler iteration {} residual drop {:.2} C_L {:.5}",
+                r.iteration, r.residual_drop_orders, r.coefficients.c_l
+            ));
+        }
+    };
+    let solution = euler::solve(&mesh, &freestream, &settings, &mut on_iteration)
+        .map_err(|e| format!("euler: {e}"))?;
+    let io = |e: &dyn std::fmt::Display| e.to_string();
+    euler::output::write_history_csv(&solution.history, &out.join("history.csv"))
+        .map_err(|e| io(&e))?;
+    euler::output::write_history_png(&solution.history, &out.join("history.png"))
+        .map_err(|e| io(&e))?;
+    euler::output::write_surface_csv(solution.surface_flow(), &out.join("surface.csv"))
+        .map_err(|e| io(&e))?;
+    euler::output::write_surface_vtu(solution.surface_flow(), &out.join("surface.vtu"))
+        .map_err(|e| io(&e))?;
+    euler::output::write_volume_vtu(&mesh, &solution, &out.join("volume.vtu"))
+        .map_err(|e| io(&e))?;
+    let pressure_doc = json!({ "total": solution.forces.total.coefficients, "parts": solution.forces.parts.iter().map(|p| json!({"part": p.name, "coefficients": p.coefficients})).collect::<Vec<_>>() });
+    let mut forces = json!({
+        "symmetry": if case.geometry.full { "full" } else { "half (loads of the y >= 0 half)" },
+        "mesh": { "nodes": mesh.nodes.len(), "tetrahedra": mesh.tetrahedra.len() },
+        "iterations": solution.history.reports.len(),
+        "converged_by": format!("{:?}", solution.converged_by),
+        "pressure": pressure_doc,
+    });
+    if !inviscid_only {
+        progress("boundary layer");
+        let flow = solution.surface_flow();
+        let layer = solve_boundary_layer(flow, &layer_settings)
+            .map_err(|e| format!("boundary layer: {e}"))?;
+        let loads = friction_loads(flow, &layer, reference.moment_point);
+        let v = flow.freestream.velocity;
+        let q = 0.5 * flow.freestream.density * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+        let friction = coefficients(
+            loads.total.force,
+            loads.total.moment,
+            &reference,
+            q,
+            freestream.alpha,
+            freestream.beta,
+        );
+        let p = solution.forces.total.coefficients;
+        let total = json!({
+            "c_x": p.c_x + friction.c_x, "c_y": p.c_y + friction.c_y, "c_z": p.c_z + friction.c_z,
+            "c_d": p.c_d + friction.c_d, "c_l": p.c_l + friction.c_l, "c_s": p.c_s + friction.c_s,
+            "c_roll": p.c_roll + friction.c_roll, "c_m": p.c_m + friction.c_m, "c_n": p.c_n + friction.c_n,
+        });
+        let parts: Vec<_> = loads
+            .per_part
+            .iter()
+            .zip(&flow.part_names)
+            .map(|(l, n)| json!({ "part": n, "coefficients": coefficients(l.force, l.moment, &reference, q, freestream.alpha, freestream.beta) }))
+            .collect();
+        forces["friction"] = json!({ "total": friction, "parts": parts });
+        forces["total"] = total;
+        let mut csv =
+            String::from("x,y,z,theta_m,re_theta,shape_factor,q_w_W_m2,c_f,turbulent,origin\n");
+        for (k, node) in flow.nodes.iter().enumerate() {
+            let _ = writeln!(
+                csv,
+                "{},{},{},{},{},{},{},{},{},{:?}",
+                node[0],
+                node[1],
+                node[2],
+                layer.theta[k],
+                layer.re_theta[k],
+                layer.shape_factor[k],
+                layer.heat_flux[k],
+                layer.skin_friction[k],
+                layer.turbulent[k],
+                layer.origin[k]
+            );
+        }
+        write_atomic(&out.join("boundary_layer.csv"), csv.as_bytes()).map_err(|e| e.to_string())?;
+    } else {
+        forces["total"] = json!(solution.forces.total.coefficients);
+    }
+    let text = serde_json::to_vec_pretty(&forces).map_err(|e| e.to_string())?;
+    write_atomic(&out.join("forces.json"), &text).map_err(|e| e.to_string())?;
+    Ok(SolveSummary {
+        forces,
+        directory: out,
+    })
+}

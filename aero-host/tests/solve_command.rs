@@ -1,0 +1,89 @@
+//! `aero-host solve --case`: one HORUS-2B coarse case through mesh, Euler and
+//! boundary layer; outputs exist and the forces document is consistent
+//! (total = pressure + friction; friction drag positive and a few percent of
+//! the total, as the thesis's HORUS results and the sweep show).
+//! Needs gmsh; fails unless STAB_ALLOW_MISSING_GMSH=1.
+
+use aero_host::case::solve_case_file;
+use std::path::PathBuf;
+use std::process::Command;
+
+fn case_file(dir: &std::path::Path, extra: &str) -> PathBuf {
+    let text = format!(
+        r#"
+[geometry]
+geometry = "builtin:horus-2b"
+level = "coarse"
+[freestream]
+mach = 2.0
+alpha_deg = 10.0
+altitude = 20000.0
+[solver.convergence]
+residual_drop_orders = 3.0
+coefficient_tolerance = 1e-4
+max_iterations = 1000
+{extra}
+[output]
+directory = "out"
+"#
+    );
+    let path = dir.join("case.toml");
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+#[test]
+fn horus_case_writes_consistent_forces() {
+    if Command::new("gmsh").arg("--version").output().is_err() {
+        assert_eq!(
+            std::env::var("STAB_ALLOW_MISSING_GMSH").as_deref(),
+            Ok("1"),
+            "gmsh missing (apt-get install gmsh)"
+        );
+        return;
+    }
+    let dir = std::env::temp_dir().join(format!("stab-solve-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let summary = solve_case_file(&case_file(&dir, ""), false, &mut |_| {}).unwrap();
+    for f in [
+        "forces.json",
+        "surface.csv",
+        "surface.vtu",
+        "volume.vtu",
+        "boundary_layer.csv",
+        "history.csv",
+        "history.png",
+    ] {
+        assert!(
+            summary
+                .directory
+                .join(f)
+                .metadata()
+                .map(|m| m.len() > 0)
+                .unwrap_or(false),
+            "{f} missing"
+        );
+    }
+    let f = &summary.forces;
+    for c in ["c_d", "c_l", "c_m"] {
+        let sum = f["pressure"]["total"][c].as_f64().unwrap()
+            + f["friction"]["total"][c].as_f64().unwrap();
+        assert!((f["total"][c].as_f64().unwrap() - sum).abs() < 1e-12, "{c}");
+    }
+    let friction_drag = f["friction"]["total"]["c_d"].as_f64().unwrap();
+    let total_drag = f["total"]["c_d"].as_f64().unwrap();
+    assert!(
+        friction_drag > 0.0 && friction_drag < 0.2 * total_drag,
+        "friction {friction_drag} of {total_drag}"
+    );
+
+    let inviscid = solve_case_file(&case_file(&dir, ""), true, &mut |_| {}).unwrap();
+    assert!(inviscid.forces.get("friction").is_none());
+    let bad = case_file(&dir, "[boundary_layer]\nwall_temprature = 1\n");
+    let err = solve_case_file(&bad, false, &mut |_| {}).unwrap_err();
+    assert!(
+        err.contains("wall_temprature") || err.contains("boundary_layer"),
+        "{err}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
