@@ -13,7 +13,8 @@
 //! [output]         # directory = "solve-out"
 //! ```
 //! Writes `forces.json` (total, pressure and friction coefficients, per
-//! part), `surface.csv`, `surface.vtu`, `volume.vtu`, `boundary_layer.csv`,
+//! part), `surface.csv`, `surface.vtu`, `volume.vtu`, `boundary_layer.csv` and
+//! `boundary_layer.vtu` (wall fields of the boundary layer),
 //! `history.csv` and `history.png` into the output directory.
 
 use crate::boundary_layer::{friction_loads, solve_boundary_layer, BoundaryLayerSettings};
@@ -116,6 +117,33 @@ pub struct SolveSummary {
     pub forces: serde_json::Value,
     /// Output directory.
     pub directory: PathBuf,
+}
+
+/// The wall with the boundary-layer fields, for ParaView.
+fn write_boundary_layer_vtu(
+    flow: &crate::surface::SurfaceFlow,
+    layer: &crate::boundary_layer::BoundaryLayerSolution,
+    path: &Path,
+) -> Result<(), String> {
+    use crate::vtu::{UnstructuredGrid, VtuEncoding};
+    let mut grid = UnstructuredGrid::new(flow.nodes.clone());
+    grid.add_triangles(&flow.triangles);
+    grid.add_point_scalar("theta_m", layer.theta.clone());
+    grid.add_point_scalar("re_theta", layer.re_theta.clone());
+    grid.add_point_scalar("shape_factor", layer.shape_factor.clone());
+    grid.add_point_scalar("heat_flux_W_m2", layer.heat_flux.clone());
+    grid.add_point_scalar("skin_friction", layer.skin_friction.clone());
+    grid.add_point_scalar(
+        "turbulent",
+        layer
+            .turbulent
+            .iter()
+            .map(|t| f64::from(u8::from(*t)))
+            .collect(),
+    );
+    grid.add_point_scalar("metric_coefficient", layer.metric_coefficient.clone());
+    grid.write(path, VtuEncoding::Base64)
+        .map_err(|e| format!("{}: {e}", path.display()))
 }
 
 /// Reads, solves and writes one case; errors name the file and field.
@@ -277,6 +305,7 @@ pub fn solve_case_file(
             );
         }
         write_atomic(&out.join("boundary_layer.csv"), csv.as_bytes()).map_err(|e| e.to_string())?;
+        write_boundary_layer_vtu(flow, &layer, &out.join("boundary_layer.vtu"))?;
     } else {
         forces["total"] = json!(solution.forces.total.coefficients);
     }
