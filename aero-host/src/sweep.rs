@@ -242,18 +242,11 @@ pub fn cache_key(runner: &dyn CaseRunner, case: &CaseSpec) -> String {
         .collect()
 }
 
-/// Writes `bytes` to `path` atomically (temporary file in the same
-/// directory, then rename).
+/// Writes `bytes` to `path` atomically, creating its directory first (see
+/// [`crate::vtu::write_atomically`]).
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
-    let dir = path.parent().unwrap_or(Path::new("."));
-    std::fs::create_dir_all(dir)?;
-    let file_name = path
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_default();
-    let temp = dir.join(format!(".{file_name}.tmp-{}", std::process::id()));
-    std::fs::write(&temp, bytes)?;
-    std::fs::rename(&temp, path)
+    std::fs::create_dir_all(path.parent().unwrap_or(Path::new(".")))?;
+    crate::vtu::write_atomically(path, bytes)
 }
 
 fn entry_path(cache_dir: &Path, key: &str) -> PathBuf {

@@ -7,7 +7,6 @@
 
 use super::monitor::ConvergenceHistory;
 use crate::surface::SurfaceFlow;
-use std::io::Write;
 use std::path::{Path, PathBuf};
 use thiserror::Error;
 
@@ -40,15 +39,10 @@ fn temporary_path(path: &Path) -> PathBuf {
 
 /// Writes `contents` to `path` atomically.
 pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<(), OutputError> {
-    let io = |source| OutputError::Io {
+    crate::vtu::write_atomically(path, contents).map_err(|source| OutputError::Io {
         path: path.to_path_buf(),
         source,
-    };
-    let tmp = temporary_path(path);
-    let mut file = std::fs::File::create(&tmp).map_err(io)?;
-    file.write_all(contents).map_err(io)?;
-    file.sync_all().map_err(io)?;
-    std::fs::rename(&tmp, path).map_err(io)
+    })
 }
 
 /// Convergence history as CSV.
