@@ -130,7 +130,7 @@ pub fn sample_between(
 }
 
 /// Number of fields of [`AeroDerivatives`].
-pub const DERIVATIVE_COUNT: usize = 16;
+pub const DERIVATIVE_COUNT: usize = stab_core::model::AERO_DERIVATIVE_COUNT;
 
 /// Field names of [`AeroDerivatives`] in [`derivative_fields`] order.
 pub const DERIVATIVE_NAMES: [&str; DERIVATIVE_COUNT] = [
@@ -154,46 +154,12 @@ pub const DERIVATIVE_NAMES: [&str; DERIVATIVE_COUNT] = [
 
 /// The fields of `d` as an array (order of [`DERIVATIVE_NAMES`]).
 pub fn derivative_fields(d: &AeroDerivatives<f64>) -> [f64; DERIVATIVE_COUNT] {
-    [
-        d.drag,
-        d.lift,
-        d.drag_alpha,
-        d.lift_alpha,
-        d.side_beta,
-        d.pitch_alpha,
-        d.roll_beta,
-        d.yaw_beta,
-        d.pitch_beta,
-        d.drag_mach,
-        d.lift_mach,
-        d.pitch_mach,
-        d.pitch_elevator,
-        d.roll_aileron,
-        d.yaw_aileron,
-        d.yaw_rudder,
-    ]
+    d.to_array()
 }
 
 /// Inverse of [`derivative_fields`].
 pub fn derivatives_from_fields(f: &[f64; DERIVATIVE_COUNT]) -> AeroDerivatives<f64> {
-    AeroDerivatives {
-        drag: f[0],
-        lift: f[1],
-        drag_alpha: f[2],
-        lift_alpha: f[3],
-        side_beta: f[4],
-        pitch_alpha: f[5],
-        roll_beta: f[6],
-        yaw_beta: f[7],
-        pitch_beta: f[8],
-        drag_mach: f[9],
-        lift_mach: f[10],
-        pitch_mach: f[11],
-        pitch_elevator: f[12],
-        roll_aileron: f[13],
-        yaw_aileron: f[14],
-        yaw_rudder: f[15],
-    }
+    AeroDerivatives::from_array(*f)
 }
 
 /// An owned copy of one grid, for perturbing and re-encoding (the table

@@ -222,27 +222,59 @@ pub struct AeroDerivatives<T> {
     pub yaw_rudder: T,
 }
 
+/// Number of fields of [`AeroDerivatives`].
+pub const AERO_DERIVATIVE_COUNT: usize = 16;
+
 impl<T: Copy> AeroDerivatives<T> {
-    /// Converts every field (e.g. f64 table output to f32 flight code).
-    pub fn map<U>(&self, convert: impl Fn(T) -> U) -> AeroDerivatives<U> {
-        AeroDerivatives {
-            drag: convert(self.drag),
-            lift: convert(self.lift),
-            drag_alpha: convert(self.drag_alpha),
-            lift_alpha: convert(self.lift_alpha),
-            side_beta: convert(self.side_beta),
-            pitch_alpha: convert(self.pitch_alpha),
-            roll_beta: convert(self.roll_beta),
-            yaw_beta: convert(self.yaw_beta),
-            pitch_beta: convert(self.pitch_beta),
-            drag_mach: convert(self.drag_mach),
-            lift_mach: convert(self.lift_mach),
-            pitch_mach: convert(self.pitch_mach),
-            pitch_elevator: convert(self.pitch_elevator),
-            roll_aileron: convert(self.roll_aileron),
-            yaw_aileron: convert(self.yaw_aileron),
-            yaw_rudder: convert(self.yaw_rudder),
+    /// The fields in declaration order (drag, lift, drag_alpha, ..., yaw_rudder).
+    pub fn to_array(&self) -> [T; AERO_DERIVATIVE_COUNT] {
+        [
+            self.drag,
+            self.lift,
+            self.drag_alpha,
+            self.lift_alpha,
+            self.side_beta,
+            self.pitch_alpha,
+            self.roll_beta,
+            self.yaw_beta,
+            self.pitch_beta,
+            self.drag_mach,
+            self.lift_mach,
+            self.pitch_mach,
+            self.pitch_elevator,
+            self.roll_aileron,
+            self.yaw_aileron,
+            self.yaw_rudder,
+        ]
+    }
+
+    /// Inverse of [`Self::to_array`].
+    pub fn from_array(values: [T; AERO_DERIVATIVE_COUNT]) -> Self {
+        let [drag, lift, drag_alpha, lift_alpha, side_beta, pitch_alpha, roll_beta, yaw_beta, pitch_beta, drag_mach, lift_mach, pitch_mach, pitch_elevator, roll_aileron, yaw_aileron, yaw_rudder] =
+            values;
+        Self {
+            drag,
+            lift,
+            drag_alpha,
+            lift_alpha,
+            side_beta,
+            pitch_alpha,
+            roll_beta,
+            yaw_beta,
+            pitch_beta,
+            drag_mach,
+            lift_mach,
+            pitch_mach,
+            pitch_elevator,
+            roll_aileron,
+            yaw_aileron,
+            yaw_rudder,
         }
+    }
+
+    /// Converts every field (e.g. f64 table output to f32 flight code).
+    pub fn map<U: Copy>(&self, convert: impl Fn(T) -> U) -> AeroDerivatives<U> {
+        AeroDerivatives::from_array(self.to_array().map(convert))
     }
 }
 
