@@ -20,7 +20,7 @@
 use crate::boundary_layer::{friction_loads, solve_boundary_layer, BoundaryLayerSettings};
 use crate::chain::overlay_settings;
 use crate::euler::{self, EulerSettings, Freestream};
-use crate::forces::{coefficients, ForceReference};
+use crate::forces::{coefficients, part_share, ForceReference};
 use crate::geometry::{Deflections, GeometrySpec, Symmetry};
 use crate::mesh::gmsh::Domain;
 use crate::mesh::job::{generate_volume_mesh_in, MeshLevel};
@@ -31,6 +31,7 @@ use serde_json::json;
 use stab_core::atmosphere::us76;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
+use std::time::Instant;
 
 /// `[geometry]`.
 #[derive(Debug, Clone, Deserialize)]
@@ -212,6 +213,7 @@ pub fn solve_case_file(
     std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
 
     progress("meshing");
+    let mesh_started = Instant::now();
     let domain = if f.mach > 1.0 {
         Domain::Supersonic { mach: f.mach }
     } else {
@@ -219,6 +221,7 @@ pub fn solve_case_file(
     };
     let mesh = generate_volume_mesh_in(&spec, &deflections, case.geometry.level, domain)
         .map_err(|e| format!("mesh: {e}"))?;
+    let mesh_seconds = mesh_started.elapsed().as_secs_f64();
     let freestream = Freestream {
         mach: f.mach,
         alpha: f.alpha_deg.to_radians(),
@@ -235,8 +238,10 @@ pub fn solve_case_file(
             ));
         }
     };
+    let euler_started = Instant::now();
     let solution = euler::solve(&mesh, &freestream, &settings, &mut on_iteration)
         .map_err(|e| format!("euler: {e}"))?;
+    let euler_seconds = euler_started.elapsed().as_secs_f64();
     let io = |e: &dyn std::fmt::Display| e.to_string();
     euler::output::write_history_csv(&solution.history, &out.join("history.csv"))
         .map_err(|e| io(&e))?;
@@ -255,12 +260,15 @@ pub fn solve_case_file(
         "iterations": solution.history.reports.len(),
         "converged_by": format!("{:?}", solution.converged_by),
         "pressure": pressure_doc,
+        "wall_seconds": { "mesh": mesh_seconds, "euler": euler_seconds },
     });
     if !inviscid_only {
         progress("boundary layer");
+        let layer_started = Instant::now();
         let flow = solution.surface_flow();
         let layer = solve_boundary_layer(flow, &layer_settings)
             .map_err(|e| format!("boundary layer: {e}"))?;
+        forces["wall_seconds"]["boundary_layer"] = json!(layer_started.elapsed().as_secs_f64());
         let loads = friction_loads(flow, &layer, reference.moment_point);
         let v = flow.freestream.velocity;
         let q = 0.5 * flow.freestream.density * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
@@ -285,6 +293,11 @@ pub fn solve_case_file(
             .map(|(l, n)| json!({ "part": n, "coefficients": coefficients(l.force, l.moment, &reference, q, freestream.alpha, freestream.beta) }))
             .collect();
         forces["friction"] = json!({ "total": friction, "parts": parts });
+        forces["friction_share"] = json!({
+            "c_d": part_share(friction.c_d, p.c_d + friction.c_d),
+            "c_l": part_share(friction.c_l, p.c_l + friction.c_l),
+            "c_m": part_share(friction.c_m, p.c_m + friction.c_m),
+        });
         forces["total"] = total;
         let mut csv =
             String::from("x,y,z,theta_m,re_theta,shape_factor,q_w_W_m2,c_f,turbulent,origin\n");

@@ -32,6 +32,50 @@ pub enum Command {
     /// Run a plan (default: built-in HORUS-2B thesis plan): mesh, Euler and
     /// boundary layer per case, derivatives, tables and stability summary.
     Sweep(SweepArgs),
+    /// Monte Carlo sensitivity of the modes along a TAEM trajectory (thesis 7.4).
+    Montecarlo(MonteCarloArgs),
+}
+
+/// `aero-host montecarlo`.
+#[derive(Debug, Args)]
+pub struct MonteCarloArgs {
+    /// stab-core coefficient table.
+    #[arg(long)]
+    pub table: PathBuf,
+    /// Sample every derivative uniformly between the table and this reference table.
+    #[arg(long, conflicts_with_all = ["node_sigma", "relative_band"])]
+    pub reference: Option<PathBuf>,
+    /// Perturb every table node with the table's own per-node sigma.
+    #[arg(long, conflicts_with = "relative_band")]
+    pub node_sigma: bool,
+    /// Sample every derivative uniformly within +-this fraction of its value.
+    #[arg(long)]
+    pub relative_band: Option<f64>,
+    /// Trajectory CSV (mach,altitude_m,alpha_deg,gamma_deg,sigma_deg); default: built-in TAEM.
+    #[arg(long)]
+    pub trajectory: Option<PathBuf>,
+    /// Only the trajectory points at these Mach numbers (nearest point each).
+    #[arg(long, value_delimiter = ',')]
+    pub mach: Vec<f64>,
+    /// Centre of mass x,y,z in the mesh frame, m (default: the table's moment reference).
+    #[arg(long, value_delimiter = ',', num_args = 3)]
+    pub center_of_mass: Option<Vec<f64>>,
+    /// Samples per point.
+    #[arg(long, default_value_t = 1000)]
+    pub samples: usize,
+    /// Seed (same seed, same results, whatever the thread count).
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Histogram bins.
+    #[arg(long, default_value_t = 30)]
+    pub bins: usize,
+    /// Output directory: montecarlo.json, montecarlo.md, histograms (PNG).
+    #[arg(long, default_value = "montecarlo-out")]
+    pub out: PathBuf,
+    /// With --reference: also write the table with the per-node sigma
+    /// |table - reference| / sqrt(12) to this file.
+    #[arg(long, requires = "reference")]
+    pub write_sigma: Option<PathBuf>,
 }
 
 /// `aero-host solve`.
@@ -238,35 +282,14 @@ pub fn run_modes(args: &ModesArgs) -> Result<String, CliError> {
 
 /// Runs `analyze` and returns the text to print.
 pub fn run_analyze(args: &AnalyzeArgs) -> Result<String, CliError> {
-    use crate::trajectory::{
-        analyse_trajectory, parse_trajectory, TrajectorySettings, BUILTIN_TAEM,
-    };
+    use crate::trajectory::{analyse_trajectory, TrajectorySettings};
     let table_name = args.table.display().to_string();
-    let bytes = std::fs::read(&args.table).map_err(|source| PointError::Io {
-        path: table_name.clone(),
-        source,
-    })?;
+    let bytes = read_bytes(&args.table)?;
     let table = stab_core::table::Table::parse(&bytes).map_err(|e| CliError::Analysis {
         path: table_name.clone(),
         message: format!("table rejected: {e}"),
     })?;
-    let (text, file) = match &args.trajectory {
-        Some(path) => (
-            std::fs::read_to_string(path).map_err(|source| PointError::Io {
-                path: path.display().to_string(),
-                source,
-            })?,
-            path.display().to_string(),
-        ),
-        None => (
-            BUILTIN_TAEM.to_string(),
-            "builtin:taem-trajectory.csv".to_string(),
-        ),
-    };
-    let points = parse_trajectory(&text, &file).map_err(|e| CliError::Analysis {
-        path: file.clone(),
-        message: e.to_string(),
-    })?;
+    let points = read_trajectory(args.trajectory.as_deref())?;
     let mut settings = TrajectorySettings::horus();
     if let Some(com) = &args.center_of_mass {
         settings.moments =
@@ -381,6 +404,122 @@ pub fn run_sweep_command(args: &SweepArgs) -> Result<String, CliError> {
     Ok(out)
 }
 
+fn read_bytes(path: &std::path::Path) -> Result<Vec<u8>, CliError> {
+    std::fs::read(path).map_err(|source| {
+        CliError::Point(PointError::Io {
+            path: path.display().to_string(),
+            source,
+        })
+    })
+}
+
+fn read_trajectory(
+    path: Option<&std::path::Path>,
+) -> Result<Vec<crate::trajectory::TrajectoryPoint>, CliError> {
+    use crate::trajectory::{parse_trajectory, BUILTIN_TAEM};
+    let (text, file) = match path {
+        Some(path) => (
+            std::fs::read_to_string(path).map_err(|source| PointError::Io {
+                path: path.display().to_string(),
+                source,
+            })?,
+            path.display().to_string(),
+        ),
+        None => (
+            BUILTIN_TAEM.to_string(),
+            "builtin:taem-trajectory.csv".to_string(),
+        ),
+    };
+    parse_trajectory(&text, &file).map_err(|e| CliError::Analysis {
+        path: file,
+        message: e.to_string(),
+    })
+}
+
+/// Runs `montecarlo` and returns the summary table to print.
+pub fn run_monte_carlo_command(args: &MonteCarloArgs) -> Result<String, CliError> {
+    use crate::montecarlo::{run, sigma_between_tables, MonteCarloSettings, SamplingModel};
+    use crate::trajectory::{monte_carlo_conditions, TrajectorySettings};
+    let table_name = args.table.display().to_string();
+    let fail = |path: &str, message: String| CliError::Analysis {
+        path: path.to_string(),
+        message,
+    };
+    let bytes = read_bytes(&args.table)?;
+    let table = stab_core::table::Table::parse(&bytes)
+        .map_err(|e| fail(&table_name, format!("table rejected: {e}")))?;
+    let reference = args.reference.as_deref().map(read_bytes).transpose()?;
+    let model = match (&reference, args.node_sigma, args.relative_band) {
+        (Some(other), _, _) => SamplingModel::BetweenTables(other),
+        (None, true, _) => SamplingModel::NodeSigma,
+        (None, false, Some(band)) => SamplingModel::RelativeBand(band),
+        (None, false, None) => {
+            return Err(fail(
+                "montecarlo",
+                "choose a sampling model: --reference FILE, --node-sigma or --relative-band F"
+                    .into(),
+            ))
+        }
+    };
+    let mut points = read_trajectory(args.trajectory.as_deref())?;
+    if !args.mach.is_empty() {
+        let all = points;
+        points = Vec::new();
+        for mach in &args.mach {
+            let nearest = all
+                .iter()
+                .min_by(|a, b| (a.mach - mach).abs().total_cmp(&(b.mach - mach).abs()));
+            if let Some(p) = nearest.filter(|p| !points.contains(*p)) {
+                points.push(*p);
+            }
+        }
+    }
+    let mut settings = TrajectorySettings::horus();
+    if let Some(com) = &args.center_of_mass {
+        settings.moments =
+            stab_core::coefficients::MomentReference::CenterOfMass([com[0], com[1], com[2]]);
+    }
+    let conditions =
+        monte_carlo_conditions(&table, &points, &settings).map_err(|m| fail(&table_name, m))?;
+    let run_settings = MonteCarloSettings {
+        samples: args.samples,
+        seed: args.seed,
+        bins: args.bins.max(1),
+        policy: settings.policy,
+    };
+    let results = run(&bytes, model, &settings.vehicle, &conditions, &run_settings)
+        .map_err(|e| fail(&table_name, e.to_string()))?;
+    let summary = crate::pipeline::write_monte_carlo_report(&args.out, &results, &model.describe())
+        .map_err(|m| fail(&args.out.display().to_string(), m))?;
+    let mut out = summary;
+    if let (Some(path), Some(other)) = (&args.write_sigma, &reference) {
+        let other_name = args
+            .reference
+            .as_ref()
+            .map(|p| p.display().to_string())
+            .unwrap_or_default();
+        let other_table = stab_core::table::Table::parse(other)
+            .map_err(|e| fail(&other_name, format!("table rejected: {e}")))?;
+        let with_sigma = sigma_between_tables(&table, &other_table)
+            .and_then(|t| {
+                t.encode()
+                    .map_err(|error| crate::montecarlo::MonteCarloError::Table {
+                        what: "table with sigma".into(),
+                        error,
+                    })
+            })
+            .map_err(|e| fail(&other_name, e.to_string()))?;
+        crate::sweep::write_atomic(path, &with_sigma)
+            .map_err(|e| fail(&path.display().to_string(), e.to_string()))?;
+        out.push_str(&format!("table with per-node sigma: {}\n", path.display()));
+    }
+    out.push_str(&format!(
+        "report: {}\n",
+        args.out.join("README.md").display()
+    ));
+    Ok(out)
+}
+
 /// Dispatches a parsed command line.
 pub fn run(cli: &Cli) -> Result<String, CliError> {
     match &cli.command {
@@ -389,5 +528,6 @@ pub fn run(cli: &Cli) -> Result<String, CliError> {
         Command::Sweep(args) => run_sweep_command(args),
         Command::Mesh(args) => run_mesh_command(args),
         Command::Solve(args) => run_solve_command(args),
+        Command::Montecarlo(args) => run_monte_carlo_command(args),
     }
 }

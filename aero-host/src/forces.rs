@@ -301,6 +301,12 @@ pub fn integrate_pressure(
     })
 }
 
+/// The share `part / total`, or `None` where it is undefined (zero or
+/// non-finite total): a share of nothing is not zero.
+pub fn part_share(part: f64, total: f64) -> Option<f64> {
+    (total != 0.0 && total.is_finite() && part.is_finite()).then(|| part / total)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -65,6 +65,9 @@ pub enum MonteCarloError {
     /// The table has no sigma block for [`SamplingModel::NodeSigma`].
     #[error("the table has no sigma block (needed for node-sigma sampling)")]
     NoSigma,
+    /// A relative band that is negative or not finite.
+    #[error("relative band must be a finite fraction >= 0, got {0}")]
+    InvalidBand(f64),
 }
 
 fn table_error(what: impl Into<String>) -> impl FnOnce(TableError) -> MonteCarloError {
@@ -345,6 +348,37 @@ pub enum SamplingModel<'a> {
     BetweenTables(&'a [u8]),
     /// Gaussian node perturbation with the main table's sigma.
     NodeSigma,
+    /// Each derivative uniform within `value * (1 -+ band)`: an assumed
+    /// relative uncertainty, for when no reference data or sigma exists.
+    RelativeBand(f64),
+}
+
+impl SamplingModel<'_> {
+    /// One line for reports.
+    pub fn describe(&self) -> String {
+        match self {
+            Self::BetweenTables(_) => {
+                "every model derivative uniform between the table and the reference table (thesis 7.4)"
+                    .to_string()
+            }
+            Self::NodeSigma => {
+                "every table node perturbed by N(0, sigma) with the table's per-node sigma".to_string()
+            }
+            Self::RelativeBand(band) => format!(
+                "every model derivative uniform within +-{:.0} % of its value (assumed band)",
+                100.0 * band
+            ),
+        }
+    }
+}
+
+/// The derivatives `d` scaled by `factor` field by field.
+fn scaled(d: &AeroDerivatives<f64>, factor: f64) -> AeroDerivatives<f64> {
+    let mut fields = derivative_fields(d);
+    for x in &mut fields {
+        *x *= factor;
+    }
+    derivatives_from_fields(&fields)
 }
 
 /// Run settings.
@@ -475,6 +509,8 @@ pub struct Summary {
     pub mean: f64,
     /// Sample standard deviation.
     pub std: f64,
+    /// 5th, 50th and 95th percentile (NaN without values).
+    pub percentiles: [f64; 3],
     /// Histogram.
     pub histogram: Histogram,
 }
@@ -483,11 +519,29 @@ impl Summary {
     /// Summary of the finite values.
     pub fn of(values: &[f64], bins: usize) -> Self {
         let (mean, std, count) = mean_std(values);
+        let mut sorted: Vec<f64> = values.iter().copied().filter(|v| v.is_finite()).collect();
+        sorted.sort_by(f64::total_cmp);
         Self {
             count,
             mean,
             std,
+            percentiles: [0.05, 0.5, 0.95].map(|q| percentile(&sorted, q)),
             histogram: Histogram::of(values, bins),
+        }
+    }
+}
+
+/// Linear-interpolation percentile (`q` in 0..=1) of sorted finite values;
+/// NaN for none.
+pub fn percentile(sorted: &[f64], q: f64) -> f64 {
+    match sorted.len() {
+        0 => f64::NAN,
+        n => {
+            let position = q.clamp(0.0, 1.0) * (n - 1) as f64;
+            let low = position.floor() as usize;
+            let high = (low + 1).min(n - 1);
+            let weight = position - low as f64;
+            sorted[low] + weight * (sorted[high] - sorted[low])
         }
     }
 }
@@ -530,6 +584,9 @@ pub struct ModeStatistics {
     /// Share of the successful samples in which this mode is unstable
     /// (Re > 0, not neutral).
     pub unstable_share: f64,
+    /// Real part of the eigenvalue, 1/s (smooth through neutral, unlike
+    /// the half time).
+    pub real_part: Summary,
     /// Signed half-amplitude time, s.
     pub half_time_s: Summary,
     /// Damping ratio.
@@ -614,6 +671,7 @@ pub fn aggregate(samples: &[Vec<ModeSample>], bins: usize) -> Vec<ModeStatistics
                 ordinal,
                 samples_with_mode: modes.len(),
                 unstable_share: unstable as f64 / total,
+                real_part: Summary::of(&collect(|m| m.re), bins),
                 half_time_s: Summary::of(&collect(|m| m.half_time_s), bins),
                 damping_ratio: Summary::of(&collect(|m| m.damping_ratio), bins),
                 natural_frequency: Summary::of(&collect(|m| m.natural_frequency), bins),
@@ -655,6 +713,12 @@ pub fn run(
             Some(owned)
         }
         SamplingModel::BetweenTables(_) => None,
+        SamplingModel::RelativeBand(band) => {
+            if !(band.is_finite() && band >= 0.0) {
+                return Err(MonteCarloError::InvalidBand(band));
+            }
+            None
+        }
     };
     conditions
         .iter()
@@ -668,13 +732,15 @@ pub fn run(
                         error,
                     }
                 })?;
-            let other_aero = match model {
-                SamplingModel::BetweenTables(other) => Some(derivatives_at(
-                    other,
-                    condition,
-                    settings.policy,
-                    "reference table",
-                )?),
+            let bounds = match model {
+                SamplingModel::BetweenTables(other) => Some((
+                    nominal_aero,
+                    derivatives_at(other, condition, settings.policy, "reference table")?,
+                )),
+                SamplingModel::RelativeBand(band) => Some((
+                    scaled(&nominal_aero, 1.0 - band),
+                    scaled(&nominal_aero, 1.0 + band),
+                )),
                 SamplingModel::NodeSigma => None,
             };
             let condition_seed = settings
@@ -684,8 +750,8 @@ pub fn run(
                 .into_par_iter()
                 .map(|n| {
                     let mut rng = SampleRng::for_sample(condition_seed, n as u64);
-                    let aero = match (&other_aero, &owned) {
-                        (Some(other), _) => sample_between(&nominal_aero, other, &mut rng),
+                    let aero = match (&bounds, &owned) {
+                        (Some((low, high)), _) => sample_between(low, high, &mut rng),
                         (None, Some(owned)) => {
                             let mut perturbed = owned.clone();
                             perturb_nodes(&mut perturbed, &mut rng).ok()?;
@@ -723,6 +789,9 @@ fn summary_json(s: &Summary) -> Value {
         "count": s.count,
         "mean": finite_or_null(s.mean),
         "std": finite_or_null(s.std),
+        "p05": finite_or_null(s.percentiles[0]),
+        "median": finite_or_null(s.percentiles[1]),
+        "p95": finite_or_null(s.percentiles[2]),
         "histogram": {
             "lower": finite_or_null(s.histogram.lower),
             "upper": finite_or_null(s.histogram.upper),
@@ -758,6 +827,7 @@ pub fn results_json(results: &[ConditionResult]) -> Value {
                         "ordinal": m.ordinal,
                         "samples_with_mode": m.samples_with_mode,
                         "unstable_share": m.unstable_share,
+                        "real_part_1_s": summary_json(&m.real_part),
                         "half_time_s": summary_json(&m.half_time_s),
                         "damping_ratio": summary_json(&m.damping_ratio),
                         "natural_frequency_rad_s": summary_json(&m.natural_frequency),

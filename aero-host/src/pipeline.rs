@@ -153,11 +153,30 @@ pub fn run_job(plan: &Plan, plan_text: &str, options: &JobOptions) -> Result<Job
         &tables_dir.join(format!("{}-exports", plan.name)),
     )
     .map_err(|e| format!("exports: {e}"))?;
+    let clean = crate::report::clean_coefficients(plan, &index);
+    let report_dir = options.out_dir.join("report");
+    let monte_carlo = if plan.monte_carlo.samples > 0 {
+        Some(plan_monte_carlo(
+            plan,
+            &bytes,
+            &table,
+            &points,
+            &settings,
+            &report_dir.join("montecarlo"),
+        )?)
+    } else {
+        None
+    };
     write_report(
-        &options.out_dir.join("report"),
-        &table,
-        &trajectory,
-        &derivatives,
+        &report_dir,
+        &ReportInputs {
+            table: &table,
+            trajectory: &trajectory,
+            derivatives: &derivatives,
+            clean: &clean,
+            moment_reference: plan.reference.moment_reference,
+            monte_carlo: monte_carlo.as_deref(),
+        },
     )?;
     Ok(JobReport {
         counts,
@@ -169,15 +188,36 @@ pub fn run_job(plan: &Plan, plan_text: &str, options: &JobOptions) -> Result<Job
     })
 }
 
-/// The report directory: stability summary (text, JSON), coefficient
+/// What the report is made of.
+#[derive(Debug, Clone, Copy)]
+pub struct ReportInputs<'a> {
+    /// The written table.
+    pub table: &'a Table<'a>,
+    /// Analysis along the TAEM trajectory.
+    pub trajectory: &'a TrajectoryReport,
+    /// Derivatives per condition, altitude and centre of mass.
+    pub derivatives: &'a [ConditionDerivatives],
+    /// Clean-configuration coefficients per case.
+    pub clean: &'a [crate::report::CleanCoefficients],
+    /// Where the clean coefficients' moments are taken, mesh frame, m.
+    pub moment_reference: [f64; 3],
+    /// Monte Carlo summary table (Markdown), histograms in `montecarlo/`.
+    pub monte_carlo: Option<&'a str>,
+}
+
+/// The report directory: stability summary (text, JSON), clean-configuration
+/// coefficients with their friction share (Markdown, JSON), coefficient
 /// curves, eigenvalue map, mode characteristics against Mach, skin-friction
 /// share, and an index page.
-pub fn write_report(
-    dir: &Path,
-    table: &Table<'_>,
-    trajectory: &TrajectoryReport,
-    derivatives: &[ConditionDerivatives],
-) -> Result<(), String> {
+pub fn write_report(dir: &Path, inputs: &ReportInputs<'_>) -> Result<(), String> {
+    let ReportInputs {
+        table,
+        trajectory,
+        derivatives,
+        clean,
+        moment_reference,
+        monte_carlo,
+    } = *inputs;
     use crate::montecarlo::ModeSample;
     use crate::plots::{
         coefficient_charts, eigenvalue_map, mode_characteristic_charts, save, BarChart,
@@ -227,15 +267,19 @@ pub fn write_report(
         .iter()
         .filter(|d| d.center_of_mass == derivatives[0].center_of_mass)
     {
-        let share = |f: f64, t: f64| if t != 0.0 { 100.0 * f / t } else { 0.0 };
-        bars.push((
-            format!("CD M{:.1} {:.0}km", d.mach, d.altitude / 1000.0),
-            share(d.reference_friction.drag, d.reference.drag),
-        ));
-        bars.push((
-            format!("CL M{:.1} {:.0}km", d.mach, d.altitude / 1000.0),
-            share(d.reference_friction.lift, d.reference.lift),
-        ));
+        let share = |f: f64, t: f64| 100.0 * crate::forces::part_share(f, t).unwrap_or(0.0);
+        let f = &d.reference_friction;
+        let t = &d.reference;
+        for (name, part, total) in [
+            ("CD", f.drag, t.drag),
+            ("CL", f.lift, t.lift),
+            ("Cm", f.pitch, t.pitch),
+        ] {
+            bars.push((
+                format!("{name} M{:.1} {:.0}km", d.mach, d.altitude / 1000.0),
+                share(part, total),
+            ));
+        }
     }
     let friction = BarChart {
         title: "Skin-friction share at alpha_ref [%]".into(),
@@ -246,13 +290,102 @@ pub fn write_report(
         "friction-share.png".into(),
         save(&friction, &dir.join("friction-share.png"), DEFAULT_SIZE),
     )?;
+    let clean_table = crate::report::clean_coefficients_markdown(clean, moment_reference);
+    write_atomic(&dir.join("clean-coefficients.md"), clean_table.as_bytes())
+        .map_err(|e| e.to_string())?;
+    write_json(
+        &dir.join("clean-coefficients.json"),
+        &serde_json::to_value(clean).unwrap_or_default(),
+    )?;
     let mut index = String::from("# Stability report\n\n```text\n");
     index.push_str(&summary);
-    index.push_str("```\n\n");
+    index.push_str("```\n\n## Clean-configuration coefficients\n\n");
+    index.push_str(&clean_table);
+    index.push('\n');
+    if let Some(table) = monte_carlo {
+        index.push_str("## Monte Carlo sensitivity\n\n");
+        index.push_str(table);
+        index.push_str("\nHistograms: [montecarlo/README.md](montecarlo/README.md)\n\n");
+    }
     for f in &figures {
         index.push_str(&format!("![{f}]({f})\n\n"));
     }
     write_atomic(&dir.join("README.md"), index.as_bytes()).map_err(|e| e.to_string())
+}
+
+/// Writes a Monte Carlo run into `dir`: `montecarlo.json`, `montecarlo.md`,
+/// per condition one SVG of half-time and one of damping-ratio histograms
+/// (a panel per mode), and `README.md` linking them. Returns the summary
+/// table (Markdown).
+pub fn write_monte_carlo_report(
+    dir: &Path,
+    results: &[crate::montecarlo::ConditionResult],
+    model_description: &str,
+) -> Result<String, String> {
+    use crate::plots::{mode_histogram_grids, save};
+    std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let mut doc = crate::montecarlo::results_json(results);
+    if let Some(list) = doc.as_array_mut() {
+        for entry in list {
+            entry["sampling"] = json!(model_description);
+        }
+    }
+    write_json(&dir.join("montecarlo.json"), &doc)?;
+    let table = crate::report::monte_carlo_markdown(results, model_description);
+    write_atomic(&dir.join("montecarlo.md"), table.as_bytes())
+        .map_err(|e| format!("{}: {e}", dir.display()))?;
+    let mut index = format!("# Monte Carlo sensitivity\n\n{table}\n");
+    for result in results {
+        for (stem, grid) in mode_histogram_grids(result) {
+            // SVG: a grid of histograms is a few tens of kB as text, against
+            // close to 1 MB as PNG.
+            let file = format!("{stem}.svg");
+            save(&grid, &dir.join(&file), grid.size((420, 300)))
+                .map_err(|e| format!("plot {file}: {e}"))?;
+            index.push_str(&format!("![{file}]({file})\n\n"));
+        }
+    }
+    write_atomic(&dir.join("README.md"), index.as_bytes())
+        .map_err(|e| format!("{}: {e}", dir.display()))?;
+    Ok(table)
+}
+
+/// The plan's Monte Carlo study: at the trajectory points nearest the plan's
+/// Mach numbers, every model derivative uniform within the plan's relative
+/// band. Returns the summary table (Markdown).
+fn plan_monte_carlo(
+    plan: &Plan,
+    bytes: &[u8],
+    table: &Table<'_>,
+    points: &[crate::trajectory::TrajectoryPoint],
+    settings: &TrajectorySettings,
+    dir: &Path,
+) -> Result<String, String> {
+    use crate::montecarlo::{run, MonteCarloSettings, SamplingModel};
+    let mut chosen: Vec<crate::trajectory::TrajectoryPoint> = Vec::new();
+    for c in &plan.conditions {
+        let nearest = points
+            .iter()
+            .min_by(|a, b| (a.mach - c.mach).abs().total_cmp(&(b.mach - c.mach).abs()));
+        if let Some(p) = nearest {
+            if !chosen.contains(p) {
+                chosen.push(*p);
+            }
+        }
+    }
+    let conditions = crate::trajectory::monte_carlo_conditions(table, &chosen, settings)
+        .map_err(|e| format!("monte carlo: {e}"))?;
+    let mc = &plan.monte_carlo;
+    let model = SamplingModel::RelativeBand(mc.relative_band);
+    let run_settings = MonteCarloSettings {
+        samples: mc.samples,
+        seed: mc.seed,
+        bins: mc.bins,
+        policy: settings.policy,
+    };
+    let results = run(bytes, model, &settings.vehicle, &conditions, &run_settings)
+        .map_err(|e| format!("monte carlo: {e}"))?;
+    write_monte_carlo_report(dir, &results, &model.describe())
 }
 
 fn runner_settings(runner: &ChainRunner) -> serde_json::Value {

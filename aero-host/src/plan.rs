@@ -140,6 +140,34 @@ pub struct MeshPlan {
     pub level: MeshLevel,
 }
 
+/// `[monte_carlo]`: the report's sensitivity study along the TAEM
+/// trajectory. Without reference data or a per-node sigma the main job can
+/// only assume an uncertainty band; the default +-10 % per derivative is
+/// such an assumption, named as one in the report.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields, default)]
+pub struct MonteCarloPlan {
+    /// Samples per trajectory point (0: no Monte Carlo section).
+    pub samples: usize,
+    /// Relative band of every model derivative, fraction.
+    pub relative_band: f64,
+    /// Seed.
+    pub seed: u64,
+    /// Histogram bins.
+    pub bins: usize,
+}
+
+impl Default for MonteCarloPlan {
+    fn default() -> Self {
+        Self {
+            samples: 500,
+            relative_band: 0.1,
+            seed: 1,
+            bins: 30,
+        }
+    }
+}
+
 /// A whole plan.
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
@@ -164,6 +192,9 @@ pub struct Plan {
     /// to the boundary layer as given; absent keys keep their defaults.
     #[serde(default)]
     pub boundary_layer: toml::Table,
+    /// Monte Carlo sensitivity of the report (absent: defaults).
+    #[serde(default)]
+    pub monte_carlo: MonteCarloPlan,
     /// Directory the plan was read from (for relative paths); not in TOML.
     #[serde(skip)]
     pub base_dir: PathBuf,
@@ -284,6 +315,16 @@ impl Plan {
             if !(value.is_finite() && value > 0.0) {
                 return Err(invalid(field, format!("must be positive, got {value}")));
             }
+        }
+        let band = self.monte_carlo.relative_band;
+        if !(band.is_finite() && band >= 0.0) {
+            return Err(invalid(
+                "monte_carlo.relative_band",
+                format!("must be a fraction >= 0, got {band}"),
+            ));
+        }
+        if self.monte_carlo.bins == 0 {
+            return Err(invalid("monte_carlo.bins", "must be at least 1".into()));
         }
         if self.conditions.is_empty() {
             return Err(invalid(

@@ -208,6 +208,38 @@ pub struct HistogramChart {
     pub histogram: Histogram,
 }
 
+/// Several charts of one kind on a grid of panels, row by row.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PanelGrid<P> {
+    /// Panels per row.
+    pub columns: usize,
+    /// The panels.
+    pub panels: Vec<P>,
+}
+
+impl<P> PanelGrid<P> {
+    /// Pixel size for panels of `panel` px each.
+    pub fn size(&self, panel: (u32, u32)) -> (u32, u32) {
+        let columns = self.columns.clamp(1, self.panels.len().max(1));
+        let rows = self.panels.len().div_ceil(columns).max(1);
+        (panel.0 * columns as u32, panel.1 * rows as u32)
+    }
+}
+
+impl<P: Plot> Plot for PanelGrid<P> {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult
+    where
+        DB::ErrorType: 'static,
+    {
+        let columns = self.columns.clamp(1, self.panels.len().max(1));
+        let rows = self.panels.len().div_ceil(columns).max(1);
+        for (panel, area) in self.panels.iter().zip(root.split_evenly((rows, columns))) {
+            panel.draw(&area)?;
+        }
+        Ok(())
+    }
+}
+
 /// Vertical bars, one per category.
 #[derive(Debug, Clone, PartialEq)]
 pub struct BarChart {
@@ -383,6 +415,7 @@ impl Plot for HistogramChart {
             .configure_mesh()
             .x_desc(self.x_label.as_str())
             .y_desc("samples")
+            .max_light_lines(0)
             .label_style((FAMILY, 14))
             .draw()
             .map_err(text)?;
@@ -629,6 +662,23 @@ pub fn mode_histograms(result: &ConditionResult) -> Vec<(String, HistogramChart)
         ));
     }
     out
+}
+
+/// The half-time and damping-ratio histograms of every mode of one
+/// condition as two panel grids (file stems `<condition>_half_time`,
+/// `<condition>_damping`).
+pub fn mode_histogram_grids(result: &ConditionResult) -> Vec<(String, PanelGrid<HistogramChart>)> {
+    let (half, damping): (Vec<_>, Vec<_>) = mode_histograms(result)
+        .into_iter()
+        .partition(|(stem, _)| stem.ends_with("_half_time"));
+    let grid = |charts: Vec<(String, HistogramChart)>| PanelGrid {
+        columns: 3,
+        panels: charts.into_iter().map(|(_, chart)| chart).collect(),
+    };
+    vec![
+        (format!("{}_half_time", result.name), grid(half)),
+        (format!("{}_damping", result.name), grid(damping)),
+    ]
 }
 
 /// The standard coefficient charts of a report, with file-name stems:

@@ -267,3 +267,151 @@ pub fn trajectory_json(report: &crate::trajectory::TrajectoryReport) -> Value {
         .collect();
     json!({ "points": points, "track_count": report.track_count, "corrected_label_swaps": report.corrected_swaps })
 }
+
+/// Clean-configuration coefficients of one case (beta = 0, no deflection),
+/// moments about the plan's moment reference point.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct CleanCoefficients {
+    /// Mach number.
+    pub mach: f64,
+    /// Geometric altitude, m.
+    pub altitude: f64,
+    /// Angle of attack, deg.
+    pub alpha_deg: f64,
+    /// Pressure plus friction.
+    pub total: crate::sweep::CoefficientRecord,
+    /// Skin-friction part.
+    pub friction: crate::sweep::CoefficientRecord,
+}
+
+/// Every finished clean case of `plan` at its nominal altitude, in plan
+/// order (conditions, then angles of attack).
+pub fn clean_coefficients(
+    plan: &crate::plan::Plan,
+    index: &crate::derivatives::ResultIndex,
+) -> Vec<CleanCoefficients> {
+    use crate::derivatives::{MomentTransfer, ResultKey};
+    use crate::plan::CasePurpose;
+    let reference = plan.reference.moment_reference;
+    let identity = MomentTransfer {
+        from: reference,
+        to: reference,
+        b_ref: plan.reference.b_ref,
+        c_ref: plan.reference.c_ref,
+    };
+    let mut rows = Vec::new();
+    for (condition, c) in plan.conditions.iter().enumerate() {
+        for &alpha_deg in &plan.sweep.alpha_deg {
+            let key = ResultKey::new(CasePurpose::Clean, condition, alpha_deg, 0.0, None);
+            if let (Some(total), Some(friction)) = (
+                index.total(&key, 0, &identity),
+                index.friction(&key, 0, &identity),
+            ) {
+                rows.push(CleanCoefficients {
+                    mach: c.mach,
+                    altitude: c.altitude,
+                    alpha_deg,
+                    total,
+                    friction,
+                });
+            }
+        }
+    }
+    rows
+}
+
+/// Markdown table of [`clean_coefficients`] with the friction share of
+/// C_D, C_L and C_m (blank where undefined).
+pub fn clean_coefficients_markdown(
+    rows: &[CleanCoefficients],
+    moment_reference: [f64; 3],
+) -> String {
+    let share = |part: f64, total: f64| {
+        crate::forces::part_share(part, total)
+            .map(|s| format!("{:.2} %", 100.0 * s))
+            .unwrap_or_default()
+    };
+    let mut text = format!(
+        "Clean configuration (beta = 0, no deflection), total = pressure + skin friction, \
+         moments about x = {:.3} m, z = {:.3} m (mesh frame).\n\n\
+         | Mach | altitude [km] | alpha [deg] | C_L | C_D | C_m | friction share C_L | C_D | C_m |\n\
+         |---|---|---|---|---|---|---|---|---|\n",
+        moment_reference[0], moment_reference[2]
+    );
+    for r in rows {
+        let _ = writeln!(
+            text,
+            "| {:.2} | {:.1} | {:.1} | {:.4} | {:.4} | {:.4} | {} | {} | {} |",
+            r.mach,
+            r.altitude / 1000.0,
+            r.alpha_deg,
+            r.total.lift,
+            r.total.drag,
+            r.total.pitch,
+            share(r.friction.lift, r.total.lift),
+            share(r.friction.drag, r.total.drag),
+            share(r.friction.pitch, r.total.pitch),
+        );
+    }
+    text
+}
+
+/// Markdown summary of a Monte Carlo run: per condition and mode, the
+/// nominal half time, the sampled mean and spread of half time and damping
+/// ratio, and the share of samples in which the mode is unstable.
+pub fn monte_carlo_markdown(
+    results: &[crate::montecarlo::ConditionResult],
+    model_description: &str,
+) -> String {
+    let number = |x: f64, digits: usize| {
+        if x.is_finite() {
+            format!("{x:.digits$}")
+        } else {
+            "-".to_string()
+        }
+    };
+    let mut text = format!(
+        "Sampling: {model_description}. Half time t_1/2 is signed: negative values are minus \
+         the doubling time of an unstable mode; near-neutral modes jump between large \
+         positive and negative half times, so their real part is the quantity to read.\n\n\
+         | condition | mode | nominal Re [1/s] | Re mean +- std [1/s] | nominal t_1/2 [s] | t_1/2 median [5 %, 95 %] [s] | damping ratio mean +- std | unstable share | samples |\n\
+         |---|---|---|---|---|---|---|---|---|\n"
+    );
+    for r in results {
+        for m in &r.modes {
+            let nominal = r
+                .nominal
+                .iter()
+                .filter(|n| n.label == m.label)
+                .nth(m.ordinal);
+            let nominal_re = nominal.map_or("-".to_string(), |n| format!("{:.4e}", n.re));
+            let nominal_half = nominal.map_or("-".to_string(), |n| number(n.half_time_s, 2));
+            let [p05, median, p95] = m.half_time_s.percentiles;
+            let _ = writeln!(
+                text,
+                "| {} | {} | {} | {:.4e} +- {:.1e} | {} | {} [{}, {}] | {} +- {} | {:.1} % | {} |",
+                r.name,
+                m.name(),
+                nominal_re,
+                m.real_part.mean,
+                m.real_part.std,
+                nominal_half,
+                number(median, 2),
+                number(p05, 2),
+                number(p95, 2),
+                number(m.damping_ratio.mean, 3),
+                number(m.damping_ratio.std, 3),
+                100.0 * m.unstable_share,
+                m.samples_with_mode,
+            );
+        }
+        if r.failed_samples > 0 {
+            let _ = writeln!(
+                text,
+                "| {} | (failed samples) | | | | | | | {} |",
+                r.name, r.failed_samples
+            );
+        }
+    }
+    text
+}

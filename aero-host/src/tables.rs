@@ -19,6 +19,8 @@ pub struct LookedUp {
     pub trim_elevon: Option<f64>,
     /// Some query variable was outside a grid (clamped or extrapolated).
     pub out_of_domain: bool,
+    /// The query evaluated (trimmed deflections included).
+    pub query: Query<f64>,
 }
 
 /// What to look up in a table for one flight condition.
@@ -110,6 +112,7 @@ pub fn lookup(
         note,
         trim_elevon,
         out_of_domain,
+        query,
     })
 }
 

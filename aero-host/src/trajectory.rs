@@ -177,12 +177,13 @@ fn reference_state(
     })
 }
 
-/// Analyses one point.
-pub fn analyse_trajectory_point(
+/// The reference state of a point and its table look-up (trimmed when the
+/// settings ask for it).
+fn point_lookup(
     table: &Table<'_>,
     point: &TrajectoryPoint,
     settings: &TrajectorySettings,
-) -> Result<PointReport, String> {
+) -> Result<(ReferenceState<f64>, LookedUp), String> {
     let reference = reference_state(point, settings.altitude_offset)?;
     let request = LookupRequest {
         mach: point.mach,
@@ -196,7 +197,38 @@ pub fn analyse_trajectory_point(
         elevon_limits: None,
         moments: settings.moments,
     };
-    let mut looked_up = lookup(table, &request, settings.policy)?;
+    Ok((reference, lookup(table, &request, settings.policy)?))
+}
+
+/// The Monte Carlo conditions of a trajectory: each point's reference state
+/// and its (trimmed) table query, named `M<mach>`.
+pub fn monte_carlo_conditions(
+    table: &Table<'_>,
+    points: &[TrajectoryPoint],
+    settings: &TrajectorySettings,
+) -> Result<Vec<crate::montecarlo::Condition>, String> {
+    points
+        .iter()
+        .map(|point| {
+            let (reference, looked_up) = point_lookup(table, point, settings)
+                .map_err(|e| format!("Mach {:.2}: {e}", point.mach))?;
+            Ok(crate::montecarlo::Condition {
+                name: format!("M{:.2}", point.mach),
+                query: looked_up.query,
+                reference,
+                moments: settings.moments,
+            })
+        })
+        .collect()
+}
+
+/// Analyses one point.
+pub fn analyse_trajectory_point(
+    table: &Table<'_>,
+    point: &TrajectoryPoint,
+    settings: &TrajectorySettings,
+) -> Result<PointReport, String> {
+    let (reference, mut looked_up) = point_lookup(table, point, settings)?;
     if settings.neglect_mach {
         looked_up.derivatives.drag_mach = 0.0;
         looked_up.derivatives.lift_mach = 0.0;

@@ -297,3 +297,194 @@ fn production_size_between_tables_run() {
         }
     }
 }
+
+/// A relative band b around a table's derivatives is the between-tables
+/// model of the tables scaled by (1 - b) and (1 + b): the derivatives are
+/// linear in the stored coefficients, so with the same seed both runs
+/// draw the same derivatives and give the same modes. Reference: that
+/// identity; tolerance 1e-4 of each eigenvalue's modulus plus 1e-8 of the
+/// largest (numerically neutral roots are only known to that absolute
+/// level, as eigenvalue errors scale with the matrix norm): f32 storage of
+/// the scaled tables rounds each coefficient by up to 6e-8 relative, and a
+/// derivative is a difference of neighbouring nodes, which amplifies that
+/// by |C| / |delta C|;
+/// the band itself moves the modes by several per cent (checked below).
+#[test]
+fn relative_band_equals_between_scaled_tables() {
+    let band = 0.2;
+    let nominal = table(&Options::default());
+    let low = table(&Options {
+        scale: 1.0 - band,
+        scale_offsets: true,
+        ..Options::default()
+    });
+    let high = table(&Options {
+        scale: 1.0 + band,
+        scale_offsets: true,
+        ..Options::default()
+    });
+    let conditions = [condition("M2.5")];
+    let banded = run(
+        &nominal,
+        SamplingModel::RelativeBand(band),
+        &Vehicle::HORUS_2B,
+        &conditions,
+        &settings(64),
+    )
+    .unwrap();
+    let between = run(
+        &low,
+        SamplingModel::BetweenTables(&high),
+        &Vehicle::HORUS_2B,
+        &conditions,
+        &settings(64),
+    )
+    .unwrap();
+    assert_eq!(banded[0].samples.len(), 64);
+    assert_eq!(between[0].samples.len(), 64);
+    let mut spread = 0.0f64;
+    for (a, b) in banded[0].samples.iter().zip(&between[0].samples) {
+        assert_eq!(a.len(), b.len());
+        let largest = a.iter().map(|m| m.re.hypot(m.im)).fold(0.0, f64::max);
+        for (x, y) in a.iter().zip(b) {
+            assert_eq!(x.label, y.label);
+            let tolerance = 1e-4 * x.re.hypot(x.im) + 1e-8 * largest;
+            assert!(
+                (x.re - y.re).abs() <= tolerance && (x.im - y.im).abs() <= tolerance,
+                "{:?}: {} {} vs {} {}",
+                x.label,
+                x.re,
+                x.im,
+                y.re,
+                y.im
+            );
+        }
+        let nominal = banded[0].nominal[0].re;
+        spread = spread.max((a[0].re - nominal).abs() / nominal.abs());
+    }
+    // The band does move the modes (the identity is not a tautology).
+    assert!(spread > 1e-2, "relative spread {spread}");
+}
+
+#[test]
+fn relative_band_must_be_a_non_negative_fraction() {
+    let bytes = table(&Options::default());
+    for band in [-0.1, f64::NAN] {
+        let error = run(
+            &bytes,
+            SamplingModel::RelativeBand(band),
+            &Vehicle::HORUS_2B,
+            &[condition("M2.5")],
+            &settings(4),
+        )
+        .unwrap_err();
+        assert!(error.to_string().contains("relative band"), "{error}");
+    }
+}
+
+/// numpy.percentile's default (linear) method: for 1, 2, 3, 4 the median is
+/// 2.5, the 5th percentile 1 + 0.15 = 1.15 and the 95th 4 - 0.15 = 3.85.
+#[test]
+fn percentiles_follow_the_linear_definition() {
+    use aero_host::montecarlo::{percentile, Summary};
+    let sorted = [1.0, 2.0, 3.0, 4.0];
+    assert!((percentile(&sorted, 0.5) - 2.5).abs() < 1e-15);
+    assert!((percentile(&sorted, 0.05) - 1.15).abs() < 1e-15);
+    assert!((percentile(&sorted, 0.95) - 3.85).abs() < 1e-15);
+    assert!(percentile(&[], 0.5).is_nan());
+    let summary = Summary::of(&[4.0, f64::INFINITY, 1.0, 3.0, 2.0], 4);
+    assert_eq!(summary.count, 4);
+    assert!((summary.percentiles[1] - 2.5).abs() < 1e-15);
+}
+
+fn monte_carlo_args(
+    table: &std::path::Path,
+    out: &std::path::Path,
+) -> aero_host::cli::MonteCarloArgs {
+    aero_host::cli::MonteCarloArgs {
+        table: table.to_path_buf(),
+        reference: None,
+        node_sigma: false,
+        relative_band: None,
+        trajectory: None,
+        mach: vec![2.0, 1.2],
+        center_of_mass: None,
+        samples: 40,
+        seed: 3,
+        bins: 10,
+        out: out.to_path_buf(),
+        write_sigma: None,
+    }
+}
+
+/// The `montecarlo` command on the committed HORUS-2B table: a sampling
+/// model must be chosen; a table without sigma is refused for node-sigma
+/// sampling; the table against itself writes an all-zero sigma back, and
+/// node-sigma sampling of that table reproduces the nominal modes (zero
+/// spread, exact); a relative band writes the report files.
+#[test]
+fn monte_carlo_command_end_to_end() {
+    let horus =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../tables/horus-2b-thesis.stab");
+    let dir = std::env::temp_dir().join(format!("mc-command-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let run_command = aero_host::cli::run_monte_carlo_command;
+
+    let error = run_command(&monte_carlo_args(&horus, &dir)).unwrap_err();
+    assert!(error.to_string().contains("--relative-band"), "{error}");
+    let error = run_command(&aero_host::cli::MonteCarloArgs {
+        node_sigma: true,
+        ..monte_carlo_args(&horus, &dir)
+    })
+    .unwrap_err();
+    assert!(error.to_string().contains("sigma"), "{error}");
+
+    let with_sigma = dir.join("with-sigma.stab");
+    run_command(&aero_host::cli::MonteCarloArgs {
+        reference: Some(horus.clone()),
+        write_sigma: Some(with_sigma.clone()),
+        ..monte_carlo_args(&horus, &dir.join("self"))
+    })
+    .unwrap();
+    let bytes = std::fs::read(&with_sigma).unwrap();
+    let table = Table::parse(&bytes).unwrap();
+    for (grid, _) in aero_host::exports::grids(&table) {
+        for node in aero_host::exports::grid_nodes(&table, grid).unwrap() {
+            if let Some(sigma) = node.sigma {
+                assert!(sigma.to_array().iter().all(|s| *s == 0.0));
+            }
+        }
+    }
+    let text = run_command(&aero_host::cli::MonteCarloArgs {
+        node_sigma: true,
+        ..monte_carlo_args(&with_sigma, &dir.join("zero-sigma"))
+    })
+    .unwrap();
+    assert!(text.contains("N(0, sigma)"), "{text}");
+    let doc: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(dir.join("zero-sigma/montecarlo.json")).unwrap())
+            .unwrap();
+    for condition in doc.as_array().unwrap() {
+        assert_eq!(condition["samples"], 40);
+        for mode in condition["modes"].as_array().unwrap() {
+            let re = &mode["real_part_1_s"];
+            assert_eq!(re["std"].as_f64(), Some(0.0), "{}", mode["mode"]);
+        }
+    }
+
+    run_command(&aero_host::cli::MonteCarloArgs {
+        relative_band: Some(0.1),
+        ..monte_carlo_args(&horus, &dir.join("band"))
+    })
+    .unwrap();
+    for file in [
+        "README.md",
+        "montecarlo.md",
+        "montecarlo.json",
+        "M2.00_half_time.svg",
+        "M1.20_damping.svg",
+    ] {
+        assert!(dir.join("band").join(file).is_file(), "{file}");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -25,6 +25,9 @@ pub struct Options {
     pub sigma: Option<f32>,
     /// Leave [`INVALID_NODE`] invalid.
     pub invalid_node: bool,
+    /// Scale the constant terms too, so the whole table is `scale` times
+    /// the unscaled one.
+    pub scale_offsets: bool,
 }
 
 impl Default for Options {
@@ -33,6 +36,7 @@ impl Default for Options {
             scale: 1.0,
             sigma: None,
             invalid_node: false,
+            scale_offsets: false,
         }
     }
 }
@@ -41,13 +45,13 @@ fn radians(deg: &[f64]) -> Vec<f64> {
     deg.iter().map(|d| d.to_radians()).collect()
 }
 
-fn clean_value(m: f64, a: f64, b: f64, s: f64) -> CoefficientSet<f32> {
+fn clean_value(m: f64, a: f64, b: f64, s: f64, offset: f64) -> CoefficientSet<f32> {
     let v = [
-        0.04 + s * (1.09 * a * a + 0.3 * a - 0.01 * m),
-        0.01 + s * (1.89 * a - 0.8 * a * a - 0.05 * m),
+        offset * 0.04 + s * (1.09 * a * a + 0.3 * a - 0.01 * m),
+        offset * 0.01 + s * (1.89 * a - 0.8 * a * a - 0.05 * m),
         s * (-1.006 * b),
         s * (-0.0779 * b - 0.05 * a * b),
-        0.004 + s * (0.0413 * a - 0.02 * a * a + 0.003 * m),
+        offset * 0.004 + s * (0.0413 * a - 0.02 * a * a + 0.003 * m),
         s * (-0.0277 * b + 0.01 * b * m),
     ];
     CoefficientSet::from_array(v.map(|x| x as f32))
@@ -80,7 +84,12 @@ pub fn table(options: &Options) -> Vec<u8> {
     for (i, &m) in MACH.iter().enumerate() {
         for (j, &a) in alpha.iter().enumerate() {
             for (k, &b) in beta.iter().enumerate() {
-                clean.push(clean_value(m, a, b, options.scale));
+                let offset = if options.scale_offsets {
+                    options.scale
+                } else {
+                    1.0
+                };
+                clean.push(clean_value(m, a, b, options.scale, offset));
                 valid.push(!(options.invalid_node && [i, j, k] == INVALID_NODE));
             }
         }
