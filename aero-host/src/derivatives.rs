@@ -226,11 +226,6 @@ fn scale(record: &CoefficientRecord, factor: f64) -> CoefficientRecord {
     CoefficientRecord::from_array(record.to_array().map(|v| v * factor))
 }
 
-fn add(a: &CoefficientRecord, b: &CoefficientRecord) -> CoefficientRecord {
-    let (x, y) = (a.to_array(), b.to_array());
-    CoefficientRecord::from_array(std::array::from_fn(|k| x[k] + y[k]))
-}
-
 /// Smallest nonzero deflection magnitude among `list` (keeping its sign).
 fn smallest_nonzero(list: &[f64]) -> Option<f64> {
     list.iter()
@@ -298,11 +293,20 @@ pub fn condition_derivatives(
         .copied()
         .filter(|b| *b > 0.0)
         .min_by(f64::total_cmp);
+    // Full-model cases are differenced against the clean case on the full
+    // mesh where the plan has it (mesh differences cancel), else against
+    // the half-model reference.
+    let full_base = clean(CasePurpose::CleanFull, a0, 0.0);
     let beta = beta_step.and_then(|b| {
         let sideslip = clean(CasePurpose::Sideslip, a0, b)?;
-        let mirrored = sideslip.mirrored();
+        let change = match &full_base {
+            Some(base) => sideslip.minus(base),
+            None => sideslip,
+        };
+        // Half the difference to the mirror image keeps the antisymmetric
+        // (lateral) part; the longitudinal coefficients are even in beta.
         Some(scale(
-            &sideslip.minus(&mirrored),
+            &change.minus(&change.mirrored()),
             1.0 / (2.0 * b.to_radians()),
         ))
     });
@@ -313,13 +317,18 @@ pub fn condition_derivatives(
         .map(|stepped| scale(&reference.minus(&stepped), 1.0 / s.mach_step));
 
     let increment = |purpose, part: &str, deg: f64| {
+        let full_model = matches!(purpose, CasePurpose::Elevon | CasePurpose::Rudder);
+        let base = match (&full_base, full_model) {
+            (Some(base), true) => base,
+            _ => &reference,
+        };
         index
             .total(
                 &ResultKey::new(purpose, condition, a0, 0.0, Some((part, deg))),
                 altitude,
                 &transfer,
             )
-            .map(|r| r.minus(&reference))
+            .map(|r| r.minus(base))
     };
     let body_flap = smallest_nonzero(&s.body_flap_deg).and_then(|d| {
         let delta = increment(CasePurpose::BodyFlap, "body_flap", d)?;
@@ -335,7 +344,7 @@ pub fn condition_derivatives(
         Some((
             ControlDerivative {
                 deflection_deg: d,
-                per_rad: scale(&add(&left, &right), per_rad),
+                per_rad: scale(&left.plus(&right), per_rad),
             },
             ControlDerivative {
                 deflection_deg: d,
@@ -450,6 +459,49 @@ pub(crate) mod tests {
                 }
             })
             .collect()
+    }
+
+    /// Every full-model result shifted by the same offset, as a mesh
+    /// difference between the half- and full-model meshes would shift it.
+    pub(crate) fn with_full_mesh_offset(outcomes: &mut [CaseOutcome], offset: [f64; 6]) {
+        for o in outcomes {
+            if o.case.symmetry == crate::plan::Symmetry::Full {
+                for a in o.result.iter_mut().flat_map(|r| r.altitudes.iter_mut()) {
+                    a.total = a.total.plus(&CoefficientRecord::from_array(offset));
+                }
+            }
+        }
+    }
+
+    /// A mesh offset common to the full-model cases cancels: the sideslip,
+    /// elevon and rudder derivatives are differenced against the clean case
+    /// on the full mesh. Reference: the linear model's exact slopes;
+    /// tolerance 1e-12 (rounding), against offsets of 1e-3 to 5e-3 that
+    /// would move them by up to 0.14 per rad if they leaked through.
+    #[test]
+    fn full_model_mesh_offset_cancels() {
+        let plan = Plan::builtin_horus().unwrap();
+        let clean = ResultIndex::from_outcomes(&linear_outcomes(&plan));
+        let mut shifted = linear_outcomes(&plan);
+        with_full_mesh_offset(&mut shifted, [2e-3, -3e-3, 1e-3, 5e-3, 4e-3, -2e-3]);
+        let shifted = ResultIndex::from_outcomes(&shifted);
+        let r = plan.reference.moment_reference;
+        let a = condition_derivatives(&plan, &clean, 2, 0, r).unwrap();
+        let b = condition_derivatives(&plan, &shifted, 2, 0, r).unwrap();
+        let same = |x: &CoefficientRecord, y: &CoefficientRecord| {
+            x.to_array()
+                .iter()
+                .zip(y.to_array())
+                .all(|(p, q)| (p - q).abs() < 1e-12)
+        };
+        assert!(same(&a.beta.unwrap(), &b.beta.unwrap()));
+        for (x, y) in [
+            (a.elevator, b.elevator),
+            (a.aileron, b.aileron),
+            (a.rudder, b.rudder),
+        ] {
+            assert!(same(&x.unwrap().per_rad, &y.unwrap().per_rad));
+        }
     }
 
     /// Finite differences of linear functions are exact (to rounding).

@@ -226,6 +226,25 @@ pub enum CasePurpose {
     Rudder,
     /// Clean configuration at the backward Mach step.
     MachStep,
+    /// Clean configuration at beta = 0 on the full-model mesh: the base the
+    /// full-model cases (sideslip, elevon, rudder) are differenced against,
+    /// so that an increment compares solutions on alike meshes instead of
+    /// carrying the half/full mesh difference.
+    CleanFull,
+}
+
+impl CasePurpose {
+    /// The mesh a case of this purpose at sideslip `beta_deg` runs on: the
+    /// half model needs a symmetric flow and geometry.
+    pub fn symmetry(self, beta_deg: f64) -> Symmetry {
+        match self {
+            Self::Clean | Self::BodyFlap => Symmetry::Half,
+            Self::MachStep if beta_deg == 0.0 => Symmetry::Half,
+            Self::MachStep | Self::Sideslip | Self::Elevon | Self::Rudder | Self::CleanFull => {
+                Symmetry::Full
+            }
+        }
+    }
 }
 
 /// One flow computation.
@@ -437,22 +456,25 @@ impl Plan {
             let altitudes: Vec<f64> = std::iter::once(condition.altitude)
                 .chain(condition.extra_altitudes.iter().copied())
                 .collect();
-            let mut push =
-                |purpose, mach: f64, alpha: f64, beta: f64, part: Option<(&str, f64)>, symmetry| {
-                    let deflections_deg = part
-                        .map(|(p, d)| BTreeMap::from([(p.to_string(), d)]))
-                        .unwrap_or_default();
-                    cases.push(CaseSpec {
-                        purpose,
-                        condition: index,
-                        mach,
-                        altitudes: altitudes.clone(),
-                        alpha_deg: alpha,
-                        beta_deg: beta,
-                        deflections_deg,
-                        symmetry,
-                    });
-                };
+            let mut push = |purpose: CasePurpose,
+                            mach: f64,
+                            alpha: f64,
+                            beta: f64,
+                            part: Option<(&str, f64)>| {
+                let deflections_deg = part
+                    .map(|(p, d)| BTreeMap::from([(p.to_string(), d)]))
+                    .unwrap_or_default();
+                cases.push(CaseSpec {
+                    purpose,
+                    condition: index,
+                    mach,
+                    altitudes: altitudes.clone(),
+                    alpha_deg: alpha,
+                    beta_deg: beta,
+                    deflections_deg,
+                    symmetry: purpose.symmetry(beta),
+                });
+            };
             let nonzero = |list: &[f64]| {
                 list.iter()
                     .copied()
@@ -460,31 +482,23 @@ impl Plan {
                     .collect::<Vec<_>>()
             };
             let elevons = self.elevon_deflections_deg();
+            let needs_full_base = !nonzero(&s.beta_deg).is_empty()
+                || !elevons.is_empty()
+                || !nonzero(&s.rudder_deg).is_empty();
             for &alpha in &s.alpha_deg {
                 let m = condition.mach;
-                push(CasePurpose::Clean, m, alpha, 0.0, None, Symmetry::Half);
+                push(CasePurpose::Clean, m, alpha, 0.0, None);
+                if needs_full_base {
+                    push(CasePurpose::CleanFull, m, alpha, 0.0, None);
+                }
                 for beta in nonzero(&s.beta_deg) {
-                    push(CasePurpose::Sideslip, m, alpha, beta, None, Symmetry::Full);
+                    push(CasePurpose::Sideslip, m, alpha, beta, None);
                 }
                 for d in nonzero(&s.body_flap_deg) {
-                    push(
-                        CasePurpose::BodyFlap,
-                        m,
-                        alpha,
-                        0.0,
-                        Some(("body_flap", d)),
-                        Symmetry::Half,
-                    );
+                    push(CasePurpose::BodyFlap, m, alpha, 0.0, Some(("body_flap", d)));
                 }
                 for &d in &elevons {
-                    push(
-                        CasePurpose::Elevon,
-                        m,
-                        alpha,
-                        0.0,
-                        Some(("elevon_left", d)),
-                        Symmetry::Full,
-                    );
+                    push(CasePurpose::Elevon, m, alpha, 0.0, Some(("elevon_left", d)));
                 }
                 for d in nonzero(&s.rudder_deg) {
                     let part = if d > 0.0 {
@@ -492,35 +506,10 @@ impl Plan {
                     } else {
                         ("rudder_right", -d)
                     };
-                    push(
-                        CasePurpose::Rudder,
-                        m,
-                        alpha,
-                        0.0,
-                        Some(part),
-                        Symmetry::Full,
-                    );
+                    push(CasePurpose::Rudder, m, alpha, 0.0, Some(part));
                 }
                 if s.mach_step > 0.0 {
-                    let stepped = m - s.mach_step;
-                    push(
-                        CasePurpose::MachStep,
-                        stepped,
-                        alpha,
-                        0.0,
-                        None,
-                        Symmetry::Half,
-                    );
-                    for beta in nonzero(&s.beta_deg) {
-                        push(
-                            CasePurpose::MachStep,
-                            stepped,
-                            alpha,
-                            beta,
-                            None,
-                            Symmetry::Full,
-                        );
-                    }
+                    push(CasePurpose::MachStep, m - s.mach_step, alpha, 0.0, None);
                 }
             }
         }
@@ -536,9 +525,16 @@ mod tests {
     fn builtin_plan_expands_like_thesis_table_5_1() {
         let plan = Plan::builtin_horus().unwrap();
         let cases = plan.cases();
-        // Per condition and alpha: clean, beta 2, flap -20, elevon 5, -16 and
-        // -27.5 (both trims), rudder 5, and the Mach step's clean and beta 2.
+        // Per condition and alpha: clean (half and full model), beta 2,
+        // flap -20, elevon 5, -16 and -27.5 (both trims), rudder 5, and the
+        // Mach step's clean case.
         assert_eq!(cases.len(), 3 * 3 * 9);
+        for case in &cases {
+            let full = case.purpose == CasePurpose::CleanFull
+                || case.beta_deg != 0.0
+                || case.deflections_deg.keys().any(|p| p != "body_flap");
+            assert_eq!(case.symmetry == Symmetry::Full, full, "{}", case.label());
+        }
         let m12: Vec<_> = cases
             .iter()
             .filter(|c| c.condition == 1 && c.purpose == CasePurpose::Elevon)

@@ -61,6 +61,12 @@ impl CoefficientRecord {
         }
     }
 
+    /// Element-wise `self + other`.
+    pub fn plus(&self, other: &Self) -> Self {
+        let (a, b) = (self.to_array(), other.to_array());
+        Self::from_array(std::array::from_fn(|k| a[k] + b[k]))
+    }
+
     /// Element-wise `self - other`.
     pub fn minus(&self, other: &Self) -> Self {
         let (a, b) = (self.to_array(), other.to_array());

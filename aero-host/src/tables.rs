@@ -299,26 +299,6 @@ pub fn assemble_grids(plan: &Plan, index: &ResultIndex) -> TableGrids {
     betas.extend(positive_betas.iter().copied());
     let betas = sorted_unique(betas);
 
-    let mut clean = GridData::new(machs.iter().map(|m| m.1).collect(), &alphas, &betas);
-    for (i, &(condition, _, purpose)) in machs.iter().enumerate() {
-        for (j, &alpha) in alphas.iter().enumerate() {
-            for (k, &beta) in betas.iter().enumerate() {
-                let sideslip_purpose = if purpose == CasePurpose::Clean && beta != 0.0 {
-                    CasePurpose::Sideslip
-                } else {
-                    purpose
-                };
-                let key = ResultKey::new(sideslip_purpose, condition, alpha, beta.abs(), None);
-                let record =
-                    index
-                        .total(&key, 0, &none)
-                        .map(|r| if beta < 0.0 { r.mirrored() } else { r });
-                clean.set(i, j, k, record);
-            }
-        }
-    }
-
-    let condition_machs: Vec<f64> = nominal_machs.iter().map(|m| m.1).collect();
     let clean_at = |condition: usize, alpha: f64| {
         index.total(
             &ResultKey::new(CasePurpose::Clean, condition, alpha, 0.0, None),
@@ -326,6 +306,53 @@ pub fn assemble_grids(plan: &Plan, index: &ResultIndex) -> TableGrids {
             &none,
         )
     };
+    let full_base_at = |condition: usize, alpha: f64| {
+        index.total(
+            &ResultKey::new(CasePurpose::CleanFull, condition, alpha, 0.0, None),
+            0,
+            &none,
+        )
+    };
+    // The change a sideslip makes, on the full mesh (against its clean
+    // full-mesh case where the plan has one, else the half-model clean case).
+    let sideslip_change = |condition: usize, alpha: f64, beta: f64| {
+        let sideslip = index.total(
+            &ResultKey::new(CasePurpose::Sideslip, condition, alpha, beta, None),
+            0,
+            &none,
+        )?;
+        let base = full_base_at(condition, alpha).or_else(|| clean_at(condition, alpha))?;
+        Some(sideslip.minus(&base))
+    };
+    let mut clean = GridData::new(machs.iter().map(|m| m.1).collect(), &alphas, &betas);
+    for (i, &(condition, _, purpose)) in machs.iter().enumerate() {
+        for (j, &alpha) in alphas.iter().enumerate() {
+            let at_zero = index.total(
+                &ResultKey::new(purpose, condition, alpha, 0.0, None),
+                0,
+                &none,
+            );
+            for (k, &beta) in betas.iter().enumerate() {
+                // At the Mach step the sideslip change of the nominal Mach is
+                // used: the model has no lateral Mach derivatives.
+                let record = if beta == 0.0 {
+                    at_zero
+                } else {
+                    at_zero
+                        .zip(sideslip_change(condition, alpha, beta.abs()))
+                        .map(|(zero, change)| zero.plus(&change))
+                };
+                clean.set(
+                    i,
+                    j,
+                    k,
+                    record.map(|r| if beta < 0.0 { r.mirrored() } else { r }),
+                );
+            }
+        }
+    }
+
+    let condition_machs: Vec<f64> = nominal_machs.iter().map(|m| m.1).collect();
     let increment_grid = |purpose: CasePurpose,
                           part: &str,
                           axis: &[f64],
@@ -335,9 +362,13 @@ pub fn assemble_grids(plan: &Plan, index: &ResultIndex) -> TableGrids {
             return None;
         }
         let mut grid = GridData::new(condition_machs.clone(), &alphas, axis);
+        let full_model = purpose.symmetry(0.0) == crate::plan::Symmetry::Full;
         for (i, &(condition, _)) in nominal_machs.iter().enumerate() {
             for (j, &alpha) in alphas.iter().enumerate() {
-                let base = clean_at(condition, alpha);
+                let base = match full_base_at(condition, alpha) {
+                    Some(full) if full_model => Some(full),
+                    _ => clean_at(condition, alpha),
+                };
                 for (k, &d) in axis.iter().enumerate() {
                     let record = if d == 0.0 {
                         base.map(|_| CoefficientRecord::default())
@@ -536,5 +567,39 @@ mod tests {
         let a = 7.5f64.to_radians();
         assert!((e.value.lift - (-0.05 + 1.9 * a - 0.08 * 1.6)).abs() < 1e-6);
         assert!((e.d_alpha.lift - 1.9).abs() < 1e-4);
+    }
+
+    /// A mesh offset common to the full-model cases stays out of the table:
+    /// sideslip nodes and elevon/rudder increments are built from changes
+    /// on the full mesh. Reference: the grids of the unshifted results;
+    /// tolerance one f32 rounding step of the stored value (the offsets are
+    /// 1e-3 to 5e-3, thousands of such steps).
+    #[test]
+    fn full_model_mesh_offset_stays_out_of_the_table() {
+        use crate::derivatives::tests::with_full_mesh_offset;
+        let plan = Plan::builtin_horus().unwrap();
+        let clean = assemble_grids(&plan, &ResultIndex::from_outcomes(&linear_outcomes(&plan)));
+        let mut outcomes = linear_outcomes(&plan);
+        with_full_mesh_offset(&mut outcomes, [2e-3, -3e-3, 1e-3, 5e-3, 4e-3, -2e-3]);
+        let shifted = assemble_grids(&plan, &ResultIndex::from_outcomes(&outcomes));
+        let pairs = std::iter::once((&clean.clean, &shifted.clean)).chain(
+            clean
+                .surfaces
+                .iter()
+                .zip(&shifted.surfaces)
+                .filter_map(|(a, b)| a.as_ref().zip(b.as_ref())),
+        );
+        let mut compared = 0;
+        for (a, b) in pairs {
+            assert_eq!(a.valid, b.valid);
+            for (x, y) in a.values.iter().zip(&b.values) {
+                for (p, q) in x.to_array().iter().zip(y.to_array()) {
+                    let step = f64::from(f32::EPSILON) * (1.0 + f64::from(p.abs()));
+                    assert!((f64::from(*p) - f64::from(q)).abs() <= step, "{p} vs {q}");
+                    compared += 1;
+                }
+            }
+        }
+        assert!(compared > 0);
     }
 }

@@ -69,6 +69,17 @@ fn horus_case_writes_consistent_forces() {
         let sum = f["pressure"]["total"][c].as_f64().unwrap()
             + f["friction"]["total"][c].as_f64().unwrap();
         assert!((f["total"][c].as_f64().unwrap() - sum).abs() < 1e-12, "{c}");
+        let share = f["friction_share"][c].as_f64().unwrap();
+        let expected =
+            f["friction"]["total"][c].as_f64().unwrap() / f["total"][c].as_f64().unwrap();
+        assert!(
+            (share - expected).abs() < 1e-12,
+            "{c} share {share} vs {expected}"
+        );
+    }
+    for stage in ["mesh", "euler", "boundary_layer"] {
+        let seconds = f["wall_seconds"][stage].as_f64().unwrap();
+        assert!(seconds > 0.0 && seconds.is_finite(), "{stage}: {seconds}");
     }
     let friction_drag = f["friction"]["total"]["c_d"].as_f64().unwrap();
     let total_drag = f["total"]["c_d"].as_f64().unwrap();

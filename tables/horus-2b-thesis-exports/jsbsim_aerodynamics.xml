@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!--  provenance: {"export":{"code_version":"aero-host 0.1.0 chain 1","mesh_statistics":{"cases":[{"case":"clean-m0.800-a+5.00-b+0.00","stats":{"friction_nonfinite_triangles":0,"iterations":276,"mesh_cells":31349,"mesh_nodes":7537,"residual_drop":3.0159421000982145,"unconverged_coefficient_spread":null,"wall_seconds":6.940406308},"status":"Reused"},{"case":"sideslip-m0.800-a+5.00-b+2.00","stats":{"friction_nonfinite_triangles":0,"iterations":156,"mesh_cells":64394,"mesh_nodes":13783,"residual_drop":3.01607993367043,"unconverged_coefficient_spread":null,"wall_seconds":10.964366505},"status":"Reused"},{"case":"bodyflap-m0.800-a+5.00-b+0.00-body_flap-20.00","stats":{"friction_nonfinite_triangles":0,"iterations":254,"mesh_cells":31481,"mesh_nodes":7561,"residual_drop":3.0013323053118257,"unconverged_coefficient_spread":null,"wall_seconds":8.874583823},"status":"Reused"},{"case":"elevon-m0.800-a+5.00-b+0.00-elevon_left-27.50","stats":{"friction_nonfinite_triangles":0,"iterations":157,"mesh_cells":64882,"mesh_nodes":13860,"residual_drop":3.0147130886389206,"unconverged_coefficient_spread":null,"wall_seconds":30.553335808},"status":"Reused"},{"case":"elevon-m0.800-a+5.00-b+0.00-elevon_left-16.00","stats":{"friction_nonfinite_triangles":0,"iterations":157,"mesh_cells":64756,"mesh_nodes":13842,"residual_drop":3.024897319252658,"unconverged_coefficient_spread":null,"wall_seconds":21.726699129},"status":"Reused"},{"case":"elevon-m0.800-a+5.00-b+0.00-elevon_left+5.00","stats":{"friction_nonfinite_triangles":0,"iterations":152,"mesh_cells":65128,"mesh_nodes":13907,"residual_drop":3.000960948584556,"unconverged_coefficient_spread":null,"wall_seconds":16.210075274},"status":"Reused"},{"case":"rudder-m0.800-a+5.00-b+0.00-rudder_left+5.00","stats":{"friction_nonfinite_triangles":98,"iterations":154,"mesh_cells":65700,"mesh_nodes":13994,"residual_drop":3.012146713891049,"unconverged_coefficient_spread":null,"wall_seconds":24.817135559},"status":"Reused"},{"case":"machstep-m0.750-a+5.00-b+0.00","stats":{"friction_nonfinite_triangles":0,"iterations":295,"mesh_cells":31349,"mesh_nodes":7537,"residual_drop":3.0221012253860144,"unconverged_coefficient_spread":null,"wall_seconds":12.083688342},"status":"Reused"},{"case":"machstep-m0.750-a+5.00-b+2.00","stats":{"friction_nonfinite_triangles":0,"iterations":163,"mesh_cells":64394,"mesh_nodes":13783,"residual_drop":3.0396397430086153,"unconverged_coefficient_spread":null,"wall_seconds":19.834149362},"status":"Reused"},{"case":"clean-m0.800-a+10.00-b+0.00","stats":{"friction_nonfinite_triangles":0,"iterations":272,"mesh_cells":31349,"mesh_nodes":7537,"residual_drop":3.0270390362744193,"unconverged_coefficient_spread":null,"wall_seconds":10.553774173},"status":"Reused"},{"case":"sideslip-m0.800-a+10.00-b+2.00","stats":{"friction_nonfinite_triangles":25,"iterations":150,"mesh_cells":64394,"mesh_nodes":13783,"residual_drop":3.005251805326392,"unconverged_coefficient_spread":null,"wall_seconds":18.14057355},"status":"Reused"},{"case":"bodyflap-m0.800-a+10.00-b+0.00-body_flap-20.00","stats":{"friction_nonfinite_triangles":0,"iterations":238,"mesh_cells":31481,"mesh_nodes":7561,"residual_drop":3.026955236747205,"unconverged_coefficient_spread":null,"wall_seconds":4.9518331920000005},"status":"Reused"},{"case":"elevon-m0.800-a+10.00-b+0.00-elevon_left-27.50","stats":{"friction_nonfinite_triangles":0,"iterations":151,"mesh_cells":64882,"mesh_nodes":13860,"residual_drop":3.0281393277318034,"unconverged_coefficient_spread":null,"wall_seconds":44.408463374},"status":"Reused"},{"case":"elevon-m0.800-a+10.00-b+0.00-elevon_left-16.00","stats":{"friction_nonfinite_triangles":0,"iterations":151,"mesh_cells":64756,"mesh_nodes":13842,"residual_drop":3.0042183707474743,"unconverged_coefficient_spread":null,"wall_seconds":24.9209015},"status":"Reused"},{"case":"elevon-m0.800-a+10.00-b+0.00-elevon_left+5.00","stats":{"friction_nonfinite_triangles":0,"iterations":151,"mesh_cells":65128,"mesh_nodes":13907,"residual_drop":3.0118811350407957,"unconverged_coefficient_spread":null,"wall_seconds":19.196038222},"status":"Reused"},{"case":"rudder-m0.800-a+10.00-b+0.00-rudder_left+5.00","stats":{"friction_nonfinite_triangles":0,"iterations":156,"mesh_cells":65700,"mesh_nodes":13994,"residual_drop":3.07709777588749,"unconverged_coefficient_spread":null,"wall_seconds":18.548162802},"status":"Reused"},{"case":"machstep-m0.750-a+10.00-b+0.00","stats":{"friction_nonfinite_triangles":0,"iterations":290,"mesh_cells":31349,"mesh_nodes":7537,"residual_drop":3.030447913817342,"unconverged_coefficient_spread":null,"wall_seconds":12.476938942},"status":"Reused"},{"case":"machstep-m0.750-a+10.00-b+2.00","stats":{"friction_nonfinite_triangles":24,"iterations":158,"mesh_cells":64394,"mesh_nodes":13783,"residual_drop":3.002193852403892,"unconverged_coefficient_spread":null,"wall_seconds":24.975464882},"status":"Reused"},{"case":"clean-m0.800-a+15.00-b+0.00","stats":{"friction_nonfinite_triangles":0,"iterations":272,"mesh_cells":31349,"mesh_nodes":7537,"residual_drop":3.0319136410531047,"unconverged_coefficient_spread":null,"wall_seconds":10.423345148},"status":"Reused"},{"case":"sideslip-m0.800-a+15.00-b+2.00","stats":{"friction_nonfinite_triangles":0,"iterations":152,"mesh_cells":64394,"mesh_nodes":13783,"residual_drop":3.0273463691047846,"unconverged_coefficient_spread":null,"wall_seconds":17.500150532},"status":"Reused"},{"case":"bodyflap-m0.800-a+15.00-b+0.00-body_flap-20.00","stats":{"friction_nonfinite_triangles":0,"iterations":252,"mesh_cells":31481,"mesh_nodes":7561,"residual_drop":3.0325110115288507,"unconverged_coefficient_spread":null,"wall_seconds":12.472049828},"status":"Reused"},{"case":"elevon-m0.800-a+15.00-b+0.00-elevon_left-27.50","stats":{"friction_nonfinite_triangles":0,"iterations":149,"mesh_cells":64882,"mesh_nodes":13860,"residual_drop":3.003933296941643,"unconverged_coefficient_spread":null,"wall_seconds":19.221560138},"status":"Reused"},{"case":"elevon-m0.800-a+15.00-b+0.00-elevon_left-16.00","stats":{"friction_nonfinite_triangles":0,"iterations":154,"mesh_cells":64756,"mesh_nodes":13842,"residual_drop":3.0057321203684877,"unconverged_coefficient_spread":null,"wall_seconds":18.165247785},"status":"Reused"},{"case":"elevon-m0.800-a+15.00-b+0.00-elevon_left+5.00","stats":{"friction_nonfinite_triangles":0,"iterations":149,"mesh_cells":65128,"mesh_nodes":13907,"residual_drop":3.0426787598287137,"unconverged_coefficient_spread":null,"wall_seconds":9.535416265},"status":"Reused"},{"case":"rudder-m0.800-a+15.00-b+0.00-rudder_left+5.00","stats":{"friction_nonfinite_triangles":0,"iterations":154,"mesh_cells":65700,"mesh_nodes":13994,"residual_drop":3.004676596973847,"unconverged_coefficient_spread":null,"wall_seconds":8.012880788},"status":"Reused"},{"case":"machstep-m0.750-a+15.00-b+0.00","stats":{"friction_nonfinite_triangles":0,"iterations":290,"mesh_cells":31349,"mesh_nodes":7537,"residual_drop":3.0494667625509786,"unconverged_coefficient_spread":null,"wall_seconds":4.860707703},"status":"Reused"},{"case":"machstep-m0.750-a+15.00-b+2.00","stats":{"friction_nonfinite_triangles":0,"iterations":160,"mesh_cells":64394,"mesh_nodes":13783,"residual_drop":3.0382663890747934,"unconverged_coefficient_spread":null,"wall_seconds":7.763262222},"status":"Reused"},{"case":"clean-m1.200-a+5.00-b+0.00","stats":{"friction_nonfinite_triangles":0,"iterations":223,"mesh_cells":100503,"mesh_nodes":20328,"residual_drop":3.0162240191981904,"unconverged_coefficient_spread":null,"wall_seconds":13.555621589},"status":"Reused"},{"case":"sideslip-m1.200-a+5.00-b+2.00","stats":{"friction_nonfinite_triangles":0,"iterations":119,"mesh_cells":200657,"mesh_nodes":38254,"residual_drop":3.006358744487084,"unconverged_coefficient_spread":null,"wall_seconds":23.827060021},"status":"Reused"},{"case":"bodyflap-m1.200-a+5.00-b+0.00-body_flap-20.00","stats":{"friction_nonfinite_triangles":0,"iterations":210,"mesh_cells":99349,"mesh_nodes":20106,"residual_drop":2.962988366263785,"unconverged_coefficient_spread":null,"wall_seconds":16.736379683},"status":"Reused"},{"case":"elevon-m1.200-a+5.00-b+0.00-elevon_left-27.50","stats":{"friction_nonfinite_triangles":0,"iterations":127,"mesh_cells":199862,"mesh_nodes":38137,"residual_drop":3.014053096209909,"unconverged_coefficient_spread":null,"wall_seconds":66.463017145},"status":"Reused"},{"case":"elevon-m1.200-a+5.00-b+0.00-elevon_left-16.00","stats":{"friction_nonfinite_triangles":0,"iterations":117,"mesh_cells":199606,"mesh_nodes":38119,"residual_drop":3.03460847893776,"unconverged_coefficient_spread":null,"wall_seconds":29.69835185},"status":"Reused"},{"case":"elevon-m1.200-a+5.00-b+0.00-elevon_left+5.00","stats":{"friction_nonfinite_triangles":0,"iterations":112,"mesh_cells":201707,"mesh_nodes":38432,"residual_drop":3.011761762840411,"unconverged_coefficient_spread":null,"wall_seconds":26.964018453},"status":"Reused"},{"case":"rudder-m1.200-a+5.00-b+0.00-rudder_left+5.00","stats":{"friction_nonfinite_triangles":0,"iterations":117,"mesh_cells":203430,"mesh_nodes":38682,"residual_drop":3.001663836547208,"unconverged_coefficient_spread":null,"wall_seconds":42.927957544},"status":"Reused"},{"case":"machstep-m1.150-a+5.00-b+0.00","stats":{"friction_nonfinite_triangles":0,"iterations":213,"mesh_cells":116013,"mesh_nodes":23168,"residual_drop":3.001670343391198,"unconverged_coefficient_spread":null,"wall_seconds":41.105794398},"status":"Reused"},{"case":"machstep-m1.150-a+5.00-b+2.00","stats":{"friction_nonfinite_triangles":0,"iterations":119,"mesh_cells":225741,"mesh_nodes":43002,"residual_drop":3.070399271345665,"unconverged_coefficient_spread":null,"wall_seconds":49.149402247},"status":"Reused"},{"case":"clean-m1.200-a+10.00-b+0.00","stats":{"friction_nonfinite_triangles":0,"iterations":214,"mesh_cells":100503,"mesh_nodes":20328,"residual_drop":3.0104844054027646,"unconverged_coefficient_spread":null,"wall_seconds":33.00566758},"status":"Reused"},{"case":"sideslip-m1.200-a+10.00-b+2.00","stats":{"friction_nonfinite_triangles":0,"iterations":185,"mesh_cells":200657,"mesh_nodes":38254,"residual_drop":2.7827239667439474,"unconverged_coefficient_spread":null,"wall_seconds":29.817463721},"status":"Reused"},{"case":"bodyflap-m1.200-a+10.00-b+0.00-body_flap-20.00","stats":{"friction_nonfinite_triangles":0,"iterations":211,"mesh_cells":99349,"mesh_nodes":20106,"residual_drop":3.003740355476445,"unconverged_coefficient_spread":null,"wall_seconds":12.867744907},"status":"Reused"},{"case":"elevon-m1.200-a+10.00-b+0.00-elevon_left-27.50","stats":{"friction_nonfinite_triangles":0,"iterations":145,"mesh_cells":199862,"mesh_nodes":38137,"residual_drop":3.00079195749243,"unconverged_coefficient_spread":null,"wall_seconds":21.97508065},"status":"Reused"},{"case":"elevon-m1.200-a+10.00-b+0.00-elevon_left-16.00","stats":{"friction_nonfinite_triangles":0,"iterations":117,"mesh_cells":199606,"mesh_nodes":38119,"residual_drop":3.0102354374250453,"unconverged_coefficient_spread":null,"wall_seconds":37.0035261},"status":"Reused"},{"case":"elevon-m1.200-a+10.00-b+0.00-elevon_left+5.00","stats":{"friction_nonfinite_triangles":0,"iterations":113,"mesh_cells":201707,"mesh_nodes":38432,"residual_drop":3.0202427280277675,"unconverged_coefficient_spread":null,"wall_seconds":56.081354873},"status":"Reused"},{"case":"rudder-m1.200-a+10.00-b+0.00-rudder_left+5.00","stats":{"friction_nonfinite_triangles":0,"iterations":117,"mesh_cells":203430,"mesh_nodes":38682,"residual_drop":3.0217785103162575,"unconverged_coefficient_spread":null,"wall_seconds":41.088936832},"status":"Reused"},{"case":"machstep-m1.150-a+10.00-b+0.00","stats":{"friction_nonfinite_triangles":0,"iterations":205,"mesh_cells":116013,"mesh_nodes":23168,"residual_drop":3.0022553264529033,"unconverged_coefficient_spread":null,"wall_seconds":37.300715943},"status":"Reused"},{"case":"machstep-m1.150-a+10.00-b+2.00","stats":{"friction_nonfinite_triangles":0,"iterations":208,"mesh_cells":225741,"mesh_nodes":43002,"residual_drop":2.88472025397554,"unconverged_coefficient_spread":null,"wall_seconds":59.711832664},"status":"Reused"},{"case":"clean-m1.200-a+15.00-b+0.00","stats":{"friction_nonfinite_triangles":0,"iterations":225,"mesh_cells":100503,"mesh_nodes":20328,"residual_drop":3.0019392701438004,"unconverged_coefficient_spread":null,"wall_seconds":35.291754433},"status":"Reused"},{"case":"sideslip-m1.200-a+15.00-b+2.00","stats":{"friction_nonfinite_triangles":0,"iterations":190,"mesh_cells":200657,"mesh_nodes":38254,"residual_drop":2.672405596171945,"unconverged_coefficient_spread":null,"wall_seconds":77.68624189},"status":"Reused"},{"case":"bodyflap-m1.200-a+15.00-b+0.00-body_flap-20.00","stats":{"friction_nonfinite_triangles":0,"iterations":253,"mesh_cells":99349,"mesh_nodes":20106,"residual_drop":2.751239495222616,"unconverged_coefficient_spread":null,"wall_seconds":19.763171353},"status":"Reused"},{"case":"elevon-m1.200-a+15.00-b+0.00-elevon_left-27.50","stats":{"friction_nonfinite_triangles":0,"iterations":152,"mesh_cells":199862,"mesh_nodes":38137,"residual_drop":3.009982526213886,"unconverged_coefficient_spread":null,"wall_seconds":63.354742277},"status":"Reused"},{"case":"elevon-m1.200-a+15.00-b+0.00-elevon_left-16.00","stats":{"friction_nonfinite_triangles":0,"iterations":179,"mesh_cells":199606,"mesh_nodes":38119,"residual_drop":2.8144985701222405,"unconverged_coefficient_spread":null,"wall_seconds":43.970925363},"status":"Reused"},{"case":"elevon-m1.200-a+15.00-b+0.00-elevon_left+5.00","stats":{"friction_nonfinite_triangles":0,"iterations":188,"mesh_cells":201707,"mesh_nodes":38432,"residual_drop":2.601484169564781,"unconverged_coefficient_spread":null,"wall_seconds":34.332796021},"status":"Reused"},{"case":"rudder-m1.200-a+15.00-b+0.00-rudder_left+5.00","stats":{"friction_nonfinite_triangles":0,"iterations":189,"mesh_cells":203430,"mesh_nodes":38682,"residual_drop":2.5851313215550555,"unconverged_coefficient_spread":null,"wall_seconds":49.938267483},"status":"Reused"},{"case":"machstep-m1.150-a+15.00-b+0.00","stats":{"friction_nonfinite_triangles":0,"iterations":263,"mesh_cells":116013,"mesh_nodes":23168,"residual_drop":2.579507816525883,"unconverged_coefficient_spread":null,"wall_seconds":46.309665875},"status":"Reused"},{"case":"machstep-m1.150-a+15.00-b+2.00","stats":{"friction_nonfinite_triangles":0,"iterations":176,"mesh_cells":225741,"mesh_nodes":43002,"residual_drop":2.7821514188459986,"unconverged_coefficient_spread":null,"wall_seconds":38.734141212},"status":"Reused"},{"case":"clean-m2.000-a+5.00-b+0.00","stats":{"friction_nonfinite_triangles":0,"iterations":199,"mesh_cells":53937,"mesh_nodes":11561,"residual_drop":3.0146745763366947,"unconverged_coefficient_spread":null,"wall_seconds":6.551197715},"status":"Reused"},{"case":"sideslip-m2.000-a+5.00-b+2.00","stats":{"friction_nonfinite_triangles":0,"iterations":113,"mesh_cells":113092,"mesh_nodes":22152,"residual_drop":3.0190271444645833,"unconverged_coefficient_spread":null,"wall_seconds":15.701480188},"status":"Reused"},{"case":"bodyflap-m2.000-a+5.00-b+0.00-body_flap-20.00","stats":{"friction_nonfinite_triangles":0,"iterations":231,"mesh_cells":55769,"mesh_nodes":11871,"residual_drop":2.684780662042512,"unconverged_coefficient_spread":null,"wall_seconds":17.10585255},"status":"Reused"},{"case":"elevon-m2.000-a+5.00-b+0.00-elevon_left-27.50","stats":{"friction_nonfinite_triangles":0,"iterations":961,"mesh_cells":111231,"mesh_nodes":21851,"residual_drop":2.0629563832907034,"unconverged_coefficient_spread":null,"wall_seconds":60.91624595},"status":"Computed"},{"case":"elevon-m2.000-a+5.00-b+0.00-elevon_left-16.00","stats":{"friction_nonfinite_triangles":0,"iterations":104,"mesh_cells":112694,"mesh_nodes":22081,"residual_drop":3.0248211651691173,"unconverged_coefficient_spread":null,"wall_seconds":29.005985122},"status":"Reused"},{"case":"elevon-m2.000-a+5.00-b+0.00-elevon_left+5.00","stats":{"friction_nonfinite_triangles":0,"iterations":115,"mesh_cells":110849,"mesh_nodes":21776,"residual_drop":3.004500678204006,"unconverged_coefficient_spread":null,"wall_seconds":26.672218966},"status":"Reused"},{"case":"rudder-m2.000-a+5.00-b+0.00-rudder_left+5.00","stats":{"friction_nonfinite_triangles":0,"iterations":113,"mesh_cells":112275,"mesh_nodes":22018,"residual_drop":3.0185523346511753,"unconverged_coefficient_spread":null,"wall_seconds":25.626158868},"status":"Reused"},{"case":"machstep-m1.950-a+5.00-b+0.00","stats":{"friction_nonfinite_triangles":0,"iterations":234,"mesh_cells":52422,"mesh_nodes":11332,"residual_drop":2.9600351687481146,"unconverged_coefficient_spread":null,"wall_seconds":6.749475211},"status":"Reused"},{"case":"machstep-m1.950-a+5.00-b+2.00","stats":{"friction_nonfinite_triangles":0,"iterations":106,"mesh_cells":116379,"mesh_nodes":22693,"residual_drop":3.014721362786103,"unconverged_coefficient_spread":null,"wall_seconds":11.926740239},"status":"Reused"},{"case":"clean-m2.000-a+10.00-b+0.00","stats":{"friction_nonfinite_triangles":0,"iterations":241,"mesh_cells":53937,"mesh_nodes":11561,"residual_drop":2.870058864542244,"unconverged_coefficient_spread":null,"wall_seconds":7.106482922},"status":"Reused"},{"case":"sideslip-m2.000-a+10.00-b+2.00","stats":{"friction_nonfinite_triangles":0,"iterations":164,"mesh_cells":113092,"mesh_nodes":22152,"residual_drop":2.915029550160674,"unconverged_coefficient_spread":null,"wall_seconds":14.342412753},"status":"Reused"},{"case":"bodyflap-m2.000-a+10.00-b+0.00-body_flap-20.00","stats":{"friction_nonfinite_triangles":0,"iterations":242,"mesh_cells":55769,"mesh_nodes":11871,"residual_drop":2.6477167247775872,"unconverged_coefficient_spread":null,"wall_seconds":7.87403404},"status":"Reused"},{"case":"elevon-m2.000-a+10.00-b+0.00-elevon_left-27.50","stats":{"friction_nonfinite_triangles":0,"iterations":184,"mesh_cells":111231,"mesh_nodes":21851,"residual_drop":2.361156588272835,"unconverged_coefficient_spread":null,"wall_seconds":74.593565278},"status":"Reused"},{"case":"elevon-m2.000-a+10.00-b+0.00-elevon_left-16.00","stats":{"friction_nonfinite_triangles":0,"iterations":111,"mesh_cells":112694,"mesh_nodes":22081,"residual_drop":3.039968219228827,"unconverged_coefficient_spread":null,"wall_seconds":61.996347478},"status":"Reused"},{"case":"elevon-m2.000-a+10.00-b+0.00-elevon_left+5.00","stats":{"friction_nonfinite_triangles":0,"iterations":149,"mesh_cells":110849,"mesh_nodes":21776,"residual_drop":2.8623409683232883,"unconverged_coefficient_spread":null,"wall_seconds":58.373041782},"status":"Reused"},{"case":"rudder-m2.000-a+10.00-b+0.00-rudder_left+5.00","stats":{"friction_nonfinite_triangles":0,"iterations":163,"mesh_cells":112275,"mesh_nodes":22018,"residual_drop":2.738326513182914,"unconverged_coefficient_spread":null,"wall_seconds":36.28810807},"status":"Reused"},{"case":"machstep-m1.950-a+10.00-b+0.00","stats":{"friction_nonfinite_triangles":0,"iterations":242,"mesh_cells":52422,"mesh_nodes":11332,"residual_drop":2.911352190402034,"unconverged_coefficient_spread":null,"wall_seconds":7.123048781},"status":"Reused"},{"case":"machstep-m1.950-a+10.00-b+2.00","stats":{"friction_nonfinite_triangles":0,"iterations":113,"mesh_cells":116379,"mesh_nodes":22693,"residual_drop":3.0826448004281666,"unconverged_coefficient_spread":null,"wall_seconds":11.487184856},"status":"Reused"},{"case":"clean-m2.000-a+15.00-b+0.00","stats":{"friction_nonfinite_triangles":0,"iterations":250,"mesh_cells":53937,"mesh_nodes":11561,"residual_drop":1.8743432047799533,"unconverged_coefficient_spread":null,"wall_seconds":7.998023921},"status":"Reused"},{"case":"sideslip-m2.000-a+15.00-b+2.00","stats":{"friction_nonfinite_triangles":0,"iterations":176,"mesh_cells":113092,"mesh_nodes":22152,"residual_drop":1.8752792920037369,"unconverged_coefficient_spread":null,"wall_seconds":15.482268544},"status":"Reused"},{"case":"bodyflap-m2.000-a+15.00-b+0.00-body_flap-20.00","stats":{"friction_nonfinite_triangles":0,"iterations":251,"mesh_cells":55769,"mesh_nodes":11871,"residual_drop":1.991257325192304,"unconverged_coefficient_spread":null,"wall_seconds":7.878535509},"status":"Reused"},{"case":"elevon-m2.000-a+15.00-b+0.00-elevon_left-27.50","stats":{"friction_nonfinite_triangles":0,"iterations":168,"mesh_cells":111231,"mesh_nodes":21851,"residual_drop":1.9432603344501935,"unconverged_coefficient_spread":null,"wall_seconds":36.089743963},"status":"Reused"},{"case":"elevon-m2.000-a+15.00-b+0.00-elevon_left-16.00","stats":{"friction_nonfinite_triangles":0,"iterations":162,"mesh_cells":112694,"mesh_nodes":22081,"residual_drop":1.9922372342614487,"unconverged_coefficient_spread":null,"wall_seconds":43.300088931},"status":"Reused"},{"case":"elevon-m2.000-a+15.00-b+0.00-elevon_left+5.00","stats":{"friction_nonfinite_triangles":0,"iterations":162,"mesh_cells":110849,"mesh_nodes":21776,"residual_drop":2.009014355618253,"unconverged_coefficient_spread":null,"wall_seconds":41.592811149},"status":"Reused"},{"case":"rudder-m2.000-a+15.00-b+0.00-rudder_left+5.00","stats":{"friction_nonfinite_triangles":0,"iterations":1000,"mesh_cells":112275,"mesh_nodes":22018,"residual_drop":1.3680416027215485,"unconverged_coefficient_spread":0.0004905136725310566,"wall_seconds":71.943576121},"status":"Reused"},{"case":"machstep-m1.950-a+15.00-b+0.00","stats":{"friction_nonfinite_triangles":0,"iterations":251,"mesh_cells":52422,"mesh_nodes":11332,"residual_drop":2.118834976128519,"unconverged_coefficient_spread":null,"wall_seconds":6.66122461},"status":"Reused"},{"case":"machstep-m1.950-a+15.00-b+2.00","stats":{"friction_nonfinite_triangles":0,"iterations":162,"mesh_cells":116379,"mesh_nodes":22693,"residual_drop":2.0754056682083872,"unconverged_coefficient_spread":null,"wall_seconds":12.082539452},"status":"Reused"}],"level":"coarse"},"plan":"# The thesis's simulation plan for HORUS-2B (Annega, Table 5.1, nominal\n# conditions of Table 7.1, altitude variation of Table 7.2), made rectilinear\n# for the coefficient table: sideslip cases are run at every angle of attack\n# (the thesis ran them at alpha = 10 deg only) and -beta follows from the\n# vehicle's mirror symmetry.\nname = \"horus-2b-thesis\"\n\n[vehicle]\ngeometry = \"builtin:horus-2b\"\n# horus-2b.md, entry configuration.\nmass = 26029.2\nixx = 119180.0\niyy = 769210.0\nizz = 805450.0\n# Mesh frame (x aft of the nose tip, y right, z up), m. Thesis 7.3.3: 61 % of\n# 23 m (14.03 m) and 56 % of 25 m (14.0 m) behind the nose.\ncenters_of_mass = [[14.0, 0.0, 0.0], [14.03, 0.0, 0.0]]\n\n[reference]\ns_ref = 110.0\nb_ref = 13.0\nc_ref = 23.0\nmoment_reference = [14.0, 0.0, 0.0]\n\n# Table 7.1; US76 supplies the free stream. Trim elevons from thesis Table 5.1.\n[[conditions]]\nmach = 0.8\naltitude = 5000.0\nelevon_trim_deg = -16.0\n\n[[conditions]]\nmach = 1.2\naltitude = 12000.0\nelevon_trim_deg = -27.5\n\n[[conditions]]\nmach = 2.0\naltitude = 20000.0\nextra_altitudes = [19000.0]\nelevon_trim_deg = -16.0\n\n[sweep]\nalpha_deg = [5.0, 10.0, 15.0]\nalpha_reference_deg = 10.0\nbeta_deg = [0.0, 2.0]\nbody_flap_deg = [0.0, -20.0]\nelevon_deg = [0.0, 5.0]\nrudder_deg = [0.0, 5.0]\n# Backward Mach step for the Mach derivatives (thesis 5.6: 0.05).\nmach_step = 0.05\n\n[mesh]\nlevel = \"coarse\"\n\n# Thesis Table 7.1: adiabatic wall (T_aw).\n[boundary_layer]\nwall_temperature = { model = \"adiabatic\" }\n\n# Engineering convergence for the sweep: 3 orders of residual drop, or\n# C_L, C_D and C_m steady to 1e-4 over 50 iterations (1 % of the C_m change\n# over the 5 deg alpha step), at most 1000 iterations.\n[solver.convergence]\nresidual_drop_orders = 3.0\ncoefficient_window = 50\ncoefficient_tolerance = 1e-4\nmin_iterations = 100\nmax_iterations = 1000\n","run_time_s":60.920381133,"solver_settings":{"boundary_layer":{"attachment_lines":{"enabled":true,"max_anisotropy":0.5,"min_convergence":0.5,"stagnation_exclusion_epsilons":3.0},"epsilon_edge_lengths":3.0,"epsilon_m":null,"laminar_friction":"blasius_eckert","max_steps":20000,"metric":"hamilton","prandtl":0.71,"stagnation":"auto","stagnation_speed_fraction":0.05,"step_fraction":0.5,"sutherland_b":1.458e-6,"sutherland_s_k":110.4,"transition":{"model":"wazzan","shape_factor":2.5916},"turbulent_friction":"van_driest_i_i","turbulent_max_iterations":100,"turbulent_n_floor":4.0,"turbulent_n_table":null,"turbulent_tolerance":1e-7,"wall_temperature":{"model":"adiabatic"}},"case":{"alpha_deg":0.0,"altitudes":[],"beta_deg":0.0,"condition":0,"deflections_deg":{},"mach":0.0,"purpose":"clean","symmetry":"half"},"euler":{"cfl":{"backoff":0.3,"growth":1.15,"initial":2.0,"max":200.0,"min":0.05},"convergence":{"coefficient_tolerance":0.0001,"coefficient_window":50,"max_iterations":1000,"min_iterations":100,"residual_drop_orders":3.0},"first_order_drop_orders":2.0,"first_order_iterations":100,"flux":{"entropy_fix":0.1,"kind":"roe"},"freeze_limiter_drop_orders":3.0,"limiter":{"k":0.05,"kind":"venkatakrishnan"},"max_relative_change":0.2,"reference":{"area":110.0,"lateral_length":13.0,"moment_point":[14.0,0.0,0.0],"pitch_length":23.0},"second_order":true,"threads":null,"time":{"dissipation_factor":1.2,"kind":"implicit","sweeps":4}},"geometry":"builtin:horus-2b","level":"coarse","version":"aero-host 0.1.0 chain 1"}},"table":{"b_ref_m":13.0,"c_ref_m":23.0,"created":"2026-12-13","generator":"aero-host 0.1.0 chain 1","input_hash":"de48add5396324385c27686f943529778cb6c746d284a5f55c3e86f017e0e0aa","moment_reference_m":[14.0,0.0,0.0],"note":"plan horus-2b-thesis; 81 cases, 0 failed","s_ref_m2":110.0}}
+<!--  provenance: {"export":{"code_version":"aero-host 0.1.0 chain 1","mesh_statistics":{"cases":[{"case":"clean-m0.800-a+5.00-b+0.00","stats":{"friction_nonfinite_triangles":0,"iterations":276,"mesh_cells":31349,"mesh_nodes":7537,"residual_drop":3.0159421000982145,"unconverged_coefficient_spread":null,"wall_seconds":6.940406308},"status":"Reused"},{"case":"cleanfull-m0.800-a+5.00-b+0.00","stats":{"friction_nonfinite_triangles":0,"iterations":157,"mesh_cells":64394,"mesh_nodes":13783,"residual_drop":3.051414008132706,"unconverged_coefficient_spread":null,"wall_seconds":22.448550777},"status":"Computed"},{"case":"sideslip-m0.800-a+5.00-b+2.00","stats":{"friction_nonfinite_triangles":0,"iterations":156,"mesh_cells":64394,"mesh_nodes":13783,"residual_drop":3.01607993367043,"unconverged_coefficient_spread":null,"wall_seconds":10.964366505},"status":"Reused"},{"case":"bodyflap-m0.800-a+5.00-b+0.00-body_flap-20.00","stats":{"friction_nonfinite_triangles":0,"iterations":254,"mesh_cells":31481,"mesh_nodes":7561,"residual_drop":3.0013323053118257,"unconverged_coefficient_spread":null,"wall_seconds":8.874583823},"status":"Reused"},{"case":"elevon-m0.800-a+5.00-b+0.00-elevon_left-27.50","stats":{"friction_nonfinite_triangles":0,"iterations":157,"mesh_cells":64882,"mesh_nodes":13860,"residual_drop":3.0147130886389206,"unconverged_coefficient_spread":null,"wall_seconds":30.553335808},"status":"Reused"},{"case":"elevon-m0.800-a+5.00-b+0.00-elevon_left-16.00","stats":{"friction_nonfinite_triangles":0,"iterations":157,"mesh_cells":64756,"mesh_nodes":13842,"residual_drop":3.024897319252658,"unconverged_coefficient_spread":null,"wall_seconds":21.726699129},"status":"Reused"},{"case":"elevon-m0.800-a+5.00-b+0.00-elevon_left+5.00","stats":{"friction_nonfinite_triangles":0,"iterations":152,"mesh_cells":65128,"mesh_nodes":13907,"residual_drop":3.000960948584556,"unconverged_coefficient_spread":null,"wall_seconds":16.210075274},"status":"Reused"},{"case":"rudder-m0.800-a+5.00-b+0.00-rudder_left+5.00","stats":{"friction_nonfinite_triangles":98,"iterations":154,"mesh_cells":65700,"mesh_nodes":13994,"residual_drop":3.012146713891049,"unconverged_coefficient_spread":null,"wall_seconds":24.817135559},"status":"Reused"},{"case":"machstep-m0.750-a+5.00-b+0.00","stats":{"friction_nonfinite_triangles":0,"iterations":295,"mesh_cells":31349,"mesh_nodes":7537,"residual_drop":3.0221012253860144,"unconverged_coefficient_spread":null,"wall_seconds":12.083688342},"status":"Reused"},{"case":"clean-m0.800-a+10.00-b+0.00","stats":{"friction_nonfinite_triangles":0,"iterations":272,"mesh_cells":31349,"mesh_nodes":7537,"residual_drop":3.0270390362744193,"unconverged_coefficient_spread":null,"wall_seconds":10.553774173},"status":"Reused"},{"case":"cleanfull-m0.800-a+10.00-b+0.00","stats":{"friction_nonfinite_triangles":0,"iterations":150,"mesh_cells":64394,"mesh_nodes":13783,"residual_drop":3.0081938517285014,"unconverged_coefficient_spread":null,"wall_seconds":24.643684257},"status":"Computed"},{"case":"sideslip-m0.800-a+10.00-b+2.00","stats":{"friction_nonfinite_triangles":25,"iterations":150,"mesh_cells":64394,"mesh_nodes":13783,"residual_drop":3.005251805326392,"unconverged_coefficient_spread":null,"wall_seconds":18.14057355},"status":"Reused"},{"case":"bodyflap-m0.800-a+10.00-b+0.00-body_flap-20.00","stats":{"friction_nonfinite_triangles":0,"iterations":238,"mesh_cells":31481,"mesh_nodes":7561,"residual_drop":3.026955236747205,"unconverged_coefficient_spread":null,"wall_seconds":4.9518331920000005},"status":"Reused"},{"case":"elevon-m0.800-a+10.00-b+0.00-elevon_left-27.50","stats":{"friction_nonfinite_triangles":0,"iterations":151,"mesh_cells":64882,"mesh_nodes":13860,"residual_drop":3.0281393277318034,"unconverged_coefficient_spread":null,"wall_seconds":44.408463374},"status":"Reused"},{"case":"elevon-m0.800-a+10.00-b+0.00-elevon_left-16.00","stats":{"friction_nonfinite_triangles":0,"iterations":151,"mesh_cells":64756,"mesh_nodes":13842,"residual_drop":3.0042183707474743,"unconverged_coefficient_spread":null,"wall_seconds":24.9209015},"status":"Reused"},{"case":"elevon-m0.800-a+10.00-b+0.00-elevon_left+5.00","stats":{"friction_nonfinite_triangles":0,"iterations":151,"mesh_cells":65128,"mesh_nodes":13907,"residual_drop":3.0118811350407957,"unconverged_coefficient_spread":null,"wall_seconds":19.196038222},"status":"Reused"},{"case":"rudder-m0.800-a+10.00-b+0.00-rudder_left+5.00","stats":{"friction_nonfinite_triangles":0,"iterations":156,"mesh_cells":65700,"mesh_nodes":13994,"residual_drop":3.07709777588749,"unconverged_coefficient_spread":null,"wall_seconds":18.548162802},"status":"Reused"},{"case":"machstep-m0.750-a+10.00-b+0.00","stats":{"friction_nonfinite_triangles":0,"iterations":290,"mesh_cells":31349,"mesh_nodes":7537,"residual_drop":3.030447913817342,"unconverged_coefficient_spread":null,"wall_seconds":12.476938942},"status":"Reused"},{"case":"clean-m0.800-a+15.00-b+0.00","stats":{"friction_nonfinite_triangles":0,"iterations":272,"mesh_cells":31349,"mesh_nodes":7537,"residual_drop":3.0319136410531047,"unconverged_coefficient_spread":null,"wall_seconds":10.423345148},"status":"Reused"},{"case":"cleanfull-m0.800-a+15.00-b+0.00","stats":{"friction_nonfinite_triangles":0,"iterations":149,"mesh_cells":64394,"mesh_nodes":13783,"residual_drop":3.010352916589254,"unconverged_coefficient_spread":null,"wall_seconds":26.830650676},"status":"Computed"},{"case":"sideslip-m0.800-a+15.00-b+2.00","stats":{"friction_nonfinite_triangles":0,"iterations":152,"mesh_cells":64394,"mesh_nodes":13783,"residual_drop":3.0273463691047846,"unconverged_coefficient_spread":null,"wall_seconds":17.500150532},"status":"Reused"},{"case":"bodyflap-m0.800-a+15.00-b+0.00-body_flap-20.00","stats":{"friction_nonfinite_triangles":0,"iterations":252,"mesh_cells":31481,"mesh_nodes":7561,"residual_drop":3.0325110115288507,"unconverged_coefficient_spread":null,"wall_seconds":12.472049828},"status":"Reused"},{"case":"elevon-m0.800-a+15.00-b+0.00-elevon_left-27.50","stats":{"friction_nonfinite_triangles":0,"iterations":149,"mesh_cells":64882,"mesh_nodes":13860,"residual_drop":3.003933296941643,"unconverged_coefficient_spread":null,"wall_seconds":19.221560138},"status":"Reused"},{"case":"elevon-m0.800-a+15.00-b+0.00-elevon_left-16.00","stats":{"friction_nonfinite_triangles":0,"iterations":154,"mesh_cells":64756,"mesh_nodes":13842,"residual_drop":3.0057321203684877,"unconverged_coefficient_spread":null,"wall_seconds":18.165247785},"status":"Reused"},{"case":"elevon-m0.800-a+15.00-b+0.00-elevon_left+5.00","stats":{"friction_nonfinite_triangles":0,"iterations":149,"mesh_cells":65128,"mesh_nodes":13907,"residual_drop":3.0426787598287137,"unconverged_coefficient_spread":null,"wall_seconds":9.535416265},"status":"Reused"},{"case":"rudder-m0.800-a+15.00-b+0.00-rudder_left+5.00","stats":{"friction_nonfinite_triangles":0,"iterations":154,"mesh_cells":65700,"mesh_nodes":13994,"residual_drop":3.004676596973847,"unconverged_coefficient_spread":null,"wall_seconds":8.012880788},"status":"Reused"},{"case":"machstep-m0.750-a+15.00-b+0.00","stats":{"friction_nonfinite_triangles":0,"iterations":290,"mesh_cells":31349,"mesh_nodes":7537,"residual_drop":3.0494667625509786,"unconverged_coefficient_spread":null,"wall_seconds":4.860707703},"status":"Reused"},{"case":"clean-m1.200-a+5.00-b+0.00","stats":{"friction_nonfinite_triangles":0,"iterations":223,"mesh_cells":100503,"mesh_nodes":20328,"residual_drop":3.0162240191981904,"unconverged_coefficient_spread":null,"wall_seconds":13.555621589},"status":"Reused"},{"case":"cleanfull-m1.200-a+5.00-b+0.00","stats":{"friction_nonfinite_triangles":0,"iterations":120,"mesh_cells":200657,"mesh_nodes":38254,"residual_drop":3.0455248001208934,"unconverged_coefficient_spread":null,"wall_seconds":84.267079078},"status":"Computed"},{"case":"sideslip-m1.200-a+5.00-b+2.00","stats":{"friction_nonfinite_triangles":0,"iterations":119,"mesh_cells":200657,"mesh_nodes":38254,"residual_drop":3.006358744487084,"unconverged_coefficient_spread":null,"wall_seconds":23.827060021},"status":"Reused"},{"case":"bodyflap-m1.200-a+5.00-b+0.00-body_flap-20.00","stats":{"friction_nonfinite_triangles":0,"iterations":210,"mesh_cells":99349,"mesh_nodes":20106,"residual_drop":2.962988366263785,"unconverged_coefficient_spread":null,"wall_seconds":16.736379683},"status":"Reused"},{"case":"elevon-m1.200-a+5.00-b+0.00-elevon_left-27.50","stats":{"friction_nonfinite_triangles":0,"iterations":127,"mesh_cells":199862,"mesh_nodes":38137,"residual_drop":3.014053096209909,"unconverged_coefficient_spread":null,"wall_seconds":66.463017145},"status":"Reused"},{"case":"elevon-m1.200-a+5.00-b+0.00-elevon_left-16.00","stats":{"friction_nonfinite_triangles":0,"iterations":117,"mesh_cells":199606,"mesh_nodes":38119,"residual_drop":3.03460847893776,"unconverged_coefficient_spread":null,"wall_seconds":29.69835185},"status":"Reused"},{"case":"elevon-m1.200-a+5.00-b+0.00-elevon_left+5.00","stats":{"friction_nonfinite_triangles":0,"iterations":112,"mesh_cells":201707,"mesh_nodes":38432,"residual_drop":3.011761762840411,"unconverged_coefficient_spread":null,"wall_seconds":26.964018453},"status":"Reused"},{"case":"rudder-m1.200-a+5.00-b+0.00-rudder_left+5.00","stats":{"friction_nonfinite_triangles":0,"iterations":117,"mesh_cells":203430,"mesh_nodes":38682,"residual_drop":3.001663836547208,"unconverged_coefficient_spread":null,"wall_seconds":42.927957544},"status":"Reused"},{"case":"machstep-m1.150-a+5.00-b+0.00","stats":{"friction_nonfinite_triangles":0,"iterations":213,"mesh_cells":116013,"mesh_nodes":23168,"residual_drop":3.001670343391198,"unconverged_coefficient_spread":null,"wall_seconds":41.105794398},"status":"Reused"},{"case":"clean-m1.200-a+10.00-b+0.00","stats":{"friction_nonfinite_triangles":0,"iterations":214,"mesh_cells":100503,"mesh_nodes":20328,"residual_drop":3.0104844054027646,"unconverged_coefficient_spread":null,"wall_seconds":33.00566758},"status":"Reused"},{"case":"cleanfull-m1.200-a+10.00-b+0.00","stats":{"friction_nonfinite_triangles":0,"iterations":202,"mesh_cells":200657,"mesh_nodes":38254,"residual_drop":2.776047680479618,"unconverged_coefficient_spread":null,"wall_seconds":124.584382304},"status":"Computed"},{"case":"sideslip-m1.200-a+10.00-b+2.00","stats":{"friction_nonfinite_triangles":0,"iterations":185,"mesh_cells":200657,"mesh_nodes":38254,"residual_drop":2.7827239667439474,"unconverged_coefficient_spread":null,"wall_seconds":29.817463721},"status":"Reused"},{"case":"bodyflap-m1.200-a+10.00-b+0.00-body_flap-20.00","stats":{"friction_nonfinite_triangles":0,"iterations":211,"mesh_cells":99349,"mesh_nodes":20106,"residual_drop":3.003740355476445,"unconverged_coefficient_spread":null,"wall_seconds":12.867744907},"status":"Reused"},{"case":"elevon-m1.200-a+10.00-b+0.00-elevon_left-27.50","stats":{"friction_nonfinite_triangles":0,"iterations":145,"mesh_cells":199862,"mesh_nodes":38137,"residual_drop":3.00079195749243,"unconverged_coefficient_spread":null,"wall_seconds":21.97508065},"status":"Reused"},{"case":"elevon-m1.200-a+10.00-b+0.00-elevon_left-16.00","stats":{"friction_nonfinite_triangles":0,"iterations":117,"mesh_cells":199606,"mesh_nodes":38119,"residual_drop":3.0102354374250453,"unconverged_coefficient_spread":null,"wall_seconds":37.0035261},"status":"Reused"},{"case":"elevon-m1.200-a+10.00-b+0.00-elevon_left+5.00","stats":{"friction_nonfinite_triangles":0,"iterations":113,"mesh_cells":201707,"mesh_nodes":38432,"residual_drop":3.0202427280277675,"unconverged_coefficient_spread":null,"wall_seconds":56.081354873},"status":"Reused"},{"case":"rudder-m1.200-a+10.00-b+0.00-rudder_left+5.00","stats":{"friction_nonfinite_triangles":0,"iterations":117,"mesh_cells":203430,"mesh_nodes":38682,"residual_drop":3.0217785103162575,"unconverged_coefficient_spread":null,"wall_seconds":41.088936832},"status":"Reused"},{"case":"machstep-m1.150-a+10.00-b+0.00","stats":{"friction_nonfinite_triangles":0,"iterations":205,"mesh_cells":116013,"mesh_nodes":23168,"residual_drop":3.0022553264529033,"unconverged_coefficient_spread":null,"wall_seconds":37.300715943},"status":"Reused"},{"case":"clean-m1.200-a+15.00-b+0.00","stats":{"friction_nonfinite_triangles":0,"iterations":225,"mesh_cells":100503,"mesh_nodes":20328,"residual_drop":3.0019392701438004,"unconverged_coefficient_spread":null,"wall_seconds":35.291754433},"status":"Reused"},{"case":"cleanfull-m1.200-a+15.00-b+0.00","stats":{"friction_nonfinite_triangles":0,"iterations":190,"mesh_cells":200657,"mesh_nodes":38254,"residual_drop":2.8033801971879293,"unconverged_coefficient_spread":null,"wall_seconds":101.085457799},"status":"Computed"},{"case":"sideslip-m1.200-a+15.00-b+2.00","stats":{"friction_nonfinite_triangles":0,"iterations":190,"mesh_cells":200657,"mesh_nodes":38254,"residual_drop":2.672405596171945,"unconverged_coefficient_spread":null,"wall_seconds":77.68624189},"status":"Reused"},{"case":"bodyflap-m1.200-a+15.00-b+0.00-body_flap-20.00","stats":{"friction_nonfinite_triangles":0,"iterations":253,"mesh_cells":99349,"mesh_nodes":20106,"residual_drop":2.751239495222616,"unconverged_coefficient_spread":null,"wall_seconds":19.763171353},"status":"Reused"},{"case":"elevon-m1.200-a+15.00-b+0.00-elevon_left-27.50","stats":{"friction_nonfinite_triangles":0,"iterations":152,"mesh_cells":199862,"mesh_nodes":38137,"residual_drop":3.009982526213886,"unconverged_coefficient_spread":null,"wall_seconds":63.354742277},"status":"Reused"},{"case":"elevon-m1.200-a+15.00-b+0.00-elevon_left-16.00","stats":{"friction_nonfinite_triangles":0,"iterations":179,"mesh_cells":199606,"mesh_nodes":38119,"residual_drop":2.8144985701222405,"unconverged_coefficient_spread":null,"wall_seconds":43.970925363},"status":"Reused"},{"case":"elevon-m1.200-a+15.00-b+0.00-elevon_left+5.00","stats":{"friction_nonfinite_triangles":0,"iterations":188,"mesh_cells":201707,"mesh_nodes":38432,"residual_drop":2.601484169564781,"unconverged_coefficient_spread":null,"wall_seconds":34.332796021},"status":"Reused"},{"case":"rudder-m1.200-a+15.00-b+0.00-rudder_left+5.00","stats":{"friction_nonfinite_triangles":0,"iterations":189,"mesh_cells":203430,"mesh_nodes":38682,"residual_drop":2.5851313215550555,"unconverged_coefficient_spread":null,"wall_seconds":49.938267483},"status":"Reused"},{"case":"machstep-m1.150-a+15.00-b+0.00","stats":{"friction_nonfinite_triangles":0,"iterations":263,"mesh_cells":116013,"mesh_nodes":23168,"residual_drop":2.579507816525883,"unconverged_coefficient_spread":null,"wall_seconds":46.309665875},"status":"Reused"},{"case":"clean-m2.000-a+5.00-b+0.00","stats":{"friction_nonfinite_triangles":0,"iterations":199,"mesh_cells":53937,"mesh_nodes":11561,"residual_drop":3.0146745763366947,"unconverged_coefficient_spread":null,"wall_seconds":6.551197715},"status":"Reused"},{"case":"cleanfull-m2.000-a+5.00-b+0.00","stats":{"friction_nonfinite_triangles":0,"iterations":115,"mesh_cells":113092,"mesh_nodes":22152,"residual_drop":3.03516468098549,"unconverged_coefficient_spread":null,"wall_seconds":103.231347996},"status":"Computed"},{"case":"sideslip-m2.000-a+5.00-b+2.00","stats":{"friction_nonfinite_triangles":0,"iterations":113,"mesh_cells":113092,"mesh_nodes":22152,"residual_drop":3.0190271444645833,"unconverged_coefficient_spread":null,"wall_seconds":15.701480188},"status":"Reused"},{"case":"bodyflap-m2.000-a+5.00-b+0.00-body_flap-20.00","stats":{"friction_nonfinite_triangles":0,"iterations":231,"mesh_cells":55769,"mesh_nodes":11871,"residual_drop":2.684780662042512,"unconverged_coefficient_spread":null,"wall_seconds":17.10585255},"status":"Reused"},{"case":"elevon-m2.000-a+5.00-b+0.00-elevon_left-27.50","stats":{"friction_nonfinite_triangles":0,"iterations":961,"mesh_cells":111231,"mesh_nodes":21851,"residual_drop":2.0629563832907034,"unconverged_coefficient_spread":null,"wall_seconds":60.91624595},"status":"Reused"},{"case":"elevon-m2.000-a+5.00-b+0.00-elevon_left-16.00","stats":{"friction_nonfinite_triangles":0,"iterations":104,"mesh_cells":112694,"mesh_nodes":22081,"residual_drop":3.0248211651691173,"unconverged_coefficient_spread":null,"wall_seconds":29.005985122},"status":"Reused"},{"case":"elevon-m2.000-a+5.00-b+0.00-elevon_left+5.00","stats":{"friction_nonfinite_triangles":0,"iterations":115,"mesh_cells":110849,"mesh_nodes":21776,"residual_drop":3.004500678204006,"unconverged_coefficient_spread":null,"wall_seconds":26.672218966},"status":"Reused"},{"case":"rudder-m2.000-a+5.00-b+0.00-rudder_left+5.00","stats":{"friction_nonfinite_triangles":0,"iterations":113,"mesh_cells":112275,"mesh_nodes":22018,"residual_drop":3.0185523346511753,"unconverged_coefficient_spread":null,"wall_seconds":25.626158868},"status":"Reused"},{"case":"machstep-m1.950-a+5.00-b+0.00","stats":{"friction_nonfinite_triangles":0,"iterations":234,"mesh_cells":52422,"mesh_nodes":11332,"residual_drop":2.9600351687481146,"unconverged_coefficient_spread":null,"wall_seconds":6.749475211},"status":"Reused"},{"case":"clean-m2.000-a+10.00-b+0.00","stats":{"friction_nonfinite_triangles":0,"iterations":241,"mesh_cells":53937,"mesh_nodes":11561,"residual_drop":2.870058864542244,"unconverged_coefficient_spread":null,"wall_seconds":7.106482922},"status":"Reused"},{"case":"cleanfull-m2.000-a+10.00-b+0.00","stats":{"friction_nonfinite_triangles":0,"iterations":1000,"mesh_cells":113092,"mesh_nodes":22152,"residual_drop":2.6615714292923474,"unconverged_coefficient_spread":0.00015942667733798155,"wall_seconds":375.949669702},"status":"Computed"},{"case":"sideslip-m2.000-a+10.00-b+2.00","stats":{"friction_nonfinite_triangles":0,"iterations":164,"mesh_cells":113092,"mesh_nodes":22152,"residual_drop":2.915029550160674,"unconverged_coefficient_spread":null,"wall_seconds":14.342412753},"status":"Reused"},{"case":"bodyflap-m2.000-a+10.00-b+0.00-body_flap-20.00","stats":{"friction_nonfinite_triangles":0,"iterations":242,"mesh_cells":55769,"mesh_nodes":11871,"residual_drop":2.6477167247775872,"unconverged_coefficient_spread":null,"wall_seconds":7.87403404},"status":"Reused"},{"case":"elevon-m2.000-a+10.00-b+0.00-elevon_left-27.50","stats":{"friction_nonfinite_triangles":0,"iterations":184,"mesh_cells":111231,"mesh_nodes":21851,"residual_drop":2.361156588272835,"unconverged_coefficient_spread":null,"wall_seconds":74.593565278},"status":"Reused"},{"case":"elevon-m2.000-a+10.00-b+0.00-elevon_left-16.00","stats":{"friction_nonfinite_triangles":0,"iterations":111,"mesh_cells":112694,"mesh_nodes":22081,"residual_drop":3.039968219228827,"unconverged_coefficient_spread":null,"wall_seconds":61.996347478},"status":"Reused"},{"case":"elevon-m2.000-a+10.00-b+0.00-elevon_left+5.00","stats":{"friction_nonfinite_triangles":0,"iterations":149,"mesh_cells":110849,"mesh_nodes":21776,"residual_drop":2.8623409683232883,"unconverged_coefficient_spread":null,"wall_seconds":58.373041782},"status":"Reused"},{"case":"rudder-m2.000-a+10.00-b+0.00-rudder_left+5.00","stats":{"friction_nonfinite_triangles":0,"iterations":163,"mesh_cells":112275,"mesh_nodes":22018,"residual_drop":2.738326513182914,"unconverged_coefficient_spread":null,"wall_seconds":36.28810807},"status":"Reused"},{"case":"machstep-m1.950-a+10.00-b+0.00","stats":{"friction_nonfinite_triangles":0,"iterations":242,"mesh_cells":52422,"mesh_nodes":11332,"residual_drop":2.911352190402034,"unconverged_coefficient_spread":null,"wall_seconds":7.123048781},"status":"Reused"},{"case":"clean-m2.000-a+15.00-b+0.00","stats":{"friction_nonfinite_triangles":0,"iterations":250,"mesh_cells":53937,"mesh_nodes":11561,"residual_drop":1.8743432047799533,"unconverged_coefficient_spread":null,"wall_seconds":7.998023921},"status":"Reused"},{"case":"cleanfull-m2.000-a+15.00-b+0.00","stats":{"friction_nonfinite_triangles":0,"iterations":159,"mesh_cells":113092,"mesh_nodes":22152,"residual_drop":1.9788812028676503,"unconverged_coefficient_spread":null,"wall_seconds":167.326104987},"status":"Computed"},{"case":"sideslip-m2.000-a+15.00-b+2.00","stats":{"friction_nonfinite_triangles":0,"iterations":176,"mesh_cells":113092,"mesh_nodes":22152,"residual_drop":1.8752792920037369,"unconverged_coefficient_spread":null,"wall_seconds":15.482268544},"status":"Reused"},{"case":"bodyflap-m2.000-a+15.00-b+0.00-body_flap-20.00","stats":{"friction_nonfinite_triangles":0,"iterations":251,"mesh_cells":55769,"mesh_nodes":11871,"residual_drop":1.991257325192304,"unconverged_coefficient_spread":null,"wall_seconds":7.878535509},"status":"Reused"},{"case":"elevon-m2.000-a+15.00-b+0.00-elevon_left-27.50","stats":{"friction_nonfinite_triangles":0,"iterations":168,"mesh_cells":111231,"mesh_nodes":21851,"residual_drop":1.9432603344501935,"unconverged_coefficient_spread":null,"wall_seconds":36.089743963},"status":"Reused"},{"case":"elevon-m2.000-a+15.00-b+0.00-elevon_left-16.00","stats":{"friction_nonfinite_triangles":0,"iterations":162,"mesh_cells":112694,"mesh_nodes":22081,"residual_drop":1.9922372342614487,"unconverged_coefficient_spread":null,"wall_seconds":43.300088931},"status":"Reused"},{"case":"elevon-m2.000-a+15.00-b+0.00-elevon_left+5.00","stats":{"friction_nonfinite_triangles":0,"iterations":162,"mesh_cells":110849,"mesh_nodes":21776,"residual_drop":2.009014355618253,"unconverged_coefficient_spread":null,"wall_seconds":41.592811149},"status":"Reused"},{"case":"rudder-m2.000-a+15.00-b+0.00-rudder_left+5.00","stats":{"friction_nonfinite_triangles":0,"iterations":1000,"mesh_cells":112275,"mesh_nodes":22018,"residual_drop":1.3680416027215485,"unconverged_coefficient_spread":0.0004905136725310566,"wall_seconds":71.943576121},"status":"Reused"},{"case":"machstep-m1.950-a+15.00-b+0.00","stats":{"friction_nonfinite_triangles":0,"iterations":251,"mesh_cells":52422,"mesh_nodes":11332,"residual_drop":2.118834976128519,"unconverged_coefficient_spread":null,"wall_seconds":6.66122461},"status":"Reused"}],"level":"coarse"},"plan":"# The thesis's simulation plan for HORUS-2B (Annega, Table 5.1, nominal\n# conditions of Table 7.1, altitude variation of Table 7.2), made rectilinear\n# for the coefficient table: sideslip cases are run at every angle of attack\n# (the thesis ran them at alpha = 10 deg only) and -beta follows from the\n# vehicle's mirror symmetry.\nname = \"horus-2b-thesis\"\n\n[vehicle]\ngeometry = \"builtin:horus-2b\"\n# horus-2b.md, entry configuration.\nmass = 26029.2\nixx = 119180.0\niyy = 769210.0\nizz = 805450.0\n# Mesh frame (x aft of the nose tip, y right, z up), m. Thesis 7.3.3: 61 % of\n# 23 m (14.03 m) and 56 % of 25 m (14.0 m) behind the nose.\ncenters_of_mass = [[14.0, 0.0, 0.0], [14.03, 0.0, 0.0]]\n\n[reference]\ns_ref = 110.0\nb_ref = 13.0\nc_ref = 23.0\nmoment_reference = [14.0, 0.0, 0.0]\n\n# Table 7.1; US76 supplies the free stream. Trim elevons from thesis Table 5.1.\n[[conditions]]\nmach = 0.8\naltitude = 5000.0\nelevon_trim_deg = -16.0\n\n[[conditions]]\nmach = 1.2\naltitude = 12000.0\nelevon_trim_deg = -27.5\n\n[[conditions]]\nmach = 2.0\naltitude = 20000.0\nextra_altitudes = [19000.0]\nelevon_trim_deg = -16.0\n\n[sweep]\nalpha_deg = [5.0, 10.0, 15.0]\nalpha_reference_deg = 10.0\nbeta_deg = [0.0, 2.0]\nbody_flap_deg = [0.0, -20.0]\nelevon_deg = [0.0, 5.0]\nrudder_deg = [0.0, 5.0]\n# Backward Mach step for the Mach derivatives (thesis 5.6: 0.05).\nmach_step = 0.05\n\n[mesh]\nlevel = \"coarse\"\n\n# Thesis Table 7.1: adiabatic wall (T_aw).\n[boundary_layer]\nwall_temperature = { model = \"adiabatic\" }\n\n# Engineering convergence for the sweep: 3 orders of residual drop, or\n# C_L, C_D and C_m steady to 1e-4 over 50 iterations (1 % of the C_m change\n# over the 5 deg alpha step), at most 1000 iterations.\n[solver.convergence]\nresidual_drop_orders = 3.0\ncoefficient_window = 50\ncoefficient_tolerance = 1e-4\nmin_iterations = 100\nmax_iterations = 1000\n","run_time_s":580.297036107,"solver_settings":{"boundary_layer":{"attachment_lines":{"enabled":true,"max_anisotropy":0.5,"min_convergence":0.5,"stagnation_exclusion_epsilons":3.0},"epsilon_edge_lengths":3.0,"epsilon_m":null,"laminar_friction":"blasius_eckert","max_steps":20000,"metric":"hamilton","prandtl":0.71,"stagnation":"auto","stagnation_speed_fraction":0.05,"step_fraction":0.5,"sutherland_b":1.458e-6,"sutherland_s_k":110.4,"transition":{"model":"wazzan","shape_factor":2.5916},"turbulent_friction":"van_driest_i_i","turbulent_max_iterations":100,"turbulent_n_floor":4.0,"turbulent_n_table":null,"turbulent_tolerance":1e-7,"wall_temperature":{"model":"adiabatic"}},"case":{"alpha_deg":0.0,"altitudes":[],"beta_deg":0.0,"condition":0,"deflections_deg":{},"mach":0.0,"purpose":"clean","symmetry":"half"},"euler":{"cfl":{"backoff":0.3,"growth":1.15,"initial":2.0,"max":200.0,"min":0.05},"convergence":{"coefficient_tolerance":0.0001,"coefficient_window":50,"max_iterations":1000,"min_iterations":100,"residual_drop_orders":3.0},"first_order_drop_orders":2.0,"first_order_iterations":100,"flux":{"entropy_fix":0.1,"kind":"roe"},"freeze_limiter_drop_orders":3.0,"limiter":{"k":0.05,"kind":"venkatakrishnan"},"max_relative_change":0.2,"reference":{"area":110.0,"lateral_length":13.0,"moment_point":[14.0,0.0,0.0],"pitch_length":23.0},"second_order":true,"threads":null,"time":{"dissipation_factor":1.2,"kind":"implicit","sweeps":4}},"geometry":"builtin:horus-2b","level":"coarse","version":"aero-host 0.1.0 chain 1"}},"table":{"b_ref_m":13.0,"c_ref_m":23.0,"created":"2026-12-13","generator":"aero-host 0.1.0 chain 1","input_hash":"de48add5396324385c27686f943529778cb6c746d284a5f55c3e86f017e0e0aa","moment_reference_m":[14.0,0.0,0.0],"note":"plan horus-2b-thesis; 81 cases, 0 failed","s_ref_m2":110.0}}
 -->
 <aerodynamics>
   <function name="aero/coefficient/CD_clean">
@@ -10,9 +10,9 @@
       <independentVar lookup="table">aero/beta-deg</independentVar>
       <tableData breakPoint="-2">
                0.75 0.8 1.15 1.2 1.95 2
-        5 0.111483894 0.11417817 0.13916986 0.13297163 0.08061566 0.077330574
-        10 0.15154028 0.15637867 0.18379983 0.17607507 0.11159017 0.10774358
-        14.999999999999998 0.2179996 0.22289464 0.26044223 0.25235385 0.17062068 0.16579944
+        5 0.10746733 0.10993533 0.13205583 0.12451003 0.07915238 0.078167506
+        10 0.14721392 0.15146773 0.17682213 0.1686475 0.109959394 0.10893629
+        14.999999999999998 0.21465638 0.21888593 0.25334778 0.24583244 0.1688787 0.16741696
       </tableData>
       <tableData breakPoint="0">
                0.75 0.8 1.15 1.2 1.95 2
@@ -22,9 +22,9 @@
       </tableData>
       <tableData breakPoint="2">
                0.75 0.8 1.15 1.2 1.95 2
-        5 0.111483894 0.11417817 0.13916986 0.13297163 0.08061566 0.077330574
-        10 0.15154028 0.15637867 0.18379983 0.17607507 0.11159017 0.10774358
-        14.999999999999998 0.2179996 0.22289464 0.26044223 0.25235385 0.17062068 0.16579944
+        5 0.10746733 0.10993533 0.13205583 0.12451003 0.07915238 0.078167506
+        10 0.14721392 0.15146773 0.17682213 0.1686475 0.109959394 0.10893629
+        14.999999999999998 0.21465638 0.21888593 0.25334778 0.24583244 0.1688787 0.16741696
       </tableData>
     </table>
   </function>
@@ -36,9 +36,9 @@
       <independentVar lookup="table">aero/beta-deg</independentVar>
       <tableData breakPoint="-2">
                0.75 0.8 1.15 1.2 1.95 2
-        5 0.1901449 0.1987691 0.15668622 0.1522822 0.11399343 0.11142356
-        10 0.37792206 0.38919377 0.36311805 0.35427722 0.25539497 0.251046
-        14.999999999999998 0.5479964 0.5603676 0.55548465 0.54705125 0.40667635 0.40021002
+        5 0.19423026 0.2032261 0.15866035 0.15163475 0.112287365 0.111661196
+        10 0.38351414 0.39433882 0.36687645 0.35645235 0.25331107 0.25100067
+        14.999999999999998 0.55530816 0.5661895 0.5587995 0.55075216 0.40421468 0.3992025
       </tableData>
       <tableData breakPoint="0">
                0.75 0.8 1.15 1.2 1.95 2
@@ -48,9 +48,9 @@
       </tableData>
       <tableData breakPoint="2">
                0.75 0.8 1.15 1.2 1.95 2
-        5 0.1901449 0.1987691 0.15668622 0.1522822 0.11399343 0.11142356
-        10 0.37792206 0.38919377 0.36311805 0.35427722 0.25539497 0.251046
-        14.999999999999998 0.5479964 0.5603676 0.55548465 0.54705125 0.40667635 0.40021002
+        5 0.19423026 0.2032261 0.15866035 0.15163475 0.112287365 0.111661196
+        10 0.38351414 0.39433882 0.36687645 0.35645235 0.25331107 0.25100067
+        14.999999999999998 0.55530816 0.5661895 0.5587995 0.55075216 0.40421468 0.3992025
       </tableData>
     </table>
   </function>
@@ -62,9 +62,9 @@
       <independentVar lookup="table">aero/beta-deg</independentVar>
       <tableData breakPoint="-2">
                0.75 0.8 1.15 1.2 1.95 2
-        5 0.018737318 0.021260994 0.015995678 0.014256382 0.0132324165 0.011694713
-        10 0.015510884 0.015943667 0.011002043 0.008604313 0.011235147 0.010198891
-        14.999999999999998 0.01095696 0.009705981 0.0034616638 0.0018996672 0.009297801 0.008093306
+        5 0.022274695 0.022274695 0.015425974 0.015425974 0.011733583 0.011733583
+        10 0.017307347 0.017307347 0.01085139 0.01085139 0.010041309 0.010041309
+        14.999999999999998 0.010762444 0.010762444 0.004738796 0.004738796 0.008000393 0.008000393
       </tableData>
       <tableData breakPoint="0">
                0.75 0.8 1.15 1.2 1.95 2
@@ -74,9 +74,9 @@
       </tableData>
       <tableData breakPoint="2">
                0.75 0.8 1.15 1.2 1.95 2
-        5 -0.018737318 -0.021260994 -0.015995678 -0.014256382 -0.0132324165 -0.011694713
-        10 -0.015510884 -0.015943667 -0.011002043 -0.008604313 -0.011235147 -0.010198891
-        14.999999999999998 -0.01095696 -0.009705981 -0.0034616638 -0.0018996672 -0.009297801 -0.008093306
+        5 -0.022274695 -0.022274695 -0.015425974 -0.015425974 -0.011733583 -0.011733583
+        10 -0.017307347 -0.017307347 -0.01085139 -0.01085139 -0.010041309 -0.010041309
+        14.999999999999998 -0.010762444 -0.010762444 -0.004738796 -0.004738796 -0.008000393 -0.008000393
       </tableData>
     </table>
   </function>
@@ -88,9 +88,9 @@
       <independentVar lookup="table">aero/beta-deg</independentVar>
       <tableData breakPoint="-2">
                0.75 0.8 1.15 1.2 1.95 2
-        5 0.0050435322 0.005511153 0.0014804115 0.0010158572 0.0001841134 -0.00014153327
-        10 0.006496336 0.006369789 0.0035187216 0.0027556142 0.0014353716 0.0011126909
-        14.999999999999998 0.008140793 0.0072177183 0.0049608587 0.004822052 0.0025782392 0.0021670477
+        5 0.0056891656 0.0056891656 0.001234825 0.001234825 -0.000023830944 -0.000023830944
+        10 0.006917299 0.006917299 0.0028783572 0.0028783572 0.0013193975 0.0013193975
+        14.999999999999998 0.00787254 0.00787254 0.0049129655 0.0049129655 0.0024682172 0.0024682172
       </tableData>
       <tableData breakPoint="0">
                0.75 0.8 1.15 1.2 1.95 2
@@ -100,9 +100,9 @@
       </tableData>
       <tableData breakPoint="2">
                0.75 0.8 1.15 1.2 1.95 2
-        5 -0.0050435322 -0.005511153 -0.0014804115 -0.0010158572 -0.0001841134 0.00014153327
-        10 -0.006496336 -0.006369789 -0.0035187216 -0.0027556142 -0.0014353716 -0.0011126909
-        14.999999999999998 -0.008140793 -0.0072177183 -0.0049608587 -0.004822052 -0.0025782392 -0.0021670477
+        5 -0.0056891656 -0.0056891656 -0.001234825 -0.001234825 0.000023830944 0.000023830944
+        10 -0.006917299 -0.006917299 -0.0028783572 -0.0028783572 -0.0013193975 -0.0013193975
+        14.999999999999998 -0.00787254 -0.00787254 -0.0049129655 -0.0049129655 -0.0024682172 -0.0024682172
       </tableData>
     </table>
   </function>
@@ -114,9 +114,9 @@
       <independentVar lookup="table">aero/beta-deg</independentVar>
       <tableData breakPoint="-2">
                0.75 0.8 1.15 1.2 1.95 2
-        5 -0.040596366 -0.045086093 -0.031738453 -0.030178865 -0.01682533 -0.016087722
-        10 -0.071248494 -0.076663755 -0.07400634 -0.071523406 -0.03379185 -0.03246018
-        14.999999999999998 -0.09324241 -0.09845805 -0.106725276 -0.1043738 -0.048008144 -0.0463395
+        5 -0.042852096 -0.04728626 -0.032576688 -0.030073121 -0.01593196 -0.015856363
+        10 -0.07384829 -0.07917526 -0.07515773 -0.07188948 -0.032918576 -0.032072388
+        14.999999999999998 -0.09671811 -0.10138314 -0.107463665 -0.10467751 -0.047409743 -0.045593906
       </tableData>
       <tableData breakPoint="0">
                0.75 0.8 1.15 1.2 1.95 2
@@ -126,9 +126,9 @@
       </tableData>
       <tableData breakPoint="2">
                0.75 0.8 1.15 1.2 1.95 2
-        5 -0.040596366 -0.045086093 -0.031738453 -0.030178865 -0.01682533 -0.016087722
-        10 -0.071248494 -0.076663755 -0.07400634 -0.071523406 -0.03379185 -0.03246018
-        14.999999999999998 -0.09324241 -0.09845805 -0.106725276 -0.1043738 -0.048008144 -0.0463395
+        5 -0.042852096 -0.04728626 -0.032576688 -0.030073121 -0.01593196 -0.015856363
+        10 -0.07384829 -0.07917526 -0.07515773 -0.07188948 -0.032918576 -0.032072388
+        14.999999999999998 -0.09671811 -0.10138314 -0.107463665 -0.10467751 -0.047409743 -0.045593906
       </tableData>
     </table>
   </function>
@@ -140,9 +140,9 @@
       <independentVar lookup="table">aero/beta-deg</independentVar>
       <tableData breakPoint="-2">
                0.75 0.8 1.15 1.2 1.95 2
-        5 -0.0064662797 -0.008901214 -0.003974154 -0.002981036 0.00089838053 0.00208369
-        10 -0.00565357 -0.006324117 -0.0020015284 -0.0004378964 0.002257357 0.0030329176
-        14.999999999999998 -0.004756661 -0.004056676 0.0009694197 0.0017817811 0.0032686547 0.0038831048
+        5 -0.009897073 -0.009897073 -0.0036887266 -0.0036887266 0.0019035103 0.0019035103
+        10 -0.0076515623 -0.0076515623 -0.0017504812 -0.0017504812 0.003060613 0.003060613
+        14.999999999999998 -0.0050941044 -0.0050941044 0.00021113701 0.00021113701 0.003983385 0.003983385
       </tableData>
       <tableData breakPoint="0">
                0.75 0.8 1.15 1.2 1.95 2
@@ -152,9 +152,9 @@
       </tableData>
       <tableData breakPoint="2">
                0.75 0.8 1.15 1.2 1.95 2
-        5 0.0064662797 0.008901214 0.003974154 0.002981036 -0.00089838053 -0.00208369
-        10 0.00565357 0.006324117 0.0020015284 0.0004378964 -0.002257357 -0.0030329176
-        14.999999999999998 0.004756661 0.004056676 -0.0009694197 -0.0017817811 -0.0032686547 -0.0038831048
+        5 0.009897073 0.009897073 0.0036887266 0.0036887266 -0.0019035103 -0.0019035103
+        10 0.0076515623 0.0076515623 0.0017504812 0.0017504812 -0.003060613 -0.003060613
+        14.999999999999998 0.0050941044 0.0050941044 -0.00021113701 -0.00021113701 -0.003983385 -0.003983385
       </tableData>
     </table>
   </function>
@@ -286,15 +286,15 @@
       <independentVar lookup="table">fcs/left-elevon-pos-deg</independentVar>
       <tableData breakPoint="-27.5">
                0.8 1.2 2
-        5 0.024533264 0.021665398 0.0072217174
-        10 0.002156166 0.0067301374 0.0015476579
-        14.999999999999998 -0.017105293 -0.006771212 -0.0043174354
+        5 0.020290425 0.013203794 0.008058648
+        10 -0.0027547702 -0.00069742557 0.0027403657
+        14.999999999999998 -0.021114001 -0.013292619 -0.00269992
       </tableData>
       <tableData breakPoint="-16">
                0.8 1.2 2
-        5 0.0034667067 0.013350244 0.0006731079
-        10 -0.009643784 0.0042157196 -0.0026138332
-        14.999999999999998 -0.02006656 -0.0052503482 -0.0054448815
+        5 -0.0007761328 0.0048886403 0.0015100385
+        10 -0.01455472 -0.003211843 -0.0014211254
+        14.999999999999998 -0.024075268 -0.011771755 -0.003827366
       </tableData>
       <tableData breakPoint="0">
                0.8 1.2 2
@@ -304,9 +304,9 @@
       </tableData>
       <tableData breakPoint="5">
                0.8 1.2 2
-        5 0.0155078955 0.012645429 -0.00017480235
-        10 0.018246615 0.013849127 0.0004888228
-        14.999999999999998 0.017985983 0.014452628 0.0012097406
+        5 0.011265056 0.004183826 0.00066212827
+        10 0.013335679 0.0064215646 0.0016815305
+        14.999999999999998 0.013977274 0.007931221 0.0028272562
       </tableData>
     </table>
   </function>
@@ -318,15 +318,15 @@
       <independentVar lookup="table">fcs/left-elevon-pos-deg</independentVar>
       <tableData breakPoint="-27.5">
                0.8 1.2 2
-        5 -0.23113522 -0.10769701 -0.041304834
-        10 -0.22895372 -0.10249102 -0.03470394
-        14.999999999999998 -0.2088737 -0.091930866 -0.028162152
+        5 -0.22667821 -0.10834444 -0.0410672
+        10 -0.22380866 -0.10031591 -0.03474926
+        14.999999999999998 -0.2030517 -0.08822997 -0.02916968
       </tableData>
       <tableData breakPoint="-16">
                0.8 1.2 2
-        5 -0.14510502 -0.06578043 -0.019326298
-        10 -0.14078742 -0.06293253 -0.017173246
-        14.999999999999998 -0.12656873 -0.058385033 -0.015036495
+        5 -0.140648 -0.066427864 -0.019088661
+        10 -0.13564238 -0.06075742 -0.017218564
+        14.999999999999998 -0.12074673 -0.05468414 -0.016044023
       </tableData>
       <tableData breakPoint="0">
                0.8 1.2 2
@@ -336,9 +336,9 @@
       </tableData>
       <tableData breakPoint="5">
                0.8 1.2 2
-        5 0.037070453 0.020972233 0.0059849136
-        10 0.03030625 0.017070279 0.006117008
-        14.999999999999998 0.024251776 0.013996817 0.007208703
+        5 0.041527465 0.020324798 0.006222549
+        10 0.0354513 0.019245386 0.006071691
+        14.999999999999998 0.030073773 0.017697712 0.0062011746
       </tableData>
     </table>
   </function>
@@ -350,15 +350,15 @@
       <independentVar lookup="table">fcs/left-elevon-pos-deg</independentVar>
       <tableData breakPoint="-27.5">
                0.8 1.2 2
-        5 -0.023225114 -0.010864572 0.0026493163
-        10 -0.023139888 -0.0063306387 0.0007437536
-        14.999999999999998 -0.014423932 -0.0030911104 -0.000663597
+        5 -0.024238817 -0.012034164 0.0026104462
+        10 -0.024503568 -0.008577715 0.0009013361
+        14.999999999999998 -0.0154803945 -0.0059302393 -0.000570685
       </tableData>
       <tableData breakPoint="-16">
                0.8 1.2 2
-        5 -0.024035662 -0.0047949404 0.0010476335
-        10 -0.02324126 -0.0012398028 0.00038840322
-        14.999999999999998 -0.013624306 -0.0033569506 -0.00020650552
+        5 -0.025049366 -0.0059645325 0.0010087631
+        10 -0.024604939 -0.003486879 0.00054598565
+        14.999999999999998 -0.014680768 -0.0061960793 -0.00011359357
       </tableData>
       <tableData breakPoint="0">
                0.8 1.2 2
@@ -368,9 +368,9 @@
       </tableData>
       <tableData breakPoint="5">
                0.8 1.2 2
-        5 0.0054425336 -0.0000986273 -0.0017101888
-        10 0.0047724796 0.0004288747 -0.0018237627
-        14.999999999999998 0.0049905553 -0.00056394987 -0.0017004753
+        5 0.004428831 -0.0012682191 -0.0017490592
+        10 0.0034087996 -0.0018182015 -0.0016661802
+        14.999999999999998 0.0039340933 -0.0034030788 -0.0016075635
       </tableData>
     </table>
   </function>
@@ -382,15 +382,15 @@
       <independentVar lookup="table">fcs/left-elevon-pos-deg</independentVar>
       <tableData breakPoint="-27.5">
                0.8 1.2 2
-        5 -0.05178551 -0.032584235 -0.011713809
-        10 -0.051429894 -0.029734932 -0.009737943
-        14.999999999999998 -0.047032174 -0.025612196 -0.008341002
+        5 -0.051963523 -0.032803204 -0.011831512
+        10 -0.051977403 -0.029857675 -0.009944649
+        14.999999999999998 -0.047686994 -0.02570311 -0.0086421715
       </tableData>
       <tableData breakPoint="-16">
                0.8 1.2 2
-        5 -0.034664642 -0.020073429 -0.0053515392
-        10 -0.033298984 -0.017769294 -0.0048425654
-        14.999999999999998 -0.028354453 -0.015825192 -0.0048178798
+        5 -0.034842655 -0.020292396 -0.005469241
+        10 -0.033846494 -0.017892037 -0.005049272
+        14.999999999999998 -0.029009273 -0.015916105 -0.0051190495
       </tableData>
       <tableData breakPoint="0">
                0.8 1.2 2
@@ -400,9 +400,9 @@
       </tableData>
       <tableData breakPoint="5">
                0.8 1.2 2
-        5 0.011779089 0.0052741817 0.0014629243
-        10 0.010760003 0.0050779562 0.0016058548
-        14.999999999999998 0.008560245 0.00442813 0.0016677914
+        5 0.011601076 0.005055214 0.001345222
+        10 0.010212493 0.0049552135 0.0013991483
+        14.999999999999998 0.007905424 0.004337217 0.0013666219
       </tableData>
     </table>
   </function>
@@ -414,15 +414,15 @@
       <independentVar lookup="table">fcs/left-elevon-pos-deg</independentVar>
       <tableData breakPoint="-27.5">
                0.8 1.2 2
-        5 0.087996125 0.04447431 0.016718108
-        10 0.0866464 0.042517174 0.014380595
-        14.999999999999998 0.078994565 0.03838179 0.012116759
+        5 0.08579596 0.044580057 0.016949467
+        10 0.08413489 0.042151097 0.014768388
+        14.999999999999998 0.076069474 0.038078073 0.012862354
       </tableData>
       <tableData breakPoint="-16">
                0.8 1.2 2
-        5 0.05619627 0.028334636 0.008192425
-        10 0.05472689 0.026952796 0.0073066056
-        14.999999999999998 0.049473193 0.024827288 0.0068485024
+        5 0.0539961 0.028440382 0.008423785
+        10 0.052215382 0.026586719 0.007694399
+        14.999999999999998 0.0465481 0.024523575 0.007594097
       </tableData>
       <tableData breakPoint="0">
                0.8 1.2 2
@@ -432,9 +432,9 @@
       </tableData>
       <tableData breakPoint="5">
                0.8 1.2 2
-        5 -0.014908149 -0.009310272 -0.0030629665
-        10 -0.012577966 -0.008263774 -0.003320434
-        14.999999999999998 -0.009715381 -0.007663186 -0.0036500893
+        5 -0.017108316 -0.0092045255 -0.0028316064
+        10 -0.015089475 -0.00862985 -0.0029326405
+        14.999999999999998 -0.012640474 -0.007966901 -0.0029044945
       </tableData>
     </table>
   </function>
@@ -446,15 +446,15 @@
       <independentVar lookup="table">fcs/left-elevon-pos-deg</independentVar>
       <tableData breakPoint="-27.5">
                0.8 1.2 2
-        5 0.009812271 0.0028884246 -0.005674064
-        10 0.010918201 0.0014536646 -0.0027333482
-        14.999999999999998 0.005548761 0.00073579967 -0.00014120784
+        5 0.01080813 0.0035961152 -0.0054938844
+        10 0.012245647 0.0027662495 -0.0027610436
+        14.999999999999998 0.00658619 0.0023064436 -0.00024148783
       </tableData>
       <tableData breakPoint="-16">
                0.8 1.2 2
-        5 0.016818244 0.0020068898 -0.0015100811
-        10 0.017336907 0.000063253574 -0.00041828537
-        14.999999999999998 0.010930929 0.0025093686 0.00060277624
+        5 0.017814102 0.0027145804 -0.0013299014
+        10 0.018664353 0.0013758383 -0.0004459808
+        14.999999999999998 0.011968358 0.004080013 0.00050249626
       </tableData>
       <tableData breakPoint="0">
                0.8 1.2 2
@@ -464,9 +464,9 @@
       </tableData>
       <tableData breakPoint="5">
                0.8 1.2 2
-        5 -0.005930352 -0.0008866547 0.0008971001
-        10 -0.0053070732 -0.0017117311 0.0006818886
-        14.999999999999998 -0.0044391826 -0.0014947362 0.00031885848
+        5 -0.0049344935 -0.00017896415 0.0010772798
+        10 -0.003979628 -0.0003991463 0.00065419317
+        14.999999999999998 -0.0034017542 0.00007590784 0.00021857851
       </tableData>
     </table>
   </function>
@@ -478,15 +478,15 @@
       <independentVar lookup="table">fcs/right-elevon-pos-deg</independentVar>
       <tableData breakPoint="-27.5">
                0.8 1.2 2
-        5 0.024533264 0.021665398 0.0072217174
-        10 0.002156166 0.0067301374 0.0015476579
-        14.999999999999998 -0.017105293 -0.006771212 -0.0043174354
+        5 0.020290425 0.013203794 0.008058648
+        10 -0.0027547702 -0.00069742557 0.0027403657
+        14.999999999999998 -0.021114001 -0.013292619 -0.00269992
       </tableData>
       <tableData breakPoint="-16">
                0.8 1.2 2
-        5 0.0034667067 0.013350244 0.0006731079
-        10 -0.009643784 0.0042157196 -0.0026138332
-        14.999999999999998 -0.02006656 -0.0052503482 -0.0054448815
+        5 -0.0007761328 0.0048886403 0.0015100385
+        10 -0.01455472 -0.003211843 -0.0014211254
+        14.999999999999998 -0.024075268 -0.011771755 -0.003827366
       </tableData>
       <tableData breakPoint="0">
                0.8 1.2 2
@@ -496,9 +496,9 @@
       </tableData>
       <tableData breakPoint="5">
                0.8 1.2 2
-        5 0.0155078955 0.012645429 -0.00017480235
-        10 0.018246615 0.013849127 0.0004888228
-        14.999999999999998 0.017985983 0.014452628 0.0012097406
+        5 0.011265056 0.004183826 0.00066212827
+        10 0.013335679 0.0064215646 0.0016815305
+        14.999999999999998 0.013977274 0.007931221 0.0028272562
       </tableData>
     </table>
   </function>
@@ -510,15 +510,15 @@
       <independentVar lookup="table">fcs/right-elevon-pos-deg</independentVar>
       <tableData breakPoint="-27.5">
                0.8 1.2 2
-        5 -0.23113522 -0.10769701 -0.041304834
-        10 -0.22895372 -0.10249102 -0.03470394
-        14.999999999999998 -0.2088737 -0.091930866 -0.028162152
+        5 -0.22667821 -0.10834444 -0.0410672
+        10 -0.22380866 -0.10031591 -0.03474926
+        14.999999999999998 -0.2030517 -0.08822997 -0.02916968
       </tableData>
       <tableData breakPoint="-16">
                0.8 1.2 2
-        5 -0.14510502 -0.06578043 -0.019326298
-        10 -0.14078742 -0.06293253 -0.017173246
-        14.999999999999998 -0.12656873 -0.058385033 -0.015036495
+        5 -0.140648 -0.066427864 -0.019088661
+        10 -0.13564238 -0.06075742 -0.017218564
+        14.999999999999998 -0.12074673 -0.05468414 -0.016044023
       </tableData>
       <tableData breakPoint="0">
                0.8 1.2 2
@@ -528,9 +528,9 @@
       </tableData>
       <tableData breakPoint="5">
                0.8 1.2 2
-        5 0.037070453 0.020972233 0.0059849136
-        10 0.03030625 0.017070279 0.006117008
-        14.999999999999998 0.024251776 0.013996817 0.007208703
+        5 0.041527465 0.020324798 0.006222549
+        10 0.0354513 0.019245386 0.006071691
+        14.999999999999998 0.030073773 0.017697712 0.0062011746
       </tableData>
     </table>
   </function>
@@ -542,15 +542,15 @@
       <independentVar lookup="table">fcs/right-elevon-pos-deg</independentVar>
       <tableData breakPoint="-27.5">
                0.8 1.2 2
-        5 0.023225114 0.010864572 -0.0026493163
-        10 0.023139888 0.0063306387 -0.0007437536
-        14.999999999999998 0.014423932 0.0030911104 0.000663597
+        5 0.024238817 0.012034164 -0.0026104462
+        10 0.024503568 0.008577715 -0.0009013361
+        14.999999999999998 0.0154803945 0.0059302393 0.000570685
       </tableData>
       <tableData breakPoint="-16">
                0.8 1.2 2
-        5 0.024035662 0.0047949404 -0.0010476335
-        10 0.02324126 0.0012398028 -0.00038840322
-        14.999999999999998 0.013624306 0.0033569506 0.00020650552
+        5 0.025049366 0.0059645325 -0.0010087631
+        10 0.024604939 0.003486879 -0.00054598565
+        14.999999999999998 0.014680768 0.0061960793 0.00011359357
       </tableData>
       <tableData breakPoint="0">
                0.8 1.2 2
@@ -560,9 +560,9 @@
       </tableData>
       <tableData breakPoint="5">
                0.8 1.2 2
-        5 -0.0054425336 0.0000986273 0.0017101888
-        10 -0.0047724796 -0.0004288747 0.0018237627
-        14.999999999999998 -0.0049905553 0.00056394987 0.0017004753
+        5 -0.004428831 0.0012682191 0.0017490592
+        10 -0.0034087996 0.0018182015 0.0016661802
+        14.999999999999998 -0.0039340933 0.0034030788 0.0016075635
       </tableData>
     </table>
   </function>
@@ -574,15 +574,15 @@
       <independentVar lookup="table">fcs/right-elevon-pos-deg</independentVar>
       <tableData breakPoint="-27.5">
                0.8 1.2 2
-        5 0.05178551 0.032584235 0.011713809
-        10 0.051429894 0.029734932 0.009737943
-        14.999999999999998 0.047032174 0.025612196 0.008341002
+        5 0.051963523 0.032803204 0.011831512
+        10 0.051977403 0.029857675 0.009944649
+        14.999999999999998 0.047686994 0.02570311 0.0086421715
       </tableData>
       <tableData breakPoint="-16">
                0.8 1.2 2
-        5 0.034664642 0.020073429 0.0053515392
-        10 0.033298984 0.017769294 0.0048425654
-        14.999999999999998 0.028354453 0.015825192 0.0048178798
+        5 0.034842655 0.020292396 0.005469241
+        10 0.033846494 0.017892037 0.005049272
+        14.999999999999998 0.029009273 0.015916105 0.0051190495
       </tableData>
       <tableData breakPoint="0">
                0.8 1.2 2
@@ -592,9 +592,9 @@
       </tableData>
       <tableData breakPoint="5">
                0.8 1.2 2
-        5 -0.011779089 -0.0052741817 -0.0014629243
-        10 -0.010760003 -0.0050779562 -0.0016058548
-        14.999999999999998 -0.008560245 -0.00442813 -0.0016677914
+        5 -0.011601076 -0.005055214 -0.001345222
+        10 -0.010212493 -0.0049552135 -0.0013991483
+        14.999999999999998 -0.007905424 -0.004337217 -0.0013666219
       </tableData>
     </table>
   </function>
@@ -606,15 +606,15 @@
       <independentVar lookup="table">fcs/right-elevon-pos-deg</independentVar>
       <tableData breakPoint="-27.5">
                0.8 1.2 2
-        5 0.087996125 0.04447431 0.016718108
-        10 0.0866464 0.042517174 0.014380595
-        14.999999999999998 0.078994565 0.03838179 0.012116759
+        5 0.08579596 0.044580057 0.016949467
+        10 0.08413489 0.042151097 0.014768388
+        14.999999999999998 0.076069474 0.038078073 0.012862354
       </tableData>
       <tableData breakPoint="-16">
                0.8 1.2 2
-        5 0.05619627 0.028334636 0.008192425
-        10 0.05472689 0.026952796 0.0073066056
-        14.999999999999998 0.049473193 0.024827288 0.0068485024
+        5 0.0539961 0.028440382 0.008423785
+        10 0.052215382 0.026586719 0.007694399
+        14.999999999999998 0.0465481 0.024523575 0.007594097
       </tableData>
       <tableData breakPoint="0">
                0.8 1.2 2
@@ -624,9 +624,9 @@
       </tableData>
       <tableData breakPoint="5">
                0.8 1.2 2
-        5 -0.014908149 -0.009310272 -0.0030629665
-        10 -0.012577966 -0.008263774 -0.003320434
-        14.999999999999998 -0.009715381 -0.007663186 -0.0036500893
+        5 -0.017108316 -0.0092045255 -0.0028316064
+        10 -0.015089475 -0.00862985 -0.0029326405
+        14.999999999999998 -0.012640474 -0.007966901 -0.0029044945
       </tableData>
     </table>
   </function>
@@ -638,15 +638,15 @@
       <independentVar lookup="table">fcs/right-elevon-pos-deg</independentVar>
       <tableData breakPoint="-27.5">
                0.8 1.2 2
-        5 -0.009812271 -0.0028884246 0.005674064
-        10 -0.010918201 -0.0014536646 0.0027333482
-        14.999999999999998 -0.005548761 -0.00073579967 0.00014120784
+        5 -0.01080813 -0.0035961152 0.0054938844
+        10 -0.012245647 -0.0027662495 0.0027610436
+        14.999999999999998 -0.00658619 -0.0023064436 0.00024148783
       </tableData>
       <tableData breakPoint="-16">
                0.8 1.2 2
-        5 -0.016818244 -0.0020068898 0.0015100811
-        10 -0.017336907 -0.000063253574 0.00041828537
-        14.999999999999998 -0.010930929 -0.0025093686 -0.00060277624
+        5 -0.017814102 -0.0027145804 0.0013299014
+        10 -0.018664353 -0.0013758383 0.0004459808
+        14.999999999999998 -0.011968358 -0.004080013 -0.00050249626
       </tableData>
       <tableData breakPoint="0">
                0.8 1.2 2
@@ -656,9 +656,9 @@
       </tableData>
       <tableData breakPoint="5">
                0.8 1.2 2
-        5 0.005930352 0.0008866547 -0.0008971001
-        10 0.0053070732 0.0017117311 -0.0006818886
-        14.999999999999998 0.0044391826 0.0014947362 -0.00031885848
+        5 0.0049344935 0.00017896415 -0.0010772798
+        10 0.003979628 0.0003991463 -0.00065419317
+        14.999999999999998 0.0034017542 -0.00007590784 -0.00021857851
       </tableData>
     </table>
   </function>
@@ -670,9 +670,9 @@
       <independentVar lookup="table">fcs/rudder-pos-deg</independentVar>
       <tableData breakPoint="-5">
                0.8 1.2 2
-        5 0.0076502543 0.010533323 0.0009552491
-        10 0.007814472 0.009963988 0.0011933298
-        14.999999999999998 0.005307017 0.008196648 0.0023028199
+        5 0.003407415 0.0020717196 0.0017921798
+        10 0.0029035355 0.0025364254 0.0023860375
+        14.999999999999998 0.0012983087 0.001675241 0.003920336
       </tableData>
       <tableData breakPoint="0">
                0.8 1.2 2
@@ -682,9 +682,9 @@
       </tableData>
       <tableData breakPoint="5">
                0.8 1.2 2
-        5 0.0076502543 0.010533323 0.0009552491
-        10 0.007814472 0.009963988 0.0011933298
-        14.999999999999998 0.005307017 0.008196648 0.0023028199
+        5 0.003407415 0.0020717196 0.0017921798
+        10 0.0029035355 0.0025364254 0.0023860375
+        14.999999999999998 0.0012983087 0.001675241 0.003920336
       </tableData>
     </table>
   </function>
@@ -696,9 +696,9 @@
       <independentVar lookup="table">fcs/rudder-pos-deg</independentVar>
       <tableData breakPoint="-5">
                0.8 1.2 2
-        5 -0.0017101901 0.0016647137 -0.00000045631265
-        10 -0.0051843207 -0.0016621749 -0.000009612081
-        14.999999999999998 -0.008301726 -0.0039799707 -0.000388276
+        5 0.0027468218 0.0010172795 0.00023717903
+        10 -0.000039269577 0.0005129322 -0.000054929635
+        14.999999999999998 -0.0024797285 -0.0002790763 -0.0013958042
       </tableData>
       <tableData breakPoint="0">
                0.8 1.2 2
@@ -708,9 +708,9 @@
       </tableData>
       <tableData breakPoint="5">
                0.8 1.2 2
-        5 -0.0017101901 0.0016647137 -0.00000045631265
-        10 -0.0051843207 -0.0016621749 -0.000009612081
-        14.999999999999998 -0.008301726 -0.0039799707 -0.000388276
+        5 0.0027468218 0.0010172795 0.00023717903
+        10 -0.000039269577 0.0005129322 -0.000054929635
+        14.999999999999998 -0.0024797285 -0.0002790763 -0.0013958042
       </tableData>
     </table>
   </function>
@@ -722,9 +722,9 @@
       <independentVar lookup="table">fcs/rudder-pos-deg</independentVar>
       <tableData breakPoint="-5">
                0.8 1.2 2
-        5 -0.011200243 -0.0032422615 -0.0015045027
-        10 -0.008485535 -0.0029194867 -0.0011241571
-        14.999999999999998 -0.005324127 -0.0029971285 -0.0007830702
+        5 -0.01018654 -0.0020726698 -0.0014656325
+        10 -0.007121855 -0.00067241065 -0.0012817396
+        14.999999999999998 -0.004267665 -0.00015799965 -0.00087598216
       </tableData>
       <tableData breakPoint="0">
                0.8 1.2 2
@@ -734,9 +734,9 @@
       </tableData>
       <tableData breakPoint="5">
                0.8 1.2 2
-        5 0.011200243 0.0032422615 0.0015045027
-        10 0.008485535 0.0029194867 0.0011241571
-        14.999999999999998 0.005324127 0.0029971285 0.0007830702
+        5 0.01018654 0.0020726698 0.0014656325
+        10 0.007121855 0.00067241065 0.0012817396
+        14.999999999999998 0.004267665 0.00015799965 0.00087598216
       </tableData>
     </table>
   </function>
@@ -748,9 +748,9 @@
       <independentVar lookup="table">fcs/rudder-pos-deg</independentVar>
       <tableData breakPoint="-5">
                0.8 1.2 2
-        5 -0.003545227 -0.00019996738 -0.00026510214
-        10 -0.0026549418 -0.00068994955 -0.00022585102
-        14.999999999999998 -0.0015090853 -0.0012348095 -0.00024365172
+        5 -0.0033672142 0.000019000363 -0.0001473998
+        10 -0.0021074323 -0.00056720653 -0.00001914442
+        14.999999999999998 -0.0008542643 -0.0011438964 0.000057517795
       </tableData>
       <tableData breakPoint="0">
                0.8 1.2 2
@@ -760,9 +760,9 @@
       </tableData>
       <tableData breakPoint="5">
                0.8 1.2 2
-        5 0.003545227 0.00019996738 0.00026510214
-        10 0.0026549418 0.00068994955 0.00022585102
-        14.999999999999998 0.0015090853 0.0012348095 0.00024365172
+        5 0.0033672142 -0.000019000363 0.0001473998
+        10 0.0021074323 0.00056720653 0.00001914442
+        14.999999999999998 0.0008542643 0.0011438964 -0.000057517795
       </tableData>
     </table>
   </function>
@@ -774,9 +774,9 @@
       <independentVar lookup="table">fcs/rudder-pos-deg</independentVar>
       <tableData breakPoint="-5">
                0.8 1.2 2
-        5 0.00070991315 -0.00071877247 -0.00028715027
-        10 0.0020617237 0.00016316959 -0.00042095387
-        14.999999999999998 0.0038817541 -0.00004792958 -0.0002941497
+        5 -0.0014902538 -0.0006130268 -0.000055790202
+        10 -0.00044978506 -0.00020290626 -0.000033160526
+        14.999999999999998 0.0009566602 -0.0003516441 0.0004514451
       </tableData>
       <tableData breakPoint="0">
                0.8 1.2 2
@@ -786,9 +786,9 @@
       </tableData>
       <tableData breakPoint="5">
                0.8 1.2 2
-        5 0.00070991315 -0.00071877247 -0.00028715027
-        10 0.0020617237 0.00016316959 -0.00042095387
-        14.999999999999998 0.0038817541 -0.00004792958 -0.0002941497
+        5 -0.0014902538 -0.0006130268 -0.000055790202
+        10 -0.00044978506 -0.00020290626 -0.000033160526
+        14.999999999999998 0.0009566602 -0.0003516441 0.0004514451
       </tableData>
     </table>
   </function>
@@ -800,9 +800,9 @@
       <independentVar lookup="table">fcs/rudder-pos-deg</independentVar>
       <tableData breakPoint="-5">
                0.8 1.2 2
-        5 0.009359659 0.0034357938 0.0015105044
-        10 0.0069142906 0.0034395736 0.0012909116
-        14.999999999999998 0.00413346 0.003964769 0.0009798704
+        5 0.0083638 0.0027281032 0.0013303248
+        10 0.0055868453 0.002126989 0.0013186071
+        14.999999999999998 0.0030960317 0.0023941253 0.0010801504
       </tableData>
       <tableData breakPoint="0">
                0.8 1.2 2
@@ -812,9 +812,9 @@
       </tableData>
       <tableData breakPoint="5">
                0.8 1.2 2
-        5 -0.009359659 -0.0034357938 -0.0015105044
-        10 -0.0069142906 -0.0034395736 -0.0012909116
-        14.999999999999998 -0.00413346 -0.003964769 -0.0009798704
+        5 -0.0083638 -0.0027281032 -0.0013303248
+        10 -0.0055868453 -0.002126989 -0.0013186071
+        14.999999999999998 -0.0030960317 -0.0023941253 -0.0010801504
       </tableData>
     </table>
   </function>
