@@ -305,7 +305,9 @@ pub fn write_report(dir: &Path, inputs: &ReportInputs<'_>) -> Result<(), String>
     if let Some(table) = monte_carlo {
         index.push_str("## Monte Carlo sensitivity\n\n");
         index.push_str(table);
-        index.push_str("\nHistograms: [montecarlo/README.md](montecarlo/README.md)\n\n");
+        if dir.join("montecarlo/README.md").is_file() {
+            index.push_str("\nHistograms: [montecarlo/README.md](montecarlo/README.md)\n\n");
+        }
     }
     for f in &figures {
         index.push_str(&format!("![{f}]({f})\n\n"));
@@ -373,8 +375,25 @@ fn plan_monte_carlo(
             }
         }
     }
-    let conditions = crate::trajectory::monte_carlo_conditions(table, &chosen, settings)
-        .map_err(|e| format!("monte carlo: {e}"))?;
+    // A point without trim or table coverage is left out and named; the
+    // trajectory summary reports the same failure.
+    let mut conditions = Vec::new();
+    let mut skipped = String::new();
+    for point in &chosen {
+        match crate::trajectory::monte_carlo_conditions(
+            table,
+            std::slice::from_ref(point),
+            settings,
+        ) {
+            Ok(mut one) => conditions.append(&mut one),
+            Err(e) => skipped.push_str(&format!("\nLeft out: {e}.\n")),
+        }
+    }
+    if conditions.is_empty() {
+        return Ok(format!(
+            "No Monte Carlo: no trajectory point could be analysed.\n{skipped}"
+        ));
+    }
     let mc = &plan.monte_carlo;
     let model = SamplingModel::RelativeBand(mc.relative_band);
     let run_settings = MonteCarloSettings {
@@ -385,7 +404,9 @@ fn plan_monte_carlo(
     };
     let results = run(bytes, model, &settings.vehicle, &conditions, &run_settings)
         .map_err(|e| format!("monte carlo: {e}"))?;
-    write_monte_carlo_report(dir, &results, &model.describe())
+    let mut text = write_monte_carlo_report(dir, &results, &model.describe())?;
+    text.push_str(&skipped);
+    Ok(text)
 }
 
 fn runner_settings(runner: &ChainRunner) -> serde_json::Value {
