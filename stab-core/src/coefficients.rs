@@ -33,10 +33,31 @@ use crate::table::{
 };
 use crate::Scalar;
 
+/// Sines and cosines of the aerodynamic angles, computed once per query
+/// and shared by every force rotation of it.
+#[derive(Debug, Clone, Copy)]
+struct FrameAngles<T> {
+    sa: T,
+    ca: T,
+    sb: T,
+    cb: T,
+}
+
+impl<T: Scalar> FrameAngles<T> {
+    fn new(alpha: T, beta: T) -> Self {
+        let (sa, ca) = alpha.sine_cosine();
+        let (sb, cb) = beta.sine_cosine();
+        Self { sa, ca, sb, cb }
+    }
+}
+
 /// Body-axis force coefficients (C_X, C_Y, C_Z) of a coefficient set.
 pub fn body_force<T: Scalar>(c: &CoefficientSet<T>, alpha: T, beta: T) -> [T; 3] {
-    let (sa, ca) = (alpha.sin(), alpha.cos());
-    let (sb, cb) = (beta.sin(), beta.cos());
+    rotate_to_body(c, &FrameAngles::new(alpha, beta))
+}
+
+fn rotate_to_body<T: Scalar>(c: &CoefficientSet<T>, angles: &FrameAngles<T>) -> [T; 3] {
+    let FrameAngles { sa, ca, sb, cb } = *angles;
     [
         -c.drag * ca * cb - c.side * ca * sb + c.lift * sa,
         -c.drag * sb + c.side * cb,
@@ -48,11 +69,9 @@ pub fn body_force<T: Scalar>(c: &CoefficientSet<T>, alpha: T, beta: T) -> [T; 3]
 /// (coefficients held fixed).
 fn body_force_rotation_rates<T: Scalar>(
     c: &CoefficientSet<T>,
-    alpha: T,
-    beta: T,
+    angles: &FrameAngles<T>,
 ) -> ([T; 3], [T; 3]) {
-    let (sa, ca) = (alpha.sin(), alpha.cos());
-    let (sb, cb) = (beta.sin(), beta.cos());
+    let FrameAngles { sa, ca, sb, cb } = *angles;
     let d_alpha = [
         c.drag * sa * cb + c.side * sa * sb + c.lift * ca,
         T::zero(),
@@ -133,19 +152,20 @@ pub fn transfer_moments<T: Scalar>(
     c_ref: f64,
 ) {
     let (arm, lengths) = arm_and_lengths(table_reference, center_of_mass, b_ref, c_ref);
+    let angles = FrameAngles::new(alpha, beta);
     let value = evaluation.value;
-    let (rot_alpha, rot_beta) = body_force_rotation_rates(&value, alpha, beta);
+    let (rot_alpha, rot_beta) = body_force_rotation_rates(&value, &angles);
     let add = |a: [T; 3], b: [T; 3]| [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
-    let d_alpha_force = add(body_force(&evaluation.d_alpha, alpha, beta), rot_alpha);
-    let d_beta_force = add(body_force(&evaluation.d_beta, alpha, beta), rot_beta);
-    let force = body_force(&value, alpha, beta);
+    let d_alpha_force = add(rotate_to_body(&evaluation.d_alpha, &angles), rot_alpha);
+    let d_beta_force = add(rotate_to_body(&evaluation.d_beta, &angles), rot_beta);
+    let force = rotate_to_body(&value, &angles);
     add_moment_of_force(&mut evaluation.value, arm, force, lengths);
     add_moment_of_force(&mut evaluation.d_alpha, arm, d_alpha_force, lengths);
     add_moment_of_force(&mut evaluation.d_beta, arm, d_beta_force, lengths);
-    let d_mach_force = body_force(&evaluation.d_mach, alpha, beta);
+    let d_mach_force = rotate_to_body(&evaluation.d_mach, &angles);
     add_moment_of_force(&mut evaluation.d_mach, arm, d_mach_force, lengths);
     for d in evaluation.d_deflection.iter_mut() {
-        let f = body_force(d, alpha, beta);
+        let f = rotate_to_body(d, &angles);
         add_moment_of_force(d, arm, f, lengths);
     }
 }
@@ -271,7 +291,7 @@ mod tests {
     fn rotation_rates_match_finite_differences() {
         let c = CoefficientSet::from_array([0.2f64, 0.6, -0.05, 0.0, 0.0, 0.0]);
         let (a, b, h) = (0.25, 0.04, 1e-6);
-        let (da, db) = body_force_rotation_rates(&c, a, b);
+        let (da, db) = body_force_rotation_rates(&c, &FrameAngles::new(a, b));
         let fa = |x: f64, y: f64| body_force(&c, x, y);
         for k in 0..3 {
             let num_a = (fa(a + h, b)[k] - fa(a - h, b)[k]) / (2.0 * h);

@@ -485,13 +485,10 @@ pub fn linearise_with<T: Scalar>(
     let qs = qbar * s_ref;
     let drag = qs * aero.drag;
     let lift = qs * aero.lift;
-    let (sin_g, cos_g) = (
-        reference.flight_path_angle.sin(),
-        reference.flight_path_angle.cos(),
-    );
+    let (sin_g, cos_g) = reference.flight_path_angle.sine_cosine();
     let tan_g = sin_g / cos_g;
-    let (sin_s, cos_s) = (reference.bank_angle.sin(), reference.bank_angle.cos());
-    let (sin_a, cos_a) = (reference.alpha.sin(), reference.alpha.cos());
+    let (sin_s, cos_s) = reference.bank_angle.sine_cosine();
+    let (sin_a, cos_a) = reference.alpha.sine_cosine();
     let mv = m * v0;
     let mv2 = mv * v0;
     let lift_over_mv = lift / mv;

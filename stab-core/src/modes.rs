@@ -189,7 +189,7 @@ impl<T: Scalar> MotionCharacteristics<T> {
             re: lambda.re,
             im: lambda.im.abs(),
             period,
-            half_amplitude_time: T::lit(0.5).ln() / lambda.re,
+            half_amplitude_time: -T::lit(core::f64::consts::LN_2) / lambda.re,
             damping_ratio,
             natural_frequency,
             time_constant: -T::one() / lambda.re,
@@ -198,7 +198,7 @@ impl<T: Scalar> MotionCharacteristics<T> {
 
     /// Doubling time for Re > 0, s.
     pub fn doubling_time(&self) -> Option<T> {
-        (self.re > T::zero()).then(|| T::lit(2.0).ln() / self.re)
+        (self.re > T::zero()).then(|| T::lit(core::f64::consts::LN_2) / self.re)
     }
 }
 
@@ -242,7 +242,7 @@ fn czero<T: Scalar>() -> Complex<T> {
 }
 
 fn modulus<T: Scalar>(z: Complex<T>) -> T {
-    (z.re * z.re + z.im * z.im).sqrt()
+    (z.re * z.re + z.im * z.im).square_root()
 }
 
 fn phase<T: Scalar>(z: Complex<T>) -> T {
@@ -263,7 +263,7 @@ fn divide<T: Scalar>(a: Complex<T>, b: Complex<T>) -> Complex<T> {
 /// Dimensionless angle-equivalent scale of each state (see module docs).
 fn dominance_scale<T: Scalar>(velocity: T, omega: T) -> [T; state::COUNT] {
     let mut scale = [T::one(); state::COUNT];
-    let omega = omega.max(T::lit(1e-12));
+    let omega = omega.larger(T::lit(1e-12));
     scale[state::V] = T::one() / velocity;
     scale[state::R] = omega / velocity;
     scale[state::P] = T::one() / omega;
@@ -310,7 +310,7 @@ fn shape_of<T: Scalar, const N: usize>(
         entry.modulus = modulus(relative);
         entry.phase = phase(relative);
         entry.dominance = modulus(component(k)) * scale.get(k).copied().unwrap_or_else(T::one);
-        max_dominance = max_dominance.max(entry.dominance);
+        max_dominance = max_dominance.larger(entry.dominance);
     }
     if max_dominance > T::zero() {
         for entry in shape.iter_mut() {
@@ -323,8 +323,8 @@ fn shape_of<T: Scalar, const N: usize>(
             .map(|&k| pick(k) * pick(k))
             .fold(T::zero(), |a, b| a + b)
     };
-    let lateral = norm(&[state::BETA, state::SIGMA, state::P, state::YAW_RATE]).sqrt();
-    let longitudinal = norm(&[state::GAMMA, state::ALPHA, state::Q]).sqrt();
+    let lateral = norm(&[state::BETA, state::SIGMA, state::P, state::YAW_RATE]).square_root();
+    let longitudinal = norm(&[state::GAMMA, state::ALPHA, state::Q]).square_root();
     let ratio = if longitudinal > T::zero() {
         lateral / longitudinal
     } else {
@@ -374,10 +374,10 @@ pub fn analyse_modes<T: Scalar>(
         .values
         .iter()
         .map(|&z| modulus(z))
-        .fold(T::zero(), T::max);
+        .fold(T::zero(), T::larger);
     // A root this small relative to the spectrum is rounding noise of the
     // decomposition, whose backward error is a few EPS * |A|.
-    let neutral_limit = largest * T::lit(NEUTRAL_RELATIVE).max(T::lit(64.0) * T::EPS);
+    let neutral_limit = largest * T::lit(NEUTRAL_RELATIVE).larger(T::lit(64.0) * T::EPS);
     for (index, &lambda) in decomposition.values.iter().enumerate() {
         if lambda.im < T::zero() {
             continue;

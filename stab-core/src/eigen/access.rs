@@ -122,17 +122,17 @@ pub(super) fn sign<T: Scalar>(a: T, b: T) -> T {
 #[inline]
 pub(super) fn hypot<T: Scalar>(x: T, y: T) -> T {
     let (xa, ya) = (x.abs(), y.abs());
-    let w = xa.max(ya);
+    let w = xa.larger(ya);
     if w >= square_safe_min::<T>() && w <= square_safe_max::<T>() {
         // Squares can neither overflow nor lose the larger term: direct formula.
-        return (xa * xa + ya * ya).sqrt();
+        return (xa * xa + ya * ya).square_root();
     }
-    let z = xa.min(ya);
+    let z = xa.smaller(ya);
     if z == T::zero() || w > safe_max::<T>() {
         w
     } else {
         let r = z / w;
-        w * (T::one() + r * r).sqrt()
+        w * (T::one() + r * r).square_root()
     }
 }
 
@@ -169,12 +169,12 @@ pub(super) fn safe_max<T: Scalar>() -> T {
 /// overflows nor underflows; the direct sum of squares is used whenever the
 /// largest entry makes that safe.
 pub(super) fn norm2<T: Scalar>(x: &[T]) -> T {
-    let scale = x.iter().fold(T::zero(), |m, v| m.max(v.abs()));
+    let scale = x.iter().fold(T::zero(), |m, v| m.larger(v.abs()));
     if scale == T::zero() || !scale.is_finite_value() {
         return scale;
     }
     if scale >= square_safe_min::<T>() && scale <= square_safe_max::<T>() {
-        return x.iter().fold(T::zero(), |s, v| s + *v * *v).sqrt();
+        return x.iter().fold(T::zero(), |s, v| s + *v * *v).square_root();
     }
     // Divide rather than multiply by 1/scale: for a subnormal scale the
     // reciprocal overflows.
@@ -182,7 +182,7 @@ pub(super) fn norm2<T: Scalar>(x: &[T]) -> T {
         let r = *v / scale;
         s + r * r
     });
-    scale * sum.sqrt()
+    scale * sum.square_root()
 }
 
 /// `|re| + |im|`, the cheap complex magnitude LAPACK uses for pivoting and scaling.

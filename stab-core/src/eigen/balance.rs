@@ -163,8 +163,8 @@ fn scale<T: Scalar, const N: usize>(a: &mut SMatrix<T, N, N>, ilo: usize, ihi: u
             }
             let (mut c, mut r) = (norm2(&col), norm2(&row));
             // Largest entries of the parts that the scaling multiplies.
-            let mut ca = (0..=ihi).fold(T::zero(), |m, k| m.max(at(a, k, i).abs()));
-            let mut ra = (ilo..N).fold(T::zero(), |m, k| m.max(at(a, i, k).abs()));
+            let mut ca = (0..=ihi).fold(T::zero(), |m, k| m.larger(at(a, k, i).abs()));
+            let mut ra = (ilo..N).fold(T::zero(), |m, k| m.larger(at(a, i, k).abs()));
             if c == T::zero() || r == T::zero() {
                 continue;
             }
@@ -173,8 +173,8 @@ fn scale<T: Scalar, const N: usize>(a: &mut SMatrix<T, N, N>, ilo: usize, ihi: u
             let mut g = r / radix;
             let mut steps = 0;
             while c < g
-                && f.max(c).max(ca) < sfmax2
-                && r.min(g).min(ra) > sfmin2
+                && f.larger(c).larger(ca) < sfmax2
+                && r.smaller(g).smaller(ra) > sfmin2
                 && steps < MAX_RADIX_STEPS
             {
                 f *= radix;
@@ -187,8 +187,8 @@ fn scale<T: Scalar, const N: usize>(a: &mut SMatrix<T, N, N>, ilo: usize, ihi: u
             }
             g = c / radix;
             while g >= r
-                && r.max(ra) < sfmax2
-                && f.min(c).min(g).min(ca) > sfmin2
+                && r.larger(ra) < sfmax2
+                && f.smaller(c).smaller(g).smaller(ca) > sfmin2
                 && steps < MAX_RADIX_STEPS
             {
                 f /= radix;

@@ -200,8 +200,8 @@ fn prepare<T: Scalar, const N: usize>(
 /// Power of two bringing max|a_ij| into `[smlnum, bignum]` with
 /// `smlnum = sqrt(safmin)/eps` (`dgeev`'s range), or 1 if already inside.
 fn range_scale<T: Scalar, const N: usize>(a: &SMatrix<T, N, N>) -> T {
-    let anrm = a.iter().fold(T::zero(), |m, v| m.max(v.abs()));
-    let smlnum = safe_min::<T>().sqrt() / ulp::<T>();
+    let anrm = a.iter().fold(T::zero(), |m, v| m.larger(v.abs()));
+    let smlnum = safe_min::<T>().square_root() / ulp::<T>();
     let bignum = T::one() / smlnum;
     let target = if anrm > T::zero() && anrm < smlnum {
         smlnum

@@ -165,13 +165,13 @@ fn subdiagonal_negligible<T: Scalar, const N: usize>(
         return false;
     }
     let sup = at(h, k - 1, k).abs();
-    let ab = sub.max(sup);
-    let ba = sub.min(sup);
+    let ab = sub.larger(sup);
+    let ba = sub.smaller(sup);
     let diff = (hk1 - hkk).abs();
-    let aa = hkk.abs().max(diff);
-    let bb = hkk.abs().min(diff);
+    let aa = hkk.abs().larger(diff);
+    let bb = hkk.abs().smaller(diff);
     let s = aa + ab;
-    ba * (ab / s) <= smlnum.max(ulp * (bb * (aa / s)))
+    ba * (ab / s) <= smlnum.larger(ulp * (bb * (aa / s)))
 }
 
 /// The two shifts as `rt1 = (rt1r, rt1i)`, `rt2 = (rt2r, rt2i)`.
@@ -221,7 +221,7 @@ fn choose_shifts<T: Scalar, const N: usize>(
         let (h11, h12, h21, h22) = (h11 / s, h12 / s, h21 / s, h22 / s);
         let tr = (h11 + h22) / T::lit(2.0);
         let det = (h11 - tr) * (h22 - tr) - h12 * h21;
-        let rtdisc = det.abs().sqrt();
+        let rtdisc = det.abs().square_root();
         if det >= zero {
             // Complex conjugate shifts.
             rt1r = tr * s;

@@ -53,13 +53,13 @@ pub(super) fn standardize<T: Scalar>(a: T, b: T, c: T, d: T) -> Standard2x2<T> {
     } else {
         let temp = a - d;
         let mut p = half * temp;
-        let bcmax = b.abs().max(c.abs());
-        let bcmis = b.abs().min(c.abs()) * sign(one, b) * sign(one, c);
-        let scale = p.abs().max(bcmax);
+        let bcmax = b.abs().larger(c.abs());
+        let bcmis = b.abs().smaller(c.abs()) * sign(one, b) * sign(one, c);
+        let scale = p.abs().larger(bcmax);
         let mut z = (p / scale) * p + (bcmax / scale) * bcmis;
         if z >= T::lit(MULTPL) * eps {
             // Real eigenvalues: compute a and d.
-            z = p + sign(scale.sqrt() * z.sqrt(), p);
+            z = p + sign(scale.square_root() * z.square_root(), p);
             a = d + z;
             d -= (bcmax / z) * bcmis;
             let tau = hypot(c, z);
@@ -73,7 +73,7 @@ pub(super) fn standardize<T: Scalar>(a: T, b: T, c: T, d: T) -> Standard2x2<T> {
             let mut sigma = b + c;
             let mut temp = temp;
             for _ in 0..MAX_RESCALE {
-                let scale = temp.abs().max(sigma.abs());
+                let scale = temp.abs().larger(sigma.abs());
                 if scale >= safmx2 {
                     sigma *= safmn2;
                     temp *= safmn2;
@@ -86,7 +86,7 @@ pub(super) fn standardize<T: Scalar>(a: T, b: T, c: T, d: T) -> Standard2x2<T> {
             }
             p = half * temp;
             let tau = hypot(sigma, temp);
-            cs = (half * (one + sigma.abs() / tau)).sqrt();
+            cs = (half * (one + sigma.abs() / tau)).square_root();
             sn = -(p / (tau * cs)) * sign(one, sigma);
             // [aa bb; cc dd] = [a b; c d] [cs -sn; sn cs]
             let aa = a * cs + b * sn;
@@ -105,10 +105,10 @@ pub(super) fn standardize<T: Scalar>(a: T, b: T, c: T, d: T) -> Standard2x2<T> {
                 if b != zero {
                     if sign(one, b) == sign(one, c) {
                         // Real eigenvalues: reduce to upper triangular form.
-                        let sab = b.abs().sqrt();
-                        let sac = c.abs().sqrt();
+                        let sab = b.abs().square_root();
+                        let sac = c.abs().square_root();
                         p = sign(sab * sac, c);
-                        let tau = one / (b + c).abs().sqrt();
+                        let tau = one / (b + c).abs().square_root();
                         a = temp + p;
                         d = temp - p;
                         b -= c;
@@ -132,7 +132,7 @@ pub(super) fn standardize<T: Scalar>(a: T, b: T, c: T, d: T) -> Standard2x2<T> {
     let (rt1i, rt2i) = if c == zero {
         (zero, zero)
     } else {
-        let im = b.abs().sqrt() * c.abs().sqrt();
+        let im = b.abs().square_root() * c.abs().square_root();
         (im, -im)
     };
     Standard2x2 {

@@ -110,7 +110,7 @@ fn solve_pair<T: Scalar, const N: usize>(
     let upper = at(t, p, q);
     let lower = at(t, q, p);
     let wr = at(t, q, q);
-    let wi = upper.abs().sqrt() * lower.abs().sqrt();
+    let wi = upper.abs().square_root() * lower.abs().square_root();
     let lambda = Complex::new(wr, wi);
     // Null vector of the block [wr b; c wr] - lambda I, built from the larger
     // off-diagonal entry for accuracy.
@@ -144,7 +144,7 @@ fn back_substitute<T: Scalar, const N: usize>(
     limits: Limits<T>,
     x: &mut [Complex<T>; N],
 ) {
-    let smin = (ulp::<T>() * abs1(lambda)).max(limits.smlnum);
+    let smin = (ulp::<T>() * abs1(lambda)).larger(limits.smlnum);
     let mut j = end;
     while j > 0 {
         let jj = j - 1;
@@ -156,8 +156,8 @@ fn back_substitute<T: Scalar, const N: usize>(
             ];
             let rhs = [cget(x, top), cget(x, jj)];
             let (mut y, mut scale) = solve_2x2(block, rhs, smin, limits.bignum);
-            let ynorm = abs1(y[0]).max(abs1(y[1]));
-            let cn = get(col_norm, top).max(get(col_norm, jj));
+            let ynorm = abs1(y[0]).larger(abs1(y[1]));
+            let cn = get(col_norm, top).larger(get(col_norm, jj));
             if ynorm > T::one() && cn > limits.bignum / ynorm {
                 y = [
                     cscale(y[0], T::one() / ynorm),
@@ -279,7 +279,7 @@ fn solve_2x2<T: Scalar>(
     let (bp, bo) = if pr == 0 { (b[0], b[1]) } else { (b[1], b[0]) };
     let bo = csub(bo, cmul(mult, bp));
     // Scale so that the second unknown cannot overflow, then the first.
-    let bmax = abs1(bp).max(abs1(bo));
+    let bmax = abs1(bp).larger(abs1(bo));
     let mut scale = T::one();
     let (mut bp, mut bo) = (bp, bo);
     if abs1(u22) < T::one() && bmax > T::one() && bmax > bignum * abs1(u22) {
@@ -306,7 +306,7 @@ fn back_transform<T: Scalar, const N: usize>(
 ) -> [Complex<T>; N] {
     // Normalise x first so Q x and D (Q x) cannot overflow. Divisions, not
     // reciprocals: a subnormal maximum has no finite reciprocal.
-    let xmax = x.iter().fold(T::zero(), |m, v| m.max(abs1(*v)));
+    let xmax = x.iter().fold(T::zero(), |m, v| m.larger(abs1(*v)));
     let xmax = if xmax > T::zero() { xmax } else { T::one() };
     let mut v = [czero::<T>(); N];
     for (r, vr) in v.iter_mut().enumerate() {
@@ -316,7 +316,7 @@ fn back_transform<T: Scalar, const N: usize>(
         }
         *vr = acc;
     }
-    let vmax = v.iter().fold(T::zero(), |m, e| m.max(abs1(*e)));
+    let vmax = v.iter().fold(T::zero(), |m, e| m.larger(abs1(*e)));
     let vmax = if vmax > T::zero() { vmax } else { T::one() };
     v.iter_mut().for_each(|vr| *vr = cdiv_real(*vr, vmax));
     d.undo(&mut v);
@@ -327,7 +327,7 @@ fn back_transform<T: Scalar, const N: usize>(
 /// Scales v to unit 2-norm and rotates its largest component onto the
 /// positive real axis.
 fn normalise<T: Scalar, const N: usize>(v: &mut [Complex<T>; N]) {
-    let scale = v.iter().fold(T::zero(), |m, e| m.max(abs1(*e)));
+    let scale = v.iter().fold(T::zero(), |m, e| m.larger(abs1(*e)));
     if scale == T::zero() || !scale.is_finite_value() {
         return;
     }
@@ -343,7 +343,7 @@ fn normalise<T: Scalar, const N: usize>(v: &mut [Complex<T>; N]) {
             big = r;
         }
     }
-    let norm = scale * sum.sqrt();
+    let norm = scale * sum.square_root();
     let lead = cget(v, big);
     let lead_abs = hypot(lead.re, lead.im);
     // conj(lead) / |lead| rotates the lead onto the positive real axis.
