@@ -29,25 +29,25 @@ pub trait Scalar: RealField + Copy {
     /// checked against f64); f64: `RealField::sin` and `cos`.
     fn sine_cosine(self) -> (Self, Self);
 
-    /// The larger of `self` and `other`; a NaN argument is ignored (as
-    /// IEEE 754 maxNum and `f32::max`), but without the library call that
-    /// `f32::max` becomes on FPUs without a max instruction.
+    /// The larger of `self` and `other` in one comparison, without the
+    /// library call that `f32::max` becomes on FPUs without a max
+    /// instruction. A NaN `other` is ignored (as `f32::max`), so a fold
+    /// `acc.larger(x)` from a number skips NaNs exactly like `f32::max`; a
+    /// NaN `self` is returned.
     #[inline(always)]
-    #[allow(clippy::eq_op)] // `self != self` is the NaN test; RealField has no is_nan
     fn larger(self, other: Self) -> Self {
-        if other > self || self != self {
+        if other > self {
             other
         } else {
             self
         }
     }
 
-    /// The smaller of `self` and `other`; a NaN argument is ignored (as
-    /// IEEE 754 minNum and `f32::min`).
+    /// The smaller of `self` and `other` in one comparison; NaNs as in
+    /// [`Scalar::larger`].
     #[inline(always)]
-    #[allow(clippy::eq_op)] // `self != self` is the NaN test; RealField has no is_nan
     fn smaller(self, other: Self) -> Self {
-        if other < self || self != self {
+        if other < self {
             other
         } else {
             self
@@ -268,15 +268,19 @@ mod tests {
         assert!((-1.0f32).square_root().is_nan());
     }
 
-    /// `larger` and `smaller` ignore a NaN like `f32::max`/`min`.
+    /// `larger` and `smaller` agree with `f32::max`/`min` unless `self` is
+    /// NaN, which they return.
     #[test]
     fn larger_and_smaller_match_max_and_min() {
         let values = [-2.0f32, -0.5, 0.0, 1.0, 3.5, f32::NAN, f32::INFINITY];
         for &a in &values {
             for &b in &values {
-                let same = |x: f32, y: f32| x == y || (x.is_nan() && y.is_nan());
-                assert!(same(a.larger(b), a.max(b)), "{a} {b}");
-                assert!(same(a.smaller(b), a.min(b)), "{a} {b}");
+                if a.is_nan() {
+                    assert!(a.larger(b).is_nan() && a.smaller(b).is_nan());
+                    continue;
+                }
+                assert_eq!(a.larger(b), a.max(b), "{a} {b}");
+                assert_eq!(a.smaller(b), a.min(b), "{a} {b}");
             }
         }
     }

@@ -20,9 +20,20 @@ fn note_out_of_range() {
 }
 
 /// Reads element (row, col), or zero when out of range.
+///
+/// The storage is column-major, so flight builds check only the flat index
+/// (one comparison; nalgebra's `get((row, col))` costs several times more in
+/// the inner loops): a row past N there would read the next column instead
+/// of zero, never out of bounds. Test builds also check the row, and count,
+/// so the eigen tests prove that no access is out of range.
 #[inline(always)]
 pub(super) fn at<T: Scalar, const N: usize>(m: &SMatrix<T, N, N>, row: usize, col: usize) -> T {
-    match m.get((row, col)) {
+    #[cfg(test)]
+    if row >= N {
+        note_out_of_range();
+        return T::zero();
+    }
+    match m.as_slice().get(col * N + row) {
         Some(v) => *v,
         None => {
             note_out_of_range();
@@ -31,7 +42,8 @@ pub(super) fn at<T: Scalar, const N: usize>(m: &SMatrix<T, N, N>, row: usize, co
     }
 }
 
-/// Writes element (row, col); out-of-range writes are dropped.
+/// Writes element (row, col); out-of-range writes are dropped (the row is
+/// checked in test builds only, as in [`at`]).
 #[inline(always)]
 pub(super) fn put<T: Scalar, const N: usize>(
     m: &mut SMatrix<T, N, N>,
@@ -39,7 +51,12 @@ pub(super) fn put<T: Scalar, const N: usize>(
     col: usize,
     value: T,
 ) {
-    match m.get_mut((row, col)) {
+    #[cfg(test)]
+    if row >= N {
+        note_out_of_range();
+        return;
+    }
+    match m.as_mut_slice().get_mut(col * N + row) {
         Some(v) => *v = value,
         None => note_out_of_range(),
     }
@@ -165,21 +182,30 @@ pub(super) fn safe_max<T: Scalar>() -> T {
     T::max_value().unwrap_or_else(|| T::one() / safe_min::<T>())
 }
 
-/// Euclidean norm of a slice (up to 1024 entries), scaled so it neither
-/// overflows nor underflows; the direct sum of squares is used whenever the
-/// largest entry makes that safe.
+/// Euclidean norm of a slice (up to 1024 entries); see [`norm2_of`].
 pub(super) fn norm2<T: Scalar>(x: &[T]) -> T {
-    let scale = x.iter().fold(T::zero(), |m, v| m.larger(v.abs()));
+    norm2_of(x.iter().copied())
+}
+
+/// Euclidean norm of up to 1024 values, scaled so it neither overflows nor
+/// underflows. One pass takes the largest magnitude and the plain sum of
+/// squares together; that sum is the answer whenever the largest entry
+/// makes it safe, and only otherwise does a second pass rescale.
+#[inline]
+pub(super) fn norm2_of<T: Scalar, I: Iterator<Item = T> + Clone>(values: I) -> T {
+    let (scale, sum) = values.clone().fold((T::zero(), T::zero()), |(m, s), v| {
+        (m.larger(v.abs()), s + v * v)
+    });
+    if scale >= square_safe_min::<T>() && scale <= square_safe_max::<T>() {
+        return sum.square_root();
+    }
     if scale == T::zero() || !scale.is_finite_value() {
         return scale;
     }
-    if scale >= square_safe_min::<T>() && scale <= square_safe_max::<T>() {
-        return x.iter().fold(T::zero(), |s, v| s + *v * *v).square_root();
-    }
     // Divide rather than multiply by 1/scale: for a subnormal scale the
     // reciprocal overflows.
-    let sum = x.iter().fold(T::zero(), |s, v| {
-        let r = *v / scale;
+    let sum = values.fold(T::zero(), |s, v| {
+        let r = v / scale;
         s + r * r
     });
     scale * sum.square_root()

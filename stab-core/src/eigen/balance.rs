@@ -15,7 +15,7 @@
 //!    with extreme entry ratios and ruin their eigenvector residuals (measured:
 //!    254 vs 230 of 300 such matrices with residual > 100 eps; LAPACK 229).
 
-use super::access::{at, cget, get, norm2, put, safe_min, set, ulp};
+use super::access::{at, cget, get, norm2_of, put, safe_min, set, ulp};
 use crate::Scalar;
 use nalgebra::{Complex, SMatrix};
 
@@ -155,13 +155,8 @@ fn scale<T: Scalar, const N: usize>(a: &mut SMatrix<T, N, N>, ilo: usize, ihi: u
     for _ in 0..MAX_SWEEPS {
         let mut changed = false;
         for i in ilo..=ihi {
-            let mut col = [T::zero(); N];
-            let mut row = [T::zero(); N];
-            for k in ilo..=ihi {
-                set(&mut col, k, at(a, k, i));
-                set(&mut row, k, at(a, i, k));
-            }
-            let (mut c, mut r) = (norm2(&col), norm2(&row));
+            let mut c = norm2_of((ilo..=ihi).map(|k| at(a, k, i)));
+            let mut r = norm2_of((ilo..=ihi).map(|k| at(a, i, k)));
             // Largest entries of the parts that the scaling multiplies.
             let mut ca = (0..=ihi).fold(T::zero(), |m, k| m.larger(at(a, k, i).abs()));
             let mut ra = (ilo..N).fold(T::zero(), |m, k| m.larger(at(a, i, k).abs()));

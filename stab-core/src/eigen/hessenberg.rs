@@ -1,7 +1,7 @@
 //! Householder reduction to upper Hessenberg form (as LAPACK `dgehd2`), with
 //! the orthogonal factor accumulated explicitly (as `dorghr` would).
 
-use super::access::{at, get, hypot, norm2, put, safe_min, set, sign, ulp};
+use super::access::{at, hypot, norm2, put, safe_min, set, sign, ulp};
 use crate::Scalar;
 use nalgebra::SMatrix;
 
@@ -83,14 +83,19 @@ pub(super) fn reduce<T: Scalar, const N: usize>(
         let window = k + 1..end;
         let tau = refl.tau;
         // Left: rows k+1..end, every column right of k.
-        for j in k + 1..N {
-            let s = window
-                .clone()
-                .fold(T::zero(), |s, i| s + get(&v, i) * at(h, i, j));
+        let v_window = v.get(window.clone()).unwrap_or(&[]);
+        for column in h.as_mut_slice().chunks_exact_mut(N).skip(k + 1) {
+            let Some(part) = column.get_mut(window.clone()) else {
+                continue;
+            };
+            let s = part
+                .iter()
+                .zip(v_window)
+                .fold(T::zero(), |s, (&x, &vi)| s + vi * x);
             let ts = tau * s;
-            for i in window.clone() {
-                put(h, i, j, at(h, i, j) - ts * get(&v, i));
-            }
+            part.iter_mut()
+                .zip(v_window)
+                .for_each(|(x, &vi)| *x -= ts * vi);
         }
         // Right: rows 0..end (rows below the window are zero there).
         apply_right(h, &v, end, window.clone(), tau);
@@ -101,6 +106,10 @@ pub(super) fn reduce<T: Scalar, const N: usize>(
 }
 
 /// `m[0..rows] <- m[0..rows] (I - tau v v^T)` where v lives in `cols`.
+///
+/// Column by column over the contiguous column-major storage: first
+/// `w = m v` (each `w[i]` summed over the columns in increasing order, as a
+/// row-wise dot product would), then `m[:, j] -= (tau w) v[j]`.
 fn apply_right<T: Scalar, const N: usize>(
     m: &mut SMatrix<T, N, N>,
     v: &[T; N],
@@ -108,13 +117,27 @@ fn apply_right<T: Scalar, const N: usize>(
     cols: core::ops::Range<usize>,
     tau: T,
 ) {
-    for i in 0..rows {
-        let s = cols
-            .clone()
-            .fold(T::zero(), |s, j| s + at(m, i, j) * get(v, j));
-        let ts = tau * s;
-        for j in cols.clone() {
-            put(m, i, j, at(m, i, j) - ts * get(v, j));
-        }
+    let rows = rows.min(N);
+    let v_cols = v.get(cols.clone()).unwrap_or(&[]);
+    let mut w = [T::zero(); N];
+    let w_rows = w.get_mut(..rows).unwrap_or_default();
+    let columns = || m.as_slice().chunks_exact(N).skip(cols.start).zip(v_cols);
+    for (column, &vj) in columns() {
+        w_rows
+            .iter_mut()
+            .zip(column)
+            .for_each(|(wi, &x)| *wi += x * vj);
+    }
+    w_rows.iter_mut().for_each(|wi| *wi *= tau);
+    for (column, &vj) in m
+        .as_mut_slice()
+        .chunks_exact_mut(N)
+        .skip(cols.start)
+        .zip(v_cols)
+    {
+        column
+            .iter_mut()
+            .zip(w_rows.iter())
+            .for_each(|(x, &twi)| *x -= twi * vj);
     }
 }

@@ -333,64 +333,84 @@ fn sweep_bulge<T: Scalar, const N: usize>(
         let v3 = if nr == 3 { v3 } else { T::zero() };
         let (t2, t3) = (t1 * v2, t1 * v3);
         let rows = nr;
-        for j in k..=i2 {
-            apply_to_column(h, j, k, rows, [t1, t2, t3], v2, v3);
-        }
+        apply_to_columns(h, k..i2 + 1, k, rows, [t1, t2, t3], v2, v3);
         let last_row = (k + 3).min(i);
-        for j in i1..=last_row {
-            apply_to_row(h, j, k, rows, [t1, t2, t3], v2, v3);
-        }
+        apply_to_rows(h, i1..last_row + 1, k, rows, [t1, t2, t3], v2, v3);
         if let Some(z) = z.as_deref_mut() {
-            for j in 0..N {
-                apply_to_row(z, j, k, rows, [t1, t2, t3], v2, v3);
-            }
+            apply_to_rows(z, 0..N, k, rows, [t1, t2, t3], v2, v3);
         }
     }
 }
 
-/// `row j, columns k..k+rows  <-  row (I - tau v v^T)` for the sweep reflector.
+/// `rows of m, columns k..k+width  <-  (that block) (I - tau v v^T)` for the
+/// sweep reflector (`width` 2 or 3), walking the two or three contiguous
+/// columns together.
 #[inline(always)]
-fn apply_to_row<T: Scalar, const N: usize>(
+fn apply_to_rows<T: Scalar, const N: usize>(
     m: &mut SMatrix<T, N, N>,
-    j: usize,
+    rows: core::ops::Range<usize>,
     k: usize,
-    rows: usize,
+    width: usize,
     t: [T; 3],
     v2: T,
     v3: T,
 ) {
     let [t1, t2, t3] = t;
-    let mut sum = at(m, j, k) + v2 * at(m, j, k + 1);
-    if rows == 3 {
-        sum += v3 * at(m, j, k + 2);
-    }
-    put(m, j, k, at(m, j, k) - sum * t1);
-    put(m, j, k + 1, at(m, j, k + 1) - sum * t2);
-    if rows == 3 {
-        put(m, j, k + 2, at(m, j, k + 2) - sum * t3);
+    let mut columns = m.as_mut_slice().chunks_exact_mut(N).skip(k);
+    let (Some(c0), Some(c1)) = (columns.next(), columns.next()) else {
+        return;
+    };
+    let (Some(c0), Some(c1)) = (c0.get_mut(rows.clone()), c1.get_mut(rows.clone())) else {
+        return;
+    };
+    if width == 3 {
+        let Some(c2) = columns.next().and_then(|c| c.get_mut(rows)) else {
+            return;
+        };
+        for ((x0, x1), x2) in c0.iter_mut().zip(c1.iter_mut()).zip(c2.iter_mut()) {
+            let sum = *x0 + v2 * *x1 + v3 * *x2;
+            *x0 -= sum * t1;
+            *x1 -= sum * t2;
+            *x2 -= sum * t3;
+        }
+    } else {
+        for (x0, x1) in c0.iter_mut().zip(c1.iter_mut()) {
+            let sum = *x0 + v2 * *x1;
+            *x0 -= sum * t1;
+            *x1 -= sum * t2;
+        }
     }
 }
 
-/// `column j, rows k..k+rows  <-  (I - tau v v^T) column` for the sweep reflector.
+/// `rows k..k+height of the given columns  <-  (I - tau v v^T) (that
+/// block)` for the sweep reflector (`height` 2 or 3).
 #[inline(always)]
-fn apply_to_column<T: Scalar, const N: usize>(
+fn apply_to_columns<T: Scalar, const N: usize>(
     m: &mut SMatrix<T, N, N>,
-    j: usize,
+    columns: core::ops::Range<usize>,
     k: usize,
-    rows: usize,
+    height: usize,
     t: [T; 3],
     v2: T,
     v3: T,
 ) {
     let [t1, t2, t3] = t;
-    let mut sum = at(m, k, j) + v2 * at(m, k + 1, j);
-    if rows == 3 {
-        sum += v3 * at(m, k + 2, j);
-    }
-    put(m, k, j, at(m, k, j) - sum * t1);
-    put(m, k + 1, j, at(m, k + 1, j) - sum * t2);
-    if rows == 3 {
-        put(m, k + 2, j, at(m, k + 2, j) - sum * t3);
+    let chunks = m.as_mut_slice().chunks_exact_mut(N);
+    for column in chunks.skip(columns.start).take(columns.len()) {
+        match column.get_mut(k..k + height) {
+            Some([x0, x1, x2]) => {
+                let sum = *x0 + v2 * *x1 + v3 * *x2;
+                *x0 -= sum * t1;
+                *x1 -= sum * t2;
+                *x2 -= sum * t3;
+            }
+            Some([x0, x1]) => {
+                let sum = *x0 + v2 * *x1;
+                *x0 -= sum * t1;
+                *x1 -= sum * t2;
+            }
+            _ => {}
+        }
     }
 }
 
