@@ -62,6 +62,12 @@ pub(super) fn put<T: Scalar, const N: usize>(
     }
 }
 
+/// Column `col` as a slice (empty when out of range).
+#[inline(always)]
+pub(super) fn column<T: Scalar, const N: usize>(m: &SMatrix<T, N, N>, col: usize) -> &[T] {
+    m.as_slice().get(col * N..col * N + N).unwrap_or(&[])
+}
+
 /// Reads a slot of a real array, or zero when out of range.
 #[inline(always)]
 pub(super) fn get<T: Scalar>(v: &[T], i: usize) -> T {

@@ -15,7 +15,7 @@
 //!    with extreme entry ratios and ruin their eigenvector residuals (measured:
 //!    254 vs 230 of 300 such matrices with residual > 100 eps; LAPACK 229).
 
-use super::access::{at, cget, get, norm2_of, put, safe_min, set, ulp};
+use super::access::{at, cget, column, get, norm2_of, put, safe_min, set, ulp};
 use crate::Scalar;
 use nalgebra::{Complex, SMatrix};
 
@@ -155,11 +155,14 @@ fn scale<T: Scalar, const N: usize>(a: &mut SMatrix<T, N, N>, ilo: usize, ihi: u
     for _ in 0..MAX_SWEEPS {
         let mut changed = false;
         for i in ilo..=ihi {
-            let mut c = norm2_of((ilo..=ihi).map(|k| at(a, k, i)));
-            let mut r = norm2_of((ilo..=ihi).map(|k| at(a, i, k)));
+            // Column i is contiguous; row i is every N-th element from i.
+            let col = column(a, i).get(..=ihi).unwrap_or(&[]);
+            let row = || a.as_slice().iter().skip(i + ilo * N).step_by(N).copied();
+            let mut c = norm2_of(col.iter().skip(ilo).copied());
+            let mut r = norm2_of(row().take(ihi + 1 - ilo));
             // Largest entries of the parts that the scaling multiplies.
-            let mut ca = (0..=ihi).fold(T::zero(), |m, k| m.larger(at(a, k, i).abs()));
-            let mut ra = (ilo..N).fold(T::zero(), |m, k| m.larger(at(a, i, k).abs()));
+            let mut ca = col.iter().fold(T::zero(), |m, x| m.larger(x.abs()));
+            let mut ra = row().fold(T::zero(), |m, x| m.larger(x.abs()));
             if c == T::zero() || r == T::zero() {
                 continue;
             }
@@ -207,11 +210,14 @@ fn scale<T: Scalar, const N: usize>(a: &mut SMatrix<T, N, N>, ilo: usize, ihi: u
             set(&mut scale, i, si * f);
             changed = true;
             let g = T::one() / f;
-            for k in ilo..N {
-                put(a, i, k, at(a, i, k) * g);
-            }
-            for k in 0..=ihi {
-                put(a, k, i, at(a, k, i) * f);
+            let storage = a.as_mut_slice();
+            storage
+                .iter_mut()
+                .skip(i + ilo * N)
+                .step_by(N)
+                .for_each(|x| *x *= g);
+            if let Some(col) = storage.get_mut(i * N..=i * N + ihi) {
+                col.iter_mut().for_each(|x| *x *= f);
             }
         }
         if !changed {

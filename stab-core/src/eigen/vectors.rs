@@ -16,7 +16,8 @@
 //! uses.
 
 use super::access::{
-    abs1, at, cadd, cdiv, cget, cmul, cscale, csub, czero, get, hypot, set, small_number, ulp,
+    abs1, at, cadd, cdiv, cget, cmul, column, cscale, csub, czero, get, hypot, set, small_number,
+    ulp,
 };
 use super::balance::Balancing;
 use crate::Scalar;
@@ -168,8 +169,9 @@ fn back_substitute<T: Scalar, const N: usize>(
             rescale(x, scale);
             set(x, top, y[0]);
             set(x, jj, y[1]);
-            for (r, xr) in x.iter_mut().enumerate().take(top) {
-                let upd = cadd(cscale(y[0], at(t, r, top)), cscale(y[1], at(t, r, jj)));
+            let above = x.iter_mut().zip(column(t, top)).zip(column(t, jj));
+            for ((xr, &t_top), &t_jj) in above.take(top) {
+                let upd = cadd(cscale(y[0], t_top), cscale(y[1], t_jj));
                 *xr = csub(*xr, upd);
             }
             j -= 2;
@@ -187,8 +189,8 @@ fn back_substitute<T: Scalar, const N: usize>(
             }
             rescale(x, scale);
             set(x, jj, y);
-            for (r, xr) in x.iter_mut().enumerate().take(jj) {
-                *xr = csub(*xr, cscale(y, at(t, r, jj)));
+            for (xr, &t_jj) in x.iter_mut().zip(column(t, jj)).take(jj) {
+                *xr = csub(*xr, cscale(y, t_jj));
             }
             j -= 1;
         }
@@ -308,13 +310,14 @@ fn back_transform<T: Scalar, const N: usize>(
     // reciprocals: a subnormal maximum has no finite reciprocal.
     let xmax = x.iter().fold(T::zero(), |m, v| m.larger(abs1(*v)));
     let xmax = if xmax > T::zero() { xmax } else { T::one() };
+    // Column by column (contiguous in Q), each v[r] still summed over c in
+    // increasing order.
     let mut v = [czero::<T>(); N];
-    for (r, vr) in v.iter_mut().enumerate() {
-        let mut acc = czero::<T>();
-        for c in 0..=last {
-            acc = cadd(acc, cscale(cdiv_real(cget(x, c), xmax), at(q, r, c)));
+    for (column, &xc) in q.as_slice().chunks_exact(N).zip(x.iter()).take(last + 1) {
+        let xc = cdiv_real(xc, xmax);
+        for (vr, &qrc) in v.iter_mut().zip(column) {
+            *vr = cadd(*vr, cscale(xc, qrc));
         }
-        *vr = acc;
     }
     let vmax = v.iter().fold(T::zero(), |m, e| m.larger(abs1(*e)));
     let vmax = if vmax > T::zero() { vmax } else { T::one() };

@@ -206,6 +206,33 @@ fn accumulate<T: Scalar>(
     }
 }
 
+/// Adds one node's coefficients to the value and the three slopes at once,
+/// converting each stored f32 to `T` once (each sum still gets its terms
+/// in node order).
+#[inline(always)]
+fn accumulate_with_slopes<T: Scalar>(
+    out: &mut GridSample<T>,
+    value_weight: T,
+    slope_weights: [T; 3],
+    node: &[f32; COEFFICIENT_COUNT],
+) {
+    let [w_mach, w_alpha, w_third] = slope_weights;
+    let [s_mach, s_alpha, s_third] = &mut out.slopes;
+    let sums = out
+        .value
+        .iter_mut()
+        .zip(s_mach.iter_mut())
+        .zip(s_alpha.iter_mut())
+        .zip(s_third.iter_mut());
+    for ((((value, mach), alpha), third), &stored) in sums.zip(node) {
+        let v = T::lit(f64::from(stored));
+        *value += value_weight * v;
+        *mach += w_mach * v;
+        *alpha += w_alpha * v;
+        *third += w_third * v;
+    }
+}
+
 /// Tensor-product evaluation of `grid` over the three axis stencils.
 ///
 /// A node takes part when any of its value or slope weights is non-zero;
@@ -238,10 +265,7 @@ pub(crate) fn sample<T: Scalar>(
                 }
                 let indices = [a.index, b.index, c.index];
                 let values = grid.values_at(indices)?;
-                accumulate(&mut out.value, value_weight, &values);
-                for (slope, weight) in out.slopes.iter_mut().zip(slope_weights) {
-                    accumulate(slope, weight, &values);
-                }
+                accumulate_with_slopes(&mut out, value_weight, slope_weights, &values);
                 if let (Some(sigma_sum), Some(sigma)) =
                     (out.sigma.as_mut(), grid.sigma_at(indices)?)
                 {
