@@ -222,6 +222,27 @@ impl<'a> GridView<'a> {
             .is_some_and(|byte| byte & (1 << (node % 8)) != 0)
     }
 
+    /// The stored bytes of the coefficients of node number `node` if it
+    /// exists and is valid (the hot path of interpolation, which decodes
+    /// them while it accumulates: copying them out first makes the compiler
+    /// call `memcpy`, which costs more than the arithmetic).
+    #[inline(always)]
+    pub(crate) fn valid_value_bytes(&self, node: usize) -> Option<&'a [u8]> {
+        if !self.is_valid(node) {
+            return None;
+        }
+        let start = node.checked_mul(NODE_LEN)?;
+        self.values.get(start..start.checked_add(NODE_LEN)?)
+    }
+
+    /// The error for a node that [`Self::valid_value_bytes`] did not return.
+    pub(crate) fn unreadable_node(&self, indices: [usize; 3]) -> TableError {
+        match self.values_at(indices) {
+            Err(e) => e,
+            Ok(_) => TableError::Malformed("node outside its block"),
+        }
+    }
+
     /// Coefficients of a valid node; `InvalidCell` for an invalid one.
     #[inline]
     pub(crate) fn values_at(

@@ -206,15 +206,15 @@ fn accumulate<T: Scalar>(
     }
 }
 
-/// Adds one node's coefficients to the value and the three slopes at once,
-/// converting each stored f32 to `T` once (each sum still gets its terms
-/// in node order).
+/// Adds one node's coefficients (`stored`: its little-endian f32 bytes) to
+/// the value and the three slopes at once, decoding each coefficient once
+/// (each sum still gets its terms in node order).
 #[inline(always)]
 fn accumulate_with_slopes<T: Scalar>(
     out: &mut GridSample<T>,
     value_weight: T,
     slope_weights: [T; 3],
-    node: &[f32; COEFFICIENT_COUNT],
+    stored: &[u8],
 ) {
     let [w_mach, w_alpha, w_third] = slope_weights;
     let [s_mach, s_alpha, s_third] = &mut out.slopes;
@@ -224,8 +224,9 @@ fn accumulate_with_slopes<T: Scalar>(
         .zip(s_mach.iter_mut())
         .zip(s_alpha.iter_mut())
         .zip(s_third.iter_mut());
-    for ((((value, mach), alpha), third), &stored) in sums.zip(node) {
-        let v = T::lit(f64::from(stored));
+    for ((((value, mach), alpha), third), bytes) in sums.zip(stored.chunks_exact(4)) {
+        let raw: [u8; 4] = bytes.try_into().unwrap_or_default();
+        let v = T::lit(f64::from(f32::from_le_bytes(raw)));
         *value += value_weight * v;
         *mach += w_mach * v;
         *alpha += w_alpha * v;
@@ -251,8 +252,10 @@ pub(crate) fn sample<T: Scalar>(
         sigma: grid.has_sigma().then_some(zero),
     };
     let [s_mach, s_alpha, s_third] = stencils;
+    let [mach_points, alpha_points, third_points] = grid.points();
     for a in s_mach.iter() {
         for b in s_alpha.iter() {
+            let row = (a.index * alpha_points + b.index) * third_points;
             for c in s_third.iter() {
                 let value_weight = a.value_weight * b.value_weight * c.value_weight;
                 let slope_weights = [
@@ -264,8 +267,13 @@ pub(crate) fn sample<T: Scalar>(
                     continue;
                 }
                 let indices = [a.index, b.index, c.index];
-                let values = grid.values_at(indices)?;
-                accumulate_with_slopes(&mut out, value_weight, slope_weights, &values);
+                let on_grid =
+                    a.index < mach_points && b.index < alpha_points && c.index < third_points;
+                let node = on_grid.then_some(row + c.index);
+                let Some(stored) = node.and_then(|node| grid.valid_value_bytes(node)) else {
+                    return Err(grid.unreadable_node(indices));
+                };
+                accumulate_with_slopes(&mut out, value_weight, slope_weights, stored);
                 if let (Some(sigma_sum), Some(sigma)) =
                     (out.sigma.as_mut(), grid.sigma_at(indices)?)
                 {
