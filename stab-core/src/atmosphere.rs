@@ -74,46 +74,63 @@ impl core::fmt::Display for AtmosphereError {
 
 /// Geopotential altitude (m) of a geometric altitude (m).
 pub fn geopotential_altitude(geometric: f64) -> f64 {
-    GEOPOTENTIAL_EARTH_RADIUS * geometric / (GEOPOTENTIAL_EARTH_RADIUS + geometric)
+    geopotential::<f64>(geometric)
+}
+
+fn geopotential<T: Scalar>(geometric: T) -> T {
+    let radius = T::lit(GEOPOTENTIAL_EARTH_RADIUS);
+    radius * geometric / (radius + geometric)
 }
 
 /// Sutherland's law for air.
 pub fn sutherland_viscosity(temperature: f64) -> f64 {
-    SUTHERLAND_B * temperature * libm::sqrt(temperature) / (temperature + SUTHERLAND_S)
+    sutherland::<f64>(temperature)
 }
 
-/// US76 state at a geometric altitude (m). Computed in f64 and rounded to `T`,
-/// because the exponentials lose digits in f32 near the layer tops.
+fn sutherland<T: Scalar>(temperature: T) -> T {
+    T::lit(SUTHERLAND_B) * temperature * temperature.square_root()
+        / (temperature + T::lit(SUTHERLAND_S))
+}
+
+/// US76 state at a geometric altitude (m), computed in `T`.
+///
+/// In f64 this is the standard to rounding. In f32 (all-f32 `powf`/`expf`,
+/// so a single-precision FPU never falls back to software f64) the
+/// exponentials amplify the rounding of their arguments, most where the
+/// exponent `g0 / (R lapse)` is large (34 in 20-32 km): pressure and density
+/// stay within 1e-5 relative of the f64 values over 0-86 km (test
+/// `f32_matches_f64_over_the_whole_range`), far below what any TAEM
+/// analysis resolves.
 pub fn us76<T: Scalar>(geometric_altitude: T) -> Result<AtmosphereState<T>, AtmosphereError> {
-    let h_geometric = geometric_altitude.widen();
-    if !h_geometric.is_finite() {
+    if !geometric_altitude.is_finite_value() {
         return Err(AtmosphereError::NonFiniteAltitude);
     }
-    if !(0.0..=MAX_ALTITUDE).contains(&h_geometric) {
-        return Err(AtmosphereError::OutOfRange(h_geometric));
+    if geometric_altitude < T::zero() || geometric_altitude > T::lit(MAX_ALTITUDE) {
+        return Err(AtmosphereError::OutOfRange(geometric_altitude.widen()));
     }
-    let h = geopotential_altitude(h_geometric);
+    let h = geopotential(geometric_altitude);
     let (base_h, base_t, lapse, base_p) = LAYERS
         .iter()
         .rev()
-        .find(|layer| h >= layer.0)
+        .find(|layer| h >= T::lit(layer.0))
         .copied()
         .unwrap_or(LAYERS[0]);
-    let dh = h - base_h;
-    let temperature = base_t + lapse * dh;
+    let dh = h - T::lit(base_h);
+    let base_t_value = T::lit(base_t);
+    let temperature = base_t_value + T::lit(lapse) * dh;
     let exponent = STANDARD_GRAVITY / GAS_CONSTANT_AIR;
     let pressure = if lapse == 0.0 {
-        base_p * libm::exp(-exponent * dh / base_t)
+        T::lit(base_p) * (-T::lit(exponent) * dh / base_t_value).exponential()
     } else {
-        base_p * libm::pow(base_t / temperature, exponent / lapse)
+        T::lit(base_p) * (base_t_value / temperature).power(T::lit(exponent / lapse))
     };
-    let density = pressure / (GAS_CONSTANT_AIR * temperature);
+    let density = pressure / (T::lit(GAS_CONSTANT_AIR) * temperature);
     Ok(AtmosphereState {
-        temperature: T::lit(temperature),
-        pressure: T::lit(pressure),
-        density: T::lit(density),
-        speed_of_sound: T::lit(libm::sqrt(GAMMA_AIR * GAS_CONSTANT_AIR * temperature)),
-        viscosity: T::lit(sutherland_viscosity(temperature)),
+        temperature,
+        pressure,
+        density,
+        speed_of_sound: (T::lit(GAMMA_AIR * GAS_CONSTANT_AIR) * temperature).square_root(),
+        viscosity: sutherland(temperature),
     })
 }
 
@@ -178,5 +195,37 @@ mod tests {
         ));
         let f = us76(20_000.0f32).unwrap();
         assert!(rel(f64::from(f.density), 0.088_909_9) < 1e-5);
+    }
+
+    /// The f32 atmosphere against the f64 one (itself checked against the
+    /// standard above) every 10 m from 0 to 86 km: temperature and speed of
+    /// sound within 1e-6, pressure and density within 1e-5 relative (the
+    /// bound the docs of `us76` state).
+    #[test]
+    fn f32_matches_f64_over_the_whole_range() {
+        let mut worst = [0.0f64; 4];
+        for step in 0..=8_600 {
+            let h = f64::from(step) * 10.0;
+            let single = us76(h as f32).unwrap();
+            let double = us76(f64::from(h as f32)).unwrap();
+            let errors = [
+                rel(f64::from(single.temperature), double.temperature),
+                rel(f64::from(single.speed_of_sound), double.speed_of_sound),
+                rel(f64::from(single.pressure), double.pressure),
+                rel(f64::from(single.density), double.density),
+            ];
+            for (w, e) in worst.iter_mut().zip(errors) {
+                *w = w.max(e);
+            }
+        }
+        std::println!(
+            "worst relative errors (T, a, p, rho): {:.2e} {:.2e} {:.2e} {:.2e}",
+            worst[0],
+            worst[1],
+            worst[2],
+            worst[3]
+        );
+        assert!(worst[0] < 1e-6 && worst[1] < 1e-6, "{worst:?}");
+        assert!(worst[2] < 1e-5 && worst[3] < 1e-5, "{worst:?}");
     }
 }

@@ -29,6 +29,11 @@ pub trait Scalar: RealField + Copy {
     /// checked against f64); f64: `RealField::sin` and `cos`.
     fn sine_cosine(self) -> (Self, Self);
 
+    /// `e^self` (libm's `exp`, or its all-f32 `expf`).
+    fn exponential(self) -> Self;
+    /// `self^exponent` (libm's `pow`, or its all-f32 `powf`).
+    fn power(self, exponent: Self) -> Self;
+
     /// The larger of `self` and `other` in one comparison, without the
     /// library call that `f32::max` becomes on FPUs without a max
     /// instruction. A NaN `other` is ignored (as `f32::max`), so a fold
@@ -77,6 +82,14 @@ impl Scalar for f32 {
     fn sine_cosine(self) -> (Self, Self) {
         sin_cos_f32(self)
     }
+    #[inline]
+    fn exponential(self) -> Self {
+        libm::expf(self)
+    }
+    #[inline]
+    fn power(self, exponent: Self) -> Self {
+        libm::powf(self, exponent)
+    }
 }
 
 impl Scalar for f64 {
@@ -103,6 +116,14 @@ impl Scalar for f64 {
             <Self as nalgebra::ComplexField>::sin(self),
             <Self as nalgebra::ComplexField>::cos(self),
         )
+    }
+    #[inline]
+    fn exponential(self) -> Self {
+        libm::exp(self)
+    }
+    #[inline]
+    fn power(self, exponent: Self) -> Self {
+        libm::pow(self, exponent)
     }
 }
 
