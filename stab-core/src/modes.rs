@@ -241,8 +241,12 @@ fn czero<T: Scalar>() -> Complex<T> {
     Complex::new(T::zero(), T::zero())
 }
 
+fn squared_modulus<T: Scalar>(z: Complex<T>) -> T {
+    z.re * z.re + z.im * z.im
+}
+
 fn modulus<T: Scalar>(z: Complex<T>) -> T {
-    (z.re * z.re + z.im * z.im).square_root()
+    squared_modulus(z).square_root()
 }
 
 fn phase<T: Scalar>(z: Complex<T>) -> T {
@@ -296,10 +300,12 @@ fn shape_of<T: Scalar, const N: usize>(
             .copied()
             .unwrap_or_else(czero)
     };
+    // Squared moduli order the components as the moduli do, without the
+    // two square roots per comparison.
     let pivot = (0..state::COUNT)
         .max_by(|&i, &j| {
-            modulus(component(i))
-                .partial_cmp(&modulus(component(j)))
+            squared_modulus(component(i))
+                .partial_cmp(&squared_modulus(component(j)))
                 .unwrap_or(core::cmp::Ordering::Equal)
         })
         .unwrap_or(0);

@@ -199,14 +199,20 @@ pub(super) fn norm2<T: Scalar>(x: &[T]) -> T {
 /// makes it safe, and only otherwise does a second pass rescale.
 #[inline]
 pub(super) fn norm2_of<T: Scalar, I: Iterator<Item = T> + Clone>(values: I) -> T {
+    norm2_and_max_of(values).0
+}
+
+/// [`norm2_of`] and the largest magnitude, which it finds on the way.
+#[inline]
+pub(super) fn norm2_and_max_of<T: Scalar, I: Iterator<Item = T> + Clone>(values: I) -> (T, T) {
     let (scale, sum) = values.clone().fold((T::zero(), T::zero()), |(m, s), v| {
         (m.larger(v.abs()), s + v * v)
     });
     if scale >= square_safe_min::<T>() && scale <= square_safe_max::<T>() {
-        return sum.square_root();
+        return (sum.square_root(), scale);
     }
     if scale == T::zero() || !scale.is_finite_value() {
-        return scale;
+        return (scale, scale);
     }
     // Divide rather than multiply by 1/scale: for a subnormal scale the
     // reciprocal overflows.
@@ -214,7 +220,7 @@ pub(super) fn norm2_of<T: Scalar, I: Iterator<Item = T> + Clone>(values: I) -> T
         let r = v / scale;
         s + r * r
     });
-    scale * sum.square_root()
+    (scale * sum.square_root(), scale)
 }
 
 /// `|re| + |im|`, the cheap complex magnitude LAPACK uses for pivoting and scaling.

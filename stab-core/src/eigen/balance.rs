@@ -15,7 +15,7 @@
 //!    with extreme entry ratios and ruin their eigenvector residuals (measured:
 //!    254 vs 230 of 300 such matrices with residual > 100 eps; LAPACK 229).
 
-use super::access::{at, cget, column, get, norm2_of, put, safe_min, set, ulp};
+use super::access::{at, cget, column, get, norm2_and_max_of, put, safe_min, set, ulp};
 use crate::Scalar;
 use nalgebra::{Complex, SMatrix};
 
@@ -158,11 +158,18 @@ fn scale<T: Scalar, const N: usize>(a: &mut SMatrix<T, N, N>, ilo: usize, ihi: u
             // Column i is contiguous; row i is every N-th element from i.
             let col = column(a, i).get(..=ihi).unwrap_or(&[]);
             let row = || a.as_slice().iter().skip(i + ilo * N).step_by(N).copied();
-            let mut c = norm2_of(col.iter().skip(ilo).copied());
-            let mut r = norm2_of(row().take(ihi + 1 - ilo));
-            // Largest entries of the parts that the scaling multiplies.
-            let mut ca = col.iter().fold(T::zero(), |m, x| m.larger(x.abs()));
-            let mut ra = row().fold(T::zero(), |m, x| m.larger(x.abs()));
+            let window = ihi + 1 - ilo;
+            let (mut c, col_window_max) = norm2_and_max_of(col.iter().skip(ilo).copied());
+            let (mut r, row_window_max) = norm2_and_max_of(row().take(window));
+            // Largest entries of the parts that the scaling multiplies: the
+            // window's, found with the norms, and those outside it.
+            let mut ca = col
+                .iter()
+                .take(ilo)
+                .fold(col_window_max, |m, x| m.larger(x.abs()));
+            let mut ra = row()
+                .skip(window)
+                .fold(row_window_max, |m, x| m.larger(x.abs()));
             if c == T::zero() || r == T::zero() {
                 continue;
             }
