@@ -684,22 +684,23 @@ fn firmware_f32_matches_host() {
     // last-bit differences of transcendental functions (libm on the target,
     // possibly std's on the host). Tolerance 1e-5 of the spectral radius
     // (~100 ulp of f32); every mode name and sign must agree, even for the
-    // near-zero roots. Measured worst: 3.3e-8 (opt-level "s" build).
+    // near-zero roots. Measured worst: 2.8e-8.
     let against_f32 = compare(&report, &host_reference::<f32>(), 1e-5, 0.0);
     // Against the f64 host: the f32 rounding of the whole pipeline.
-    // Tolerance 1e-4 of the spectral radius (measured worst 2.0e-6); names
+    // Tolerance 1e-4 of the spectral radius (measured worst 1.2e-6); names
     // and signs checked for roots above 1e-4 of the spectral radius: below
     // that (the neutral root, ~1e-15 in f64, ~1e-7 in f32) f32 cannot
     // resolve the sign.
     let against_f64 = compare(&report, &host_reference::<f64>(), 1e-4, 1e-4);
     println!("  worst |firmware f32 - host f32| / spectral radius: {against_f32:.2e}");
     println!("  worst |firmware f32 - host f64| / spectral radius: {against_f64:.2e}");
-    let _ = elf;
     assert!(
         report.peak_stack_bytes < STACK_BUDGET_BYTES,
         "stack {} B over the 16 KiB budget",
         report.peak_stack_bytes
     );
+    let (flash, _) = flash_and_ram_bytes(&elf);
+    assert!(flash < FLASH_BUDGET_BYTES, "flash {flash} B, budget 64 KiB");
 }
 
 /// f64 firmware against the host f64 build.
@@ -715,24 +716,20 @@ fn firmware_f64_matches_host() {
     println!("  worst |firmware f64 - host f64| / spectral radius: {worst:.2e}");
 }
 
-/// The flash and per-point cost budgets of issue 7 for the f32 build.
-/// Also prints the cost per pipeline step. NOT MET (see docs/firmware.md): flash about 69 KB against 64 KiB, and
-/// about 300 000 instructions per point against 84 000; both are stab-core's
-/// code (soft-float f64 in the table look-up, software sqrt/sin/cos, the
-/// eigenvector solver), so this check is ignored until stab-core is made
-/// smaller and faster. Run it with
-/// `cargo test --release -p integration-tests --test firmware_qemu -- --ignored`.
+/// The per-point cost budget of issue 7 for the f32 build (flash, stack and
+/// heap are checked by [`firmware_f32_matches_host`]). Also prints the cost
+/// per pipeline step. NOT MET (see docs/firmware.md): about 140 000
+/// instructions per point against 84 000, so this check is ignored. Run it
+/// with `cargo test --release -p integration-tests --test firmware_qemu -- --ignored`.
 #[test]
-#[ignore = "f32 flash ~69 KB vs 64 KiB and ~300 000 instructions/point vs 84 000: see docs/firmware.md"]
-fn firmware_f32_flash_and_cost_within_budget() {
-    let Some((report, elf)) = run_and_report(Precision::F32) else {
+#[ignore = "f32 analysis ~140 000 instructions/point vs the 84 000 budget: see docs/firmware.md"]
+fn firmware_f32_cost_within_budget() {
+    let Some((report, _)) = run_and_report(Precision::F32) else {
         return;
     };
     // Where the instructions go (printed; the budget applies to the build above).
     let _ = run_and_report(Precision::F32Profiled);
-    let (flash, _) = flash_and_ram_bytes(&elf);
     let worst = max_point_instructions(&report);
-    assert!(flash < FLASH_BUDGET_BYTES, "flash {flash} B, budget 64 KiB");
     assert!(
         worst < PER_POINT_BUDGET_INSTRUCTIONS,
         "per-point analysis takes up to {worst} instructions, budget {PER_POINT_BUDGET_INSTRUCTIONS}"
