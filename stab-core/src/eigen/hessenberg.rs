@@ -1,7 +1,7 @@
 //! Householder reduction to upper Hessenberg form (as LAPACK `dgehd2`), with
 //! the orthogonal factor accumulated explicitly (as `dorghr` would).
 
-use super::access::{at, hypot, norm2, put, safe_min, set, sign, ulp};
+use super::access::{at, column, hypot, norm2, put, safe_min, set, sign, ulp};
 use crate::Scalar;
 use nalgebra::SMatrix;
 
@@ -63,9 +63,12 @@ pub(super) fn reduce<T: Scalar, const N: usize>(
     let end = (ihi + 1).min(N);
     let mut v = [T::zero(); N];
     for k in ilo..end.saturating_sub(2) {
-        // v occupies rows k+1..end; v[k+1] = 1 implicitly.
-        for i in k + 2..end {
-            set(&mut v, i, at(h, i, k));
+        // v occupies rows k+1..end; v[k+1] = 1 implicitly. Copying the whole
+        // column (a fixed length) compiles to a few loads and stores, where
+        // the variable-length part became a `memcpy` call; the entries
+        // outside k+2..end are never read.
+        if let Ok(column) = <&[T; N]>::try_from(column(h, k)) {
+            v = *column;
         }
         let alpha = at(h, k + 1, k);
         let Some(tail) = v.get_mut(k + 2..end) else {
