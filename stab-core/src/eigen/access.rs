@@ -20,9 +20,20 @@ fn note_out_of_range() {
 }
 
 /// Reads element (row, col), or zero when out of range.
+///
+/// The storage is column-major, so flight builds check only the flat index
+/// (one comparison; nalgebra's `get((row, col))` costs several times more in
+/// the inner loops): a row past N there would read the next column instead
+/// of zero, never out of bounds. Test builds also check the row, and count,
+/// so the eigen tests prove that no access is out of range.
 #[inline(always)]
 pub(super) fn at<T: Scalar, const N: usize>(m: &SMatrix<T, N, N>, row: usize, col: usize) -> T {
-    match m.get((row, col)) {
+    #[cfg(test)]
+    if row >= N {
+        note_out_of_range();
+        return T::zero();
+    }
+    match m.as_slice().get(col * N + row) {
         Some(v) => *v,
         None => {
             note_out_of_range();
@@ -31,7 +42,8 @@ pub(super) fn at<T: Scalar, const N: usize>(m: &SMatrix<T, N, N>, row: usize, co
     }
 }
 
-/// Writes element (row, col); out-of-range writes are dropped.
+/// Writes element (row, col); out-of-range writes are dropped (the row is
+/// checked in test builds only, as in [`at`]).
 #[inline(always)]
 pub(super) fn put<T: Scalar, const N: usize>(
     m: &mut SMatrix<T, N, N>,
@@ -39,10 +51,21 @@ pub(super) fn put<T: Scalar, const N: usize>(
     col: usize,
     value: T,
 ) {
-    match m.get_mut((row, col)) {
+    #[cfg(test)]
+    if row >= N {
+        note_out_of_range();
+        return;
+    }
+    match m.as_mut_slice().get_mut(col * N + row) {
         Some(v) => *v = value,
         None => note_out_of_range(),
     }
+}
+
+/// Column `col` as a slice (empty when out of range).
+#[inline(always)]
+pub(super) fn column<T: Scalar, const N: usize>(m: &SMatrix<T, N, N>, col: usize) -> &[T] {
+    m.as_slice().get(col * N..col * N + N).unwrap_or(&[])
 }
 
 /// Reads a slot of a real array, or zero when out of range.
@@ -122,17 +145,17 @@ pub(super) fn sign<T: Scalar>(a: T, b: T) -> T {
 #[inline]
 pub(super) fn hypot<T: Scalar>(x: T, y: T) -> T {
     let (xa, ya) = (x.abs(), y.abs());
-    let w = xa.max(ya);
+    let w = xa.larger(ya);
     if w >= square_safe_min::<T>() && w <= square_safe_max::<T>() {
         // Squares can neither overflow nor lose the larger term: direct formula.
-        return (xa * xa + ya * ya).sqrt();
+        return (xa * xa + ya * ya).square_root();
     }
-    let z = xa.min(ya);
+    let z = xa.smaller(ya);
     if z == T::zero() || w > safe_max::<T>() {
         w
     } else {
         let r = z / w;
-        w * (T::one() + r * r).sqrt()
+        w * (T::one() + r * r).square_root()
     }
 }
 
@@ -165,24 +188,39 @@ pub(super) fn safe_max<T: Scalar>() -> T {
     T::max_value().unwrap_or_else(|| T::one() / safe_min::<T>())
 }
 
-/// Euclidean norm of a slice (up to 1024 entries), scaled so it neither
-/// overflows nor underflows; the direct sum of squares is used whenever the
-/// largest entry makes that safe.
+/// Euclidean norm of a slice (up to 1024 entries); see [`norm2_of`].
 pub(super) fn norm2<T: Scalar>(x: &[T]) -> T {
-    let scale = x.iter().fold(T::zero(), |m, v| m.max(v.abs()));
-    if scale == T::zero() || !scale.is_finite_value() {
-        return scale;
-    }
+    norm2_of(x.iter().copied())
+}
+
+/// Euclidean norm of up to 1024 values, scaled so it neither overflows nor
+/// underflows. One pass takes the largest magnitude and the plain sum of
+/// squares together; that sum is the answer whenever the largest entry
+/// makes it safe, and only otherwise does a second pass rescale.
+#[inline]
+pub(super) fn norm2_of<T: Scalar, I: Iterator<Item = T> + Clone>(values: I) -> T {
+    norm2_and_max_of(values).0
+}
+
+/// [`norm2_of`] and the largest magnitude, which it finds on the way.
+#[inline]
+pub(super) fn norm2_and_max_of<T: Scalar, I: Iterator<Item = T> + Clone>(values: I) -> (T, T) {
+    let (scale, sum) = values.clone().fold((T::zero(), T::zero()), |(m, s), v| {
+        (m.larger(v.abs()), s + v * v)
+    });
     if scale >= square_safe_min::<T>() && scale <= square_safe_max::<T>() {
-        return x.iter().fold(T::zero(), |s, v| s + *v * *v).sqrt();
+        return (sum.square_root(), scale);
+    }
+    if scale == T::zero() || !scale.is_finite_value() {
+        return (scale, scale);
     }
     // Divide rather than multiply by 1/scale: for a subnormal scale the
     // reciprocal overflows.
-    let sum = x.iter().fold(T::zero(), |s, v| {
-        let r = *v / scale;
+    let sum = values.fold(T::zero(), |s, v| {
+        let r = v / scale;
         s + r * r
     });
-    scale * sum.sqrt()
+    (scale * sum.square_root(), scale)
 }
 
 /// `|re| + |im|`, the cheap complex magnitude LAPACK uses for pivoting and scaling.

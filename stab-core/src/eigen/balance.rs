@@ -15,7 +15,7 @@
 //!    with extreme entry ratios and ruin their eigenvector residuals (measured:
 //!    254 vs 230 of 300 such matrices with residual > 100 eps; LAPACK 229).
 
-use super::access::{at, cget, get, norm2, put, safe_min, set, ulp};
+use super::access::{at, cget, column, get, norm2_and_max_of, put, safe_min, set, ulp};
 use crate::Scalar;
 use nalgebra::{Complex, SMatrix};
 
@@ -155,16 +155,21 @@ fn scale<T: Scalar, const N: usize>(a: &mut SMatrix<T, N, N>, ilo: usize, ihi: u
     for _ in 0..MAX_SWEEPS {
         let mut changed = false;
         for i in ilo..=ihi {
-            let mut col = [T::zero(); N];
-            let mut row = [T::zero(); N];
-            for k in ilo..=ihi {
-                set(&mut col, k, at(a, k, i));
-                set(&mut row, k, at(a, i, k));
-            }
-            let (mut c, mut r) = (norm2(&col), norm2(&row));
-            // Largest entries of the parts that the scaling multiplies.
-            let mut ca = (0..=ihi).fold(T::zero(), |m, k| m.max(at(a, k, i).abs()));
-            let mut ra = (ilo..N).fold(T::zero(), |m, k| m.max(at(a, i, k).abs()));
+            // Column i is contiguous; row i is every N-th element from i.
+            let col = column(a, i).get(..=ihi).unwrap_or(&[]);
+            let row = || a.as_slice().iter().skip(i + ilo * N).step_by(N).copied();
+            let window = ihi + 1 - ilo;
+            let (mut c, col_window_max) = norm2_and_max_of(col.iter().skip(ilo).copied());
+            let (mut r, row_window_max) = norm2_and_max_of(row().take(window));
+            // Largest entries of the parts that the scaling multiplies: the
+            // window's, found with the norms, and those outside it.
+            let mut ca = col
+                .iter()
+                .take(ilo)
+                .fold(col_window_max, |m, x| m.larger(x.abs()));
+            let mut ra = row()
+                .skip(window)
+                .fold(row_window_max, |m, x| m.larger(x.abs()));
             if c == T::zero() || r == T::zero() {
                 continue;
             }
@@ -173,8 +178,8 @@ fn scale<T: Scalar, const N: usize>(a: &mut SMatrix<T, N, N>, ilo: usize, ihi: u
             let mut g = r / radix;
             let mut steps = 0;
             while c < g
-                && f.max(c).max(ca) < sfmax2
-                && r.min(g).min(ra) > sfmin2
+                && f.larger(c).larger(ca) < sfmax2
+                && r.smaller(g).smaller(ra) > sfmin2
                 && steps < MAX_RADIX_STEPS
             {
                 f *= radix;
@@ -187,8 +192,8 @@ fn scale<T: Scalar, const N: usize>(a: &mut SMatrix<T, N, N>, ilo: usize, ihi: u
             }
             g = c / radix;
             while g >= r
-                && r.max(ra) < sfmax2
-                && f.min(c).min(g).min(ca) > sfmin2
+                && r.larger(ra) < sfmax2
+                && f.smaller(c).smaller(g).smaller(ca) > sfmin2
                 && steps < MAX_RADIX_STEPS
             {
                 f /= radix;
@@ -212,11 +217,14 @@ fn scale<T: Scalar, const N: usize>(a: &mut SMatrix<T, N, N>, ilo: usize, ihi: u
             set(&mut scale, i, si * f);
             changed = true;
             let g = T::one() / f;
-            for k in ilo..N {
-                put(a, i, k, at(a, i, k) * g);
-            }
-            for k in 0..=ihi {
-                put(a, k, i, at(a, k, i) * f);
+            let storage = a.as_mut_slice();
+            storage
+                .iter_mut()
+                .skip(i + ilo * N)
+                .step_by(N)
+                .for_each(|x| *x *= g);
+            if let Some(col) = storage.get_mut(i * N..=i * N + ihi) {
+                col.iter_mut().for_each(|x| *x *= f);
             }
         }
         if !changed {

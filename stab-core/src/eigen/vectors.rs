@@ -16,7 +16,8 @@
 //! uses.
 
 use super::access::{
-    abs1, at, cadd, cdiv, cget, cmul, cscale, csub, czero, get, hypot, set, small_number, ulp,
+    abs1, at, cadd, cdiv, cget, cmul, column, cscale, csub, czero, get, hypot, set, small_number,
+    ulp,
 };
 use super::balance::Balancing;
 use crate::Scalar;
@@ -110,7 +111,7 @@ fn solve_pair<T: Scalar, const N: usize>(
     let upper = at(t, p, q);
     let lower = at(t, q, p);
     let wr = at(t, q, q);
-    let wi = upper.abs().sqrt() * lower.abs().sqrt();
+    let wi = upper.abs().square_root() * lower.abs().square_root();
     let lambda = Complex::new(wr, wi);
     // Null vector of the block [wr b; c wr] - lambda I, built from the larger
     // off-diagonal entry for accuracy.
@@ -144,7 +145,7 @@ fn back_substitute<T: Scalar, const N: usize>(
     limits: Limits<T>,
     x: &mut [Complex<T>; N],
 ) {
-    let smin = (ulp::<T>() * abs1(lambda)).max(limits.smlnum);
+    let smin = (ulp::<T>() * abs1(lambda)).larger(limits.smlnum);
     let mut j = end;
     while j > 0 {
         let jj = j - 1;
@@ -156,8 +157,8 @@ fn back_substitute<T: Scalar, const N: usize>(
             ];
             let rhs = [cget(x, top), cget(x, jj)];
             let (mut y, mut scale) = solve_2x2(block, rhs, smin, limits.bignum);
-            let ynorm = abs1(y[0]).max(abs1(y[1]));
-            let cn = get(col_norm, top).max(get(col_norm, jj));
+            let ynorm = abs1(y[0]).larger(abs1(y[1]));
+            let cn = get(col_norm, top).larger(get(col_norm, jj));
             if ynorm > T::one() && cn > limits.bignum / ynorm {
                 y = [
                     cscale(y[0], T::one() / ynorm),
@@ -168,8 +169,9 @@ fn back_substitute<T: Scalar, const N: usize>(
             rescale(x, scale);
             set(x, top, y[0]);
             set(x, jj, y[1]);
-            for (r, xr) in x.iter_mut().enumerate().take(top) {
-                let upd = cadd(cscale(y[0], at(t, r, top)), cscale(y[1], at(t, r, jj)));
+            let above = x.iter_mut().zip(column(t, top)).zip(column(t, jj));
+            for ((xr, &t_top), &t_jj) in above.take(top) {
+                let upd = cadd(cscale(y[0], t_top), cscale(y[1], t_jj));
                 *xr = csub(*xr, upd);
             }
             j -= 2;
@@ -187,8 +189,8 @@ fn back_substitute<T: Scalar, const N: usize>(
             }
             rescale(x, scale);
             set(x, jj, y);
-            for (r, xr) in x.iter_mut().enumerate().take(jj) {
-                *xr = csub(*xr, cscale(y, at(t, r, jj)));
+            for (xr, &t_jj) in x.iter_mut().zip(column(t, jj)).take(jj) {
+                *xr = csub(*xr, cscale(y, t_jj));
             }
             j -= 1;
         }
@@ -279,7 +281,7 @@ fn solve_2x2<T: Scalar>(
     let (bp, bo) = if pr == 0 { (b[0], b[1]) } else { (b[1], b[0]) };
     let bo = csub(bo, cmul(mult, bp));
     // Scale so that the second unknown cannot overflow, then the first.
-    let bmax = abs1(bp).max(abs1(bo));
+    let bmax = abs1(bp).larger(abs1(bo));
     let mut scale = T::one();
     let (mut bp, mut bo) = (bp, bo);
     if abs1(u22) < T::one() && bmax > T::one() && bmax > bignum * abs1(u22) {
@@ -306,17 +308,18 @@ fn back_transform<T: Scalar, const N: usize>(
 ) -> [Complex<T>; N] {
     // Normalise x first so Q x and D (Q x) cannot overflow. Divisions, not
     // reciprocals: a subnormal maximum has no finite reciprocal.
-    let xmax = x.iter().fold(T::zero(), |m, v| m.max(abs1(*v)));
+    let xmax = x.iter().fold(T::zero(), |m, v| m.larger(abs1(*v)));
     let xmax = if xmax > T::zero() { xmax } else { T::one() };
+    // Column by column (contiguous in Q), each v[r] still summed over c in
+    // increasing order.
     let mut v = [czero::<T>(); N];
-    for (r, vr) in v.iter_mut().enumerate() {
-        let mut acc = czero::<T>();
-        for c in 0..=last {
-            acc = cadd(acc, cscale(cdiv_real(cget(x, c), xmax), at(q, r, c)));
+    for (column, &xc) in q.as_slice().chunks_exact(N).zip(x.iter()).take(last + 1) {
+        let xc = cdiv_real(xc, xmax);
+        for (vr, &qrc) in v.iter_mut().zip(column) {
+            *vr = cadd(*vr, cscale(xc, qrc));
         }
-        *vr = acc;
     }
-    let vmax = v.iter().fold(T::zero(), |m, e| m.max(abs1(*e)));
+    let vmax = v.iter().fold(T::zero(), |m, e| m.larger(abs1(*e)));
     let vmax = if vmax > T::zero() { vmax } else { T::one() };
     v.iter_mut().for_each(|vr| *vr = cdiv_real(*vr, vmax));
     d.undo(&mut v);
@@ -327,7 +330,7 @@ fn back_transform<T: Scalar, const N: usize>(
 /// Scales v to unit 2-norm and rotates its largest component onto the
 /// positive real axis.
 fn normalise<T: Scalar, const N: usize>(v: &mut [Complex<T>; N]) {
-    let scale = v.iter().fold(T::zero(), |m, e| m.max(abs1(*e)));
+    let scale = v.iter().fold(T::zero(), |m, e| m.larger(abs1(*e)));
     if scale == T::zero() || !scale.is_finite_value() {
         return;
     }
@@ -343,7 +346,7 @@ fn normalise<T: Scalar, const N: usize>(v: &mut [Complex<T>; N]) {
             big = r;
         }
     }
-    let norm = scale * sum.sqrt();
+    let norm = scale * sum.square_root();
     let lead = cget(v, big);
     let lead_abs = hypot(lead.re, lead.im);
     // conj(lead) / |lead| rotates the lead onto the positive real axis.

@@ -206,6 +206,34 @@ fn accumulate<T: Scalar>(
     }
 }
 
+/// Adds one node's coefficients (`stored`: its little-endian f32 bytes) to
+/// the value and the three slopes at once, decoding each coefficient once
+/// (each sum still gets its terms in node order).
+#[inline(always)]
+fn accumulate_with_slopes<T: Scalar>(
+    out: &mut GridSample<T>,
+    value_weight: T,
+    slope_weights: [T; 3],
+    stored: &[u8],
+) {
+    let [w_mach, w_alpha, w_third] = slope_weights;
+    let [s_mach, s_alpha, s_third] = &mut out.slopes;
+    let sums = out
+        .value
+        .iter_mut()
+        .zip(s_mach.iter_mut())
+        .zip(s_alpha.iter_mut())
+        .zip(s_third.iter_mut());
+    for ((((value, mach), alpha), third), bytes) in sums.zip(stored.chunks_exact(4)) {
+        let raw: [u8; 4] = bytes.try_into().unwrap_or_default();
+        let v = T::lit(f64::from(f32::from_le_bytes(raw)));
+        *value += value_weight * v;
+        *mach += w_mach * v;
+        *alpha += w_alpha * v;
+        *third += w_third * v;
+    }
+}
+
 /// Tensor-product evaluation of `grid` over the three axis stencils.
 ///
 /// A node takes part when any of its value or slope weights is non-zero;
@@ -224,8 +252,10 @@ pub(crate) fn sample<T: Scalar>(
         sigma: grid.has_sigma().then_some(zero),
     };
     let [s_mach, s_alpha, s_third] = stencils;
+    let [mach_points, alpha_points, third_points] = grid.points();
     for a in s_mach.iter() {
         for b in s_alpha.iter() {
+            let row = (a.index * alpha_points + b.index) * third_points;
             for c in s_third.iter() {
                 let value_weight = a.value_weight * b.value_weight * c.value_weight;
                 let slope_weights = [
@@ -237,11 +267,13 @@ pub(crate) fn sample<T: Scalar>(
                     continue;
                 }
                 let indices = [a.index, b.index, c.index];
-                let values = grid.values_at(indices)?;
-                accumulate(&mut out.value, value_weight, &values);
-                for (slope, weight) in out.slopes.iter_mut().zip(slope_weights) {
-                    accumulate(slope, weight, &values);
-                }
+                let on_grid =
+                    a.index < mach_points && b.index < alpha_points && c.index < third_points;
+                let node = on_grid.then_some(row + c.index);
+                let Some(stored) = node.and_then(|node| grid.valid_value_bytes(node)) else {
+                    return Err(grid.unreadable_node(indices));
+                };
+                accumulate_with_slopes(&mut out, value_weight, slope_weights, stored);
                 if let (Some(sigma_sum), Some(sigma)) =
                     (out.sigma.as_mut(), grid.sigma_at(indices)?)
                 {
