@@ -15,9 +15,16 @@
 //!    Rudders deflect outboard only (horus-2b.md), so positive delta_r
 //!    (clockwise seen from above) is the left rudder moving outboard and
 //!    negative delta_r the mirrored right rudder;
-//! 6. Mach step: the clean alpha and sideslip cases at M - mach_step, for
-//!    the backward Mach derivatives of thesis 5.6 (sideslip too, so that the
-//!    clean table grid stays rectilinear and every cell can be evaluated).
+//! 6. Mach step: the clean alpha cases at M - mach_step, for the backward
+//!    Mach derivatives of thesis 5.6; the clean grid's sideslip nodes at the
+//!    step reuse the nominal Mach's sideslip change (the model has no lateral
+//!    Mach derivatives), so the grid stays rectilinear;
+//! 7. clean on the full model (`CleanFull`) at every alpha when any
+//!    full-model case exists: the base the full-model cases are differenced
+//!    against, so that no increment mixes the half- and full-model meshes.
+//!
+//! `[monte_carlo]` (optional: samples = 500, relative_band = 0.1, seed = 1,
+//! bins = 30) sets the report's sensitivity study.
 //!
 //! Extra altitudes and centres of mass reuse the Euler solutions: Euler
 //! results are independent of the free-stream density scale, only the
