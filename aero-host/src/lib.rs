@@ -21,6 +21,7 @@ pub mod forces;
 pub mod geometry;
 pub mod mesh;
 pub mod montecarlo;
+pub mod peer;
 pub mod pipeline;
 pub mod plan;
 pub mod plots;

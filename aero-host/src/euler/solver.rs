@@ -34,6 +34,34 @@ pub fn solve(
     settings: &EulerSettings,
     progress: &mut dyn FnMut(&IterationReport),
 ) -> Result<FlowSolution, EulerError> {
+    solve_observed(mesh, freestream, settings, &mut |report, _| {
+        progress(report)
+    })
+}
+
+/// The flow state of one iteration (the state whose residual the report
+/// describes), for observers that monitor more than the report, such as a
+/// mean wall pressure over part of the wall.
+pub struct IterationState<'a> {
+    primitive: &'a [Primitive],
+    pressure_scale: f64,
+}
+
+impl IterationState<'_> {
+    /// Static pressure at mesh node `node`, Pa.
+    pub fn pressure(&self, node: usize) -> f64 {
+        self.primitive[node][4] * self.pressure_scale
+    }
+}
+
+/// As [`solve`], with an observer that also sees the flow state once per
+/// iteration.
+pub fn solve_observed(
+    mesh: &VolumeMesh,
+    freestream: &Freestream,
+    settings: &EulerSettings,
+    observer: &mut dyn FnMut(&IterationReport, &IterationState),
+) -> Result<FlowSolution, EulerError> {
     validate(freestream, settings)?;
     let pool = match settings.threads {
         Some(threads) => Some(
@@ -45,7 +73,7 @@ pub fn solve(
         None => None,
     };
     let threads = Threads { pool };
-    run(mesh, freestream, settings, progress, &threads)
+    run(mesh, freestream, settings, observer, &threads)
 }
 
 /// Runs parallel work in the requested pool. The progress callback stays on
@@ -244,7 +272,7 @@ fn run(
     mesh: &VolumeMesh,
     freestream: &Freestream,
     settings: &EulerSettings,
-    progress: &mut dyn FnMut(&IterationReport),
+    observer: &mut dyn FnMut(&IterationReport, &IterationState),
     threads: &Threads,
 ) -> Result<FlowSolution, EulerError> {
     let start = Instant::now();
@@ -329,7 +357,11 @@ fn run(
             second_order,
             elapsed_seconds: start.elapsed().as_secs_f64(),
         };
-        progress(&report);
+        let state = IterationState {
+            primitive: &prim,
+            pressure_scale: freestream.scales().2,
+        };
+        observer(&report, &state);
         history.reports.push(report);
         if let Some(reason) = monitor.check(&history) {
             history

@@ -498,7 +498,7 @@ pub fn run_gmsh(geo_path: &Path, msh_path: &Path) -> Result<(), GmshError> {
     Ok(())
 }
 
-fn patch_kind(name: &str) -> BoundaryKind {
+pub(crate) fn patch_kind(name: &str) -> BoundaryKind {
     match name {
         "farfield" => BoundaryKind::FarField,
         "symmetry" => BoundaryKind::Symmetry,
@@ -611,7 +611,7 @@ pub fn read_volume_msh(bytes: &[u8], path: &Path) -> Result<VolumeMesh, GmshErro
 
 /// Orients each boundary triangle so its normal leaves the fluid: away from
 /// the fourth node of the tetrahedron it bounds.
-fn orient_boundary_faces(mesh: &mut VolumeMesh, faces: Vec<([u32; 3], u32)>) {
+pub(crate) fn orient_boundary_faces(mesh: &mut VolumeMesh, faces: Vec<([u32; 3], u32)>) {
     let mut opposite: HashMap<[u32; 3], u32> = HashMap::new();
     for t in &mesh.tetrahedra {
         for k in 0..4 {

@@ -10,6 +10,7 @@ use crate::geometry::{
     Resolution, Symmetry,
 };
 use crate::mesh::checks::{check_surface, check_volume, Defect, VolumeQuality};
+use crate::mesh::cone_sector::ConeSectorDomain;
 use crate::mesh::gmsh::{read_volume_msh, run_gmsh, write_geo, Domain, GmshError, VolumeSizing};
 use crate::mesh::{BoundaryKind, VolumeMesh};
 use crate::vtu::{write_atomically, UnstructuredGrid, VtuEncoding, VtuError};
@@ -328,6 +329,19 @@ pub fn generate_volume_mesh_in(
     let surface = build_checked_surface(spec, deflections, level)?;
     let scratch = Scratch::new()?;
     let (mesh, _) = mesh_surface_with_gmsh(&surface, &level.sizing(domain), &scratch.0)?;
+    fatal_or_ok("volume", check_volume(&mesh).defects)?;
+    Ok(mesh)
+}
+
+/// Checked gmsh mesh of a cone quarter sector (see [`ConeSectorDomain`]).
+pub fn generate_cone_sector_mesh(domain: &ConeSectorDomain) -> Result<VolumeMesh, MeshError> {
+    let scratch = Scratch::new()?;
+    let geo_path = scratch.0.join("cone_sector.geo");
+    let msh_path = scratch.0.join("cone_sector.msh");
+    std::fs::write(&geo_path, domain.geo_script()).map_err(io_err(&geo_path))?;
+    run_gmsh(&geo_path, &msh_path)?;
+    let bytes = std::fs::read(&msh_path).map_err(io_err(&msh_path))?;
+    let mesh = read_volume_msh(&bytes, &msh_path)?;
     fatal_or_ok("volume", check_volume(&mesh).defects)?;
     Ok(mesh)
 }

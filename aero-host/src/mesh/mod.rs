@@ -2,8 +2,10 @@
 //! generation (gmsh), reading (MSH 4.1), checks and ParaView output.
 
 pub mod checks;
+pub mod cone_sector;
 pub mod gmsh;
 pub mod job;
+pub mod msh2;
 pub mod types;
 pub use job::{generate_volume_mesh, run_mesh_job, MeshError, MeshLevel, MeshReport, MeshRequest};
 pub use types::*;
