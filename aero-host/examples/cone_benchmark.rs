@@ -59,6 +59,13 @@ enum Command {
         /// Solver threads.
         #[arg(long, default_value_t = 2)]
         threads: usize,
+        /// Stop when the density residual dropped by this many orders. The
+        /// default C_L/C_D/C_m stability test is off: with the unit
+        /// reference area it stops this case while the aft pressure still
+        /// drifts by about 1e-4 in Cp, and the settling criterion needs a
+        /// converged last value.
+        #[arg(long, default_value_t = 5.0)]
+        residual_drop_orders: f64,
         /// History CSV of aft-half mean p / p_inf against wall-clock seconds.
         #[arg(long)]
         history: PathBuf,
@@ -115,7 +122,12 @@ fn mesh(max_size: f64, out: &PathBuf) -> Result<()> {
     Ok(())
 }
 
-fn solve(mesh_path: &PathBuf, threads: usize, history: &PathBuf) -> Result<()> {
+fn solve(
+    mesh_path: &PathBuf,
+    threads: usize,
+    residual_drop_orders: f64,
+    history: &PathBuf,
+) -> Result<()> {
     let start = Instant::now();
     let text =
         std::fs::read_to_string(mesh_path).with_context(|| mesh_path.display().to_string())?;
@@ -128,10 +140,12 @@ fn solve(mesh_path: &PathBuf, threads: usize, history: &PathBuf) -> Result<()> {
         );
     }
     let fs = freestream();
-    let settings = EulerSettings {
+    let mut settings = EulerSettings {
         threads: Some(threads),
         ..EulerSettings::default()
     };
+    settings.convergence.residual_drop_orders = Some(residual_drop_orders);
+    settings.convergence.coefficient_tolerance = None;
     let mut samples = Vec::new();
     let mut observer = |report: &IterationReport, state: &IterationState| {
         samples.push(Sample {
@@ -235,8 +249,9 @@ fn main() -> Result<()> {
         Command::Solve {
             mesh: path,
             threads,
+            residual_drop_orders,
             history,
-        } => solve(&path, threads, &history),
+        } => solve(&path, threads, residual_drop_orders, &history),
         Command::Report {
             ours,
             openfoam_log,
