@@ -91,4 +91,4 @@ load after
 
 say "result"
 "$driver" report --ours "$out/aero-host.csv" --openfoam-log "$case_dir/log.rhoCentralFoam" \
-    --band-cp "$band_cp" | tee "$out/report.md"
+    --openfoam-ranks "$procs" --band-cp "$band_cp" | tee "$out/report.md"

@@ -16,7 +16,8 @@ use aero_host::mesh::cone_sector::ConeSectorDomain;
 use aero_host::mesh::job::generate_cone_sector_mesh;
 use aero_host::mesh::msh2::{read_msh22, write_msh22};
 use aero_host::peer::{
-    read_openfoam_log, read_samples_csv, samples_csv, settling_time, Sample, WallRegion,
+    process_cpu_seconds, read_openfoam_log, read_samples_csv, samples_csv, settled_sample, Sample,
+    WallRegion,
 };
 use aero_host::surface::GasModel;
 use anyhow::{bail, Context, Result};
@@ -33,6 +34,8 @@ const LENGTH: f64 = 1.0;
 /// The monitored region: wall triangles with centroid x >= this.
 const AFT_START: f64 = 0.5 * LENGTH;
 const GAMMA: f64 = 1.4;
+/// A run counts as long enough if it settled within this fraction of it.
+const SETTLED_FRACTION_LIMIT: f64 = 0.8;
 
 #[derive(Parser)]
 struct Cli {
@@ -79,6 +82,9 @@ enum Command {
         /// on the faceZone coneAft, normalised p_inf = 1).
         #[arg(long)]
         openfoam_log: PathBuf,
+        /// MPI ranks of the rhoCentralFoam run.
+        #[arg(long, default_value_t = 2)]
+        openfoam_ranks: usize,
         /// Settling band in Cp.
         #[arg(long, default_value_t = 1e-4)]
         band_cp: f64,
@@ -150,6 +156,7 @@ fn solve(
     let mut observer = |report: &IterationReport, state: &IterationState| {
         samples.push(Sample {
             wall_seconds: start.elapsed().as_secs_f64(),
+            cpu_seconds: process_cpu_seconds().unwrap_or(f64::NAN),
             value: aft.mean(|n| state.pressure(n)) / fs.pressure,
         });
         if report.iteration.is_multiple_of(50) {
@@ -178,24 +185,22 @@ fn solve(
 
 struct Row {
     code: &'static str,
-    settled_seconds: Option<f64>,
-    run_seconds: f64,
-    final_ratio: f64,
+    settled: Sample,
+    last: Sample,
 }
 
 fn row(code: &'static str, samples: &[Sample], band_ratio: f64) -> Result<Row> {
-    let Some(last) = samples.last() else {
-        bail!("{code}: empty history");
-    };
-    Ok(Row {
-        code,
-        settled_seconds: settling_time(samples, band_ratio),
-        run_seconds: last.wall_seconds,
-        final_ratio: last.value,
-    })
+    match (settled_sample(samples, band_ratio), samples.last()) {
+        (Some(settled), Some(&last)) => Ok(Row {
+            code,
+            settled,
+            last,
+        }),
+        _ => bail!("{code}: empty history"),
+    }
 }
 
-fn report(ours: &PathBuf, openfoam_log: &PathBuf, band_cp: f64) -> Result<()> {
+fn report(ours: &PathBuf, openfoam_log: &PathBuf, ranks: usize, band_cp: f64) -> Result<()> {
     let exact =
         taylor_maccoll(MACH, HALF_ANGLE_DEG.to_radians(), GAMMA).context("Taylor-Maccoll")?;
     let exact_ratio = exact.surface_pressure_ratio;
@@ -204,7 +209,7 @@ fn report(ours: &PathBuf, openfoam_log: &PathBuf, band_cp: f64) -> Result<()> {
     let ours_samples = read_samples_csv(&ours_text).map_err(anyhow::Error::msg)?;
     let log_text = std::fs::read_to_string(openfoam_log)
         .with_context(|| openfoam_log.display().to_string())?;
-    let log = read_openfoam_log(&log_text, "areaAverage(coneAft) of p");
+    let log = read_openfoam_log(&log_text, "areaAverage(coneAft) of p", ranks);
     let rows = [
         row("rhoCentralFoam", &log.samples, band_ratio)?,
         row("aero-host", &ours_samples, band_ratio)?,
@@ -218,28 +223,43 @@ fn report(ours: &PathBuf, openfoam_log: &PathBuf, band_cp: f64) -> Result<()> {
         log.steps, log.end_time, log.execution_seconds
     );
     println!(
-        "| code | settled after (s) | run (s) | aft p/p_inf | error p/p_inf | Cp | error Cp |"
+        "| code | settled: wall s | settled: CPU s | run: wall s | run: CPU s | aft p/p_inf | error p/p_inf | Cp | error Cp |"
     );
-    println!("|---|---|---|---|---|---|---|");
+    println!("|---|---|---|---|---|---|---|---|---|");
     for r in &rows {
-        let cp = (r.final_ratio - 1.0) * cp_per_pressure_ratio();
+        let cp = (r.last.value - 1.0) * cp_per_pressure_ratio();
         println!(
-            "| {} | {} | {:.1} | {:.5} | {:+.2} % | {:.5} | {:+.2} % |",
+            "| {} | {:.1} | {:.1} | {:.1} | {:.1} | {:.5} | {:+.2} % | {:.5} | {:+.2} % |",
             r.code,
-            r.settled_seconds.map_or("-".into(), |s| format!("{s:.1}")),
-            r.run_seconds,
-            r.final_ratio,
-            100.0 * (r.final_ratio / exact_ratio - 1.0),
+            r.settled.wall_seconds,
+            r.settled.cpu_seconds,
+            r.last.wall_seconds,
+            r.last.cpu_seconds,
+            r.last.value,
+            100.0 * (r.last.value / exact_ratio - 1.0),
             cp,
             100.0 * (cp / exact.surface_pressure_coefficient - 1.0)
         );
     }
-    if let [Some(theirs), Some(ours)] = rows.each_ref().map(|r| r.settled_seconds) {
-        println!(
-            "time ratio rhoCentralFoam / aero-host: {:.1}",
-            theirs / ours
-        );
+    println!(
+        "(CPU s: all threads or ranks; rhoCentralFoam's is {ranks} x the master rank's ExecutionTime)"
+    );
+    for r in &rows {
+        // The last value stands for the converged one only if the run went
+        // on well past the settling time.
+        if r.settled.wall_seconds > SETTLED_FRACTION_LIMIT * r.last.wall_seconds {
+            println!(
+                "WARNING: {} settled late in its run; run it longer (END_TIME) and repeat",
+                r.code
+            );
+        }
     }
+    let [theirs, ours] = &rows;
+    println!(
+        "time ratio rhoCentralFoam / aero-host to settle: wall {:.1}, CPU {:.1}",
+        theirs.settled.wall_seconds / ours.settled.wall_seconds,
+        theirs.settled.cpu_seconds / ours.settled.cpu_seconds
+    );
     Ok(())
 }
 
@@ -255,7 +275,8 @@ fn main() -> Result<()> {
         Command::Report {
             ours,
             openfoam_log,
+            openfoam_ranks,
             band_cp,
-        } => report(&ours, &openfoam_log, band_cp),
+        } => report(&ours, &openfoam_log, openfoam_ranks, band_cp),
     }
 }

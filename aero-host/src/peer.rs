@@ -74,34 +74,52 @@ impl WallRegion {
     }
 }
 
-/// One point of a convergence history: wall-clock seconds since the
-/// process started, and the monitored value.
+/// One point of a convergence history: wall-clock and CPU seconds since
+/// the process started, and the monitored value.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Sample {
     /// Wall-clock time, s.
     pub wall_seconds: f64,
+    /// CPU time of all threads or ranks, s (on a shared machine the better
+    /// measure of the work done).
+    pub cpu_seconds: f64,
     /// Monitored value.
     pub value: f64,
 }
 
-/// The convergence criterion of the comparison: the first sample time from
+/// The convergence criterion of the comparison: the first sample from
 /// which on every later sample stays within `band` of the last sample
 /// (None for an empty history). Being a-posteriori it needs no window
 /// length, so it means the same for a time-accurate solver with thousands
 /// of small steps and for an implicit pseudo-time solver; the run must go
 /// on well past it for the last value to stand for the converged one.
-pub fn settling_time(samples: &[Sample], band: f64) -> Option<f64> {
+pub fn settled_sample(samples: &[Sample], band: f64) -> Option<Sample> {
     let last = samples.last()?.value;
     let first_outside_from_end = samples.iter().rposition(|s| (s.value - last).abs() > band);
-    let settled = first_outside_from_end.map_or(0, |k| k + 1);
-    samples.get(settled).map(|s| s.wall_seconds)
+    samples
+        .get(first_outside_from_end.map_or(0, |k| k + 1))
+        .copied()
 }
 
-/// Samples as CSV (`wall_seconds,value`).
+/// CPU seconds (user + system, all threads) of this process so far, from
+/// `/proc/self/stat`; None where that is not readable (not Linux).
+pub fn process_cpu_seconds() -> Option<f64> {
+    let stat = std::fs::read_to_string("/proc/self/stat").ok()?;
+    // utime and stime are the 14th and 15th fields, the 12th and 13th after
+    // the parenthesised command name; in clock ticks.
+    let after_name = stat.rsplit_once(')')?.1;
+    let mut fields = after_name.split_whitespace().skip(11);
+    let user: f64 = fields.next()?.parse().ok()?;
+    let system: f64 = fields.next()?.parse().ok()?;
+    // USER_HZ, fixed at 100 on Linux for all user-visible tick counts.
+    Some((user + system) / 100.0)
+}
+
+/// Samples as CSV (`wall_seconds,cpu_seconds,value`).
 pub fn samples_csv(samples: &[Sample]) -> String {
-    let mut csv = String::from("wall_seconds,value\n");
+    let mut csv = String::from("wall_seconds,cpu_seconds,value\n");
     for s in samples {
-        let _ = writeln!(csv, "{},{}", s.wall_seconds, s.value);
+        let _ = writeln!(csv, "{},{},{}", s.wall_seconds, s.cpu_seconds, s.value);
     }
     csv
 }
@@ -113,14 +131,15 @@ pub fn read_samples_csv(text: &str) -> Result<Vec<Sample>, String> {
         .skip(1)
         .filter(|(_, l)| !l.trim().is_empty())
         .map(|(i, line)| {
-            let mut parts = line.split(',').map(|t| t.trim().parse::<f64>());
-            match (parts.next(), parts.next()) {
-                (Some(Ok(wall_seconds)), Some(Ok(value))) => Ok(Sample {
+            let parts: Result<Vec<f64>, _> = line.split(',').map(|t| t.trim().parse()).collect();
+            match parts.as_deref() {
+                Ok(&[wall_seconds, cpu_seconds, value]) => Ok(Sample {
                     wall_seconds,
+                    cpu_seconds,
                     value,
                 }),
                 _ => Err(format!(
-                    "line {}: expected 'seconds,value': '{line}'",
+                    "line {}: expected 'wall_seconds,cpu_seconds,value': '{line}'",
                     i + 1
                 )),
             }
@@ -132,7 +151,9 @@ pub fn read_samples_csv(text: &str) -> Result<Vec<Sample>, String> {
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct OpenFoamLog {
     /// Monitored value per time step at the step's `ClockTime` (wall clock
-    /// since the solver started; OpenFOAM prints it in whole seconds).
+    /// since the solver started; OpenFOAM prints it in whole seconds) and
+    /// `ExecutionTime` times the number of ranks (the master rank's CPU
+    /// time; the ranks hold equal cell counts).
     pub samples: Vec<Sample>,
     /// Time steps run.
     pub steps: usize,
@@ -146,10 +167,10 @@ pub struct OpenFoamLog {
 /// `<operation>(<region>) of <field> = value` lines of a `surfaceFieldValue`
 /// function object with `log true` (e.g. `areaAverage(coneAft) of p`), each
 /// taken at the `ClockTime` of the step that precedes it. Lines before the
-/// first step (the start-up evaluation) are skipped.
-pub fn read_openfoam_log(text: &str, monitor: &str) -> OpenFoamLog {
+/// first step (the start-up evaluation) are skipped. `ranks`: MPI processes.
+pub fn read_openfoam_log(text: &str, monitor: &str, ranks: usize) -> OpenFoamLog {
     let mut log = OpenFoamLog::default();
-    let mut clock = None;
+    let mut clock: Option<(f64, f64)> = None;
     let prefix = format!("{monitor} = ");
     for line in text.lines().map(str::trim) {
         if let Some(t) = line.strip_prefix("Time = ") {
@@ -166,12 +187,15 @@ pub fn read_openfoam_log(text: &str, monitor: &str) -> OpenFoamLog {
                 .and_then(|w| w.parse().ok());
             if let (Some(e), Some(c)) = (execution, clock_time) {
                 log.execution_seconds = e;
-                clock = Some(c);
+                clock = Some((c, e * ranks as f64));
             }
-        } else if let (Some(value), Some(wall_seconds)) = (line.strip_prefix(&prefix), clock) {
+        } else if let (Some(value), Some((wall_seconds, cpu_seconds))) =
+            (line.strip_prefix(&prefix), clock)
+        {
             if let Ok(value) = value.trim().parse() {
                 log.samples.push(Sample {
                     wall_seconds,
+                    cpu_seconds,
                     value,
                 });
             }
@@ -191,19 +215,35 @@ mod tests {
             .enumerate()
             .map(|(i, &value)| Sample {
                 wall_seconds: i as f64,
+                cpu_seconds: 2.0 * i as f64,
                 value,
             })
             .collect()
     }
 
     #[test]
-    fn settling_time_is_the_last_entry_into_the_band() {
+    fn settling_is_the_last_entry_into_the_band() {
         // Reference: the definition, on hand-made histories.
         let h = samples(&[0.0, 1.2, 0.9, 1.05, 0.99, 1.001, 1.0]);
-        assert_eq!(settling_time(&h, 0.02), Some(4.0));
-        assert_eq!(settling_time(&h, 0.5), Some(1.0));
-        assert_eq!(settling_time(&h, 0.0), Some(6.0));
-        assert_eq!(settling_time(&[], 1.0), None);
+        let at = |band| settled_sample(&h, band).map(|s| s.wall_seconds);
+        assert_eq!(at(0.02), Some(4.0));
+        assert_eq!(at(0.5), Some(1.0));
+        assert_eq!(at(0.0), Some(6.0));
+        assert_eq!(settled_sample(&[], 1.0), None);
+    }
+
+    #[test]
+    fn process_cpu_time_grows_with_work() {
+        let before = process_cpu_seconds().unwrap();
+        let mut x = 0.0f64;
+        let start = std::time::Instant::now();
+        while start.elapsed().as_secs_f64() < 0.3 {
+            x = (x + 1.0).sqrt();
+        }
+        assert!(x > 0.0);
+        // Reference: 0.3 s of busy wall time on one thread; at least a third
+        // of it must be CPU time even on a loaded machine.
+        assert!(process_cpu_seconds().unwrap() - before >= 0.1);
     }
 
     #[test]
@@ -253,21 +293,23 @@ surfaceFieldValue coneAftPressure write:
     areaAverage(coneAft) of p = 1.3
 End
 ";
-        let parsed = read_openfoam_log(log, "areaAverage(coneAft) of p");
+        let parsed = read_openfoam_log(log, "areaAverage(coneAft) of p", 2);
         assert_eq!(parsed.steps, 2);
         assert_eq!(parsed.end_time, 0.002);
         assert_eq!(parsed.execution_seconds, 0.9);
-        let at = |wall_seconds, value| Sample {
+        let at = |wall_seconds, cpu_seconds, value| Sample {
             wall_seconds,
+            cpu_seconds,
             value,
         };
-        assert_eq!(parsed.samples, vec![at(1.0, 1.25), at(2.0, 1.3)]);
+        assert_eq!(parsed.samples, vec![at(1.0, 1.0, 1.25), at(2.0, 1.8, 1.3)]);
     }
 
     #[test]
     fn samples_round_trip_through_csv() {
         let h = samples(&[1.0, 1.5, 1.2925]);
         assert_eq!(read_samples_csv(&samples_csv(&h)).unwrap(), h);
-        assert!(read_samples_csv("wall_seconds,value\n1,x\n").is_err());
+        assert!(read_samples_csv("wall_seconds,cpu_seconds,value\n1,2,x\n").is_err());
+        assert!(read_samples_csv("wall_seconds,cpu_seconds,value\n1,2\n").is_err());
     }
 }
