@@ -16,8 +16,8 @@ use aero_host::mesh::cone_sector::ConeSectorDomain;
 use aero_host::mesh::job::generate_cone_sector_mesh;
 use aero_host::mesh::msh2::{read_msh22, write_msh22};
 use aero_host::peer::{
-    process_cpu_seconds, read_openfoam_log, read_samples_csv, samples_csv, settled_sample, Sample,
-    WallRegion,
+    process_cpu_seconds, read_openfoam_log, read_samples_csv, samples_csv, settled_sample,
+    OpenFoamLog, Sample, WallRegion,
 };
 use aero_host::surface::GasModel;
 use anyhow::{bail, Context, Result};
@@ -79,9 +79,10 @@ enum Command {
         #[arg(long)]
         ours: PathBuf,
         /// rhoCentralFoam log (a `surfaceFieldValue` areaAverage monitor of p
-        /// on the faceZone coneAft, normalised p_inf = 1).
-        #[arg(long)]
-        openfoam_log: PathBuf,
+        /// on the faceZone coneAft, normalised p_inf = 1); more than one for
+        /// a run continued with `startFrom latestTime`, in order.
+        #[arg(long, num_args = 1.., required = true)]
+        openfoam_log: Vec<PathBuf>,
         /// MPI ranks of the rhoCentralFoam run.
         #[arg(long, default_value_t = 2)]
         openfoam_ranks: usize,
@@ -200,16 +201,18 @@ fn row(code: &'static str, samples: &[Sample], band_ratio: f64) -> Result<Row> {
     }
 }
 
-fn report(ours: &PathBuf, openfoam_log: &PathBuf, ranks: usize, band_cp: f64) -> Result<()> {
+fn report(ours: &PathBuf, openfoam_logs: &[PathBuf], ranks: usize, band_cp: f64) -> Result<()> {
     let exact =
         taylor_maccoll(MACH, HALF_ANGLE_DEG.to_radians(), GAMMA).context("Taylor-Maccoll")?;
     let exact_ratio = exact.surface_pressure_ratio;
     let band_ratio = band_cp / cp_per_pressure_ratio();
     let ours_text = std::fs::read_to_string(ours).with_context(|| ours.display().to_string())?;
     let ours_samples = read_samples_csv(&ours_text).map_err(anyhow::Error::msg)?;
-    let log_text = std::fs::read_to_string(openfoam_log)
-        .with_context(|| openfoam_log.display().to_string())?;
-    let log = read_openfoam_log(&log_text, "areaAverage(coneAft) of p", ranks);
+    let mut log = OpenFoamLog::default();
+    for path in openfoam_logs {
+        let text = std::fs::read_to_string(path).with_context(|| path.display().to_string())?;
+        log.append_restart(read_openfoam_log(&text, "areaAverage(coneAft) of p", ranks));
+    }
     let rows = [
         row("rhoCentralFoam", &log.samples, band_ratio)?,
         row("aero-host", &ours_samples, band_ratio)?,

@@ -163,6 +163,27 @@ pub struct OpenFoamLog {
     pub execution_seconds: f64,
 }
 
+impl OpenFoamLog {
+    /// Appends the log of a restarted run (`startFrom latestTime`), whose
+    /// clocks start again from zero: its samples are shifted to follow this
+    /// log's last sample (the restart's start-up time is not counted).
+    pub fn append_restart(&mut self, next: OpenFoamLog) {
+        let (wall, cpu) = self
+            .samples
+            .last()
+            .map_or((0.0, 0.0), |s| (s.wall_seconds, s.cpu_seconds));
+        self.samples
+            .extend(next.samples.into_iter().map(|s| Sample {
+                wall_seconds: s.wall_seconds + wall,
+                cpu_seconds: s.cpu_seconds + cpu,
+                value: s.value,
+            }));
+        self.steps += next.steps;
+        self.end_time = next.end_time;
+        self.execution_seconds += next.execution_seconds;
+    }
+}
+
 /// Parses a (parallel or serial) rhoCentralFoam log for the
 /// `<operation>(<region>) of <field> = value` lines of a `surfaceFieldValue`
 /// function object with `log true` (e.g. `areaAverage(coneAft) of p`), each
@@ -303,6 +324,22 @@ End
             value,
         };
         assert_eq!(parsed.samples, vec![at(1.0, 1.0, 1.25), at(2.0, 1.8, 1.3)]);
+    }
+
+    #[test]
+    fn restarted_logs_continue_the_clocks() {
+        let first = "Time = 1\nExecutionTime = 5 s  ClockTime = 9 s\nareaAverage(a) of p = 1.5\n";
+        let second = "Time = 2\nExecutionTime = 1 s  ClockTime = 2 s\nareaAverage(a) of p = 1.4\n";
+        let mut log = read_openfoam_log(first, "areaAverage(a) of p", 1);
+        log.append_restart(read_openfoam_log(second, "areaAverage(a) of p", 1));
+        assert_eq!(log.steps, 2);
+        assert_eq!(log.end_time, 2.0);
+        assert_eq!(log.execution_seconds, 6.0);
+        let last = log.samples[1];
+        assert_eq!(
+            (last.wall_seconds, last.cpu_seconds, last.value),
+            (11.0, 6.0, 1.4)
+        );
     }
 
     #[test]
