@@ -11,7 +11,8 @@
 # PROCS (default 2), END_TIME (rhoCentralFoam end time in a_inf = L = 1
 # units, default 1.5, i.e. 3 flow-throughs), MAX_CO (default 0.5),
 # BAND_CP (settling band in Cp, default 1e-4).
-# Needs: cargo, gmsh, and Debian's openfoam package (1912) with mpirun.
+# Needs: cargo, gmsh, /usr/bin/time (Debian package time), and Debian's openfoam
+# package (1912) with mpirun. The measured run settled at t = 1.02 (docs/euler.md).
 set -euo pipefail
 repo="$(cd "$(dirname "$0")/.." && pwd)"
 out="$(mkdir -p "${1:-$repo/target/openfoam-cone-benchmark}" && cd "${1:-$repo/target/openfoam-cone-benchmark}" && pwd)"
@@ -28,8 +29,8 @@ export WM_PROJECT_DIR="${WM_PROJECT_DIR:-/usr/share/openfoam}"
 if [[ $(id -u) == 0 ]]; then
     export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 fi
-for tool in gmsh gmshToFoam changeDictionary topoSet checkMesh decomposePar rhoCentralFoam; do
-    command -v "$tool" >/dev/null || { echo "missing $tool (apt-get install gmsh openfoam)" >&2; exit 1; }
+for tool in /usr/bin/time gmsh gmshToFoam changeDictionary topoSet checkMesh decomposePar rhoCentralFoam; do
+    command -v "$tool" >/dev/null || { echo "missing $tool (apt-get install time gmsh openfoam)" >&2; exit 1; }
 done
 if ((procs > 1)); then
     command -v mpirun >/dev/null || { echo "missing mpirun" >&2; exit 1; }
