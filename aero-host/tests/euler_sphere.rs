@@ -5,7 +5,7 @@
 mod euler_common;
 use aero_host::euler::{EulerSettings, FlowSolution};
 use aero_host::exact;
-use aero_host::mesh::structured::{SphereBluntBody, SphereFarField};
+use aero_host::mesh::structured::{SphereBluntBody, SphereBluntBodyAxisFree, SphereFarField};
 use aero_host::mesh::VolumeMesh;
 use euler_common::*;
 
@@ -22,17 +22,35 @@ fn blunt_mesh(n_radial: usize, n_polar: usize, n_azimuth: usize) -> VolumeMesh {
     .unwrap()
 }
 
+/// The same domain on the grid without the collapsed polar axis.
+fn axis_free_mesh(n_radial: usize, n_side: usize) -> VolumeMesh {
+    SphereBluntBodyAxisFree {
+        radius: 1.0,
+        outer_on_axis: 1.6,
+        outer_at_shoulder: 3.2,
+        n_radial,
+        n_side,
+    }
+    .mesh()
+    .unwrap()
+}
+
 /// (stagnation pressure / p_inf, stand-off / R).
 fn blunt_body(n_radial: usize, n_polar: usize, n_azimuth: usize) -> (f64, f64) {
-    let mesh = blunt_mesh(n_radial, n_polar, n_azimuth);
+    blunt_body_on(&blunt_mesh(n_radial, n_polar, n_azimuth), n_radial)
+}
+
+/// (stagnation pressure / p_inf, stand-off / R) on a blunt-body mesh whose
+/// nodes 0..n_radial are the stagnation line, from the wall outwards.
+fn blunt_body_on(mesh: &VolumeMesh, n_radial: usize) -> (f64, f64) {
     let fs = freestream(3.0);
     let mut settings = EulerSettings::default();
     settings.cfl.initial = 1.0;
     settings.cfl.max = 50.0;
     settings.reference.area = std::f64::consts::PI / 4.0;
-    let solution = run(&mesh, &fs, &settings);
-    // The stagnation line is the collapsed polar axis: nodes 0..n_radial
-    // (first visited), at x = -r, from the wall outwards.
+    let solution = run(mesh, &fs, &settings);
+    // Both sphere meshes number the stagnation line first: nodes
+    // 0..n_radial at x = -r, from the wall outwards.
     let p = |i: usize| solution.pressure[i] / fs.pressure;
     let stagnation = p(0);
     let behind_shock = exact::normal_shock(3.0, GAMMA).unwrap().pressure_ratio;
@@ -213,4 +231,44 @@ fn sphere_mach3_fine() {
         100.0 * (standoff / billig - 1.0)
     );
     assert!((stagnation / pitot - 1.0).abs() < 0.01);
+}
+
+/// Mesh-refinement series on the grid without the polar singularity
+/// (`SphereBluntBodyAxisFree`). Run with `--ignored`.
+///
+/// Known gap (measured 2026-12-13, Roe, settings of `blunt_body_on`), wall
+/// node on the stagnation line against the Rayleigh pitot value 12.061 and
+/// stand-off against Billig 0.2050 R:
+///
+/// | mesh | nodes | p0/p_inf | stand-off |
+/// |---|---|---|---|
+/// | 25 x 13 x 13 | 4 225 | 11.402 (-5.47 %) | 0.1894 R (-7.6 %) |
+/// | 37 x 19 x 19 | 13 357 | 11.695 (-3.03 %) | 0.1931 R (-5.8 %) |
+/// | 49 x 25 x 25 | 30 625 | 11.695 (-3.03 %) | 0.2065 R (+0.7 %) |
+///
+/// The series fails the 1 % tolerance and is worse than the polar grid, so
+/// the collapsed axis is not the cause of the gap of `sphere_mach3_fine`:
+/// on both topologies the shock layer on the stagnation line carries too
+/// much entropy (+1.7 to +1.8 % in p/rho^gamma against the normal-shock
+/// value) and a total-enthalpy error of +0.5 to +0.7 %, and the wall node on
+/// the axis keeps a cross-flow (up to 90 m/s) through the symmetry planes.
+#[test]
+#[ignore]
+fn sphere_mach3_axis_free_series() {
+    let pitot = exact::rayleigh_pitot_ratio(3.0, GAMMA).unwrap();
+    let billig = exact::billig_sphere_standoff(3.0);
+    let mut worst: f64 = 0.0;
+    for (n_radial, n_side) in [(25, 13), (37, 19), (49, 25)] {
+        let mesh = axis_free_mesh(n_radial, n_side);
+        let (stagnation, standoff) = blunt_body_on(&mesh, n_radial);
+        eprintln!(
+            "sphere M3 axis-free {n_radial} x {n_side} x {n_side} ({} nodes): p0/p_inf {stagnation:.4} ({:+.2} %), stand-off {standoff:.4} R ({:+.1} % vs Billig)",
+            mesh.nodes.len(),
+            100.0 * (stagnation / pitot - 1.0),
+            100.0 * (standoff / billig - 1.0)
+        );
+        worst = worst.max((stagnation / pitot - 1.0).abs());
+    }
+    // Tolerance 1 % against the Rayleigh pitot formula (issue 4).
+    assert!(worst < 0.01);
 }

@@ -422,26 +422,20 @@ impl SphereBluntBody {
         require("n_radial", self.n_radial, 2)?;
         require("n_polar", self.n_polar, 3)?;
         require("n_azimuth", self.n_azimuth, 2)?;
-        require_positive("radius", self.radius)?;
-        for (field, value) in [
-            ("outer_on_axis", self.outer_on_axis),
-            ("outer_at_shoulder", self.outer_at_shoulder),
-        ] {
-            if !(value > 1.0 && value.is_finite()) {
-                return Err(StructuredMeshError::OutOfRange {
-                    field,
-                    value,
-                    reason: "must exceed one sphere radius",
-                });
-            }
-        }
+        let shell = BluntBodyShell::new(
+            self.radius,
+            self.outer_on_axis,
+            self.outer_at_shoulder,
+            self.n_radial,
+        )?;
         let s = *self;
         let position = move |i: usize, j: usize, k: usize| {
             let polar = FRAC_PI_2 * j as f64 / (s.n_polar - 1) as f64;
-            let shape = (polar / FRAC_PI_2).powi(2);
-            let outer = s.outer_on_axis + (s.outer_at_shoulder - s.outer_on_axis) * shape;
-            let r = s.radius * (1.0 + (outer - 1.0) * i as f64 / (s.n_radial - 1) as f64);
-            spherical_forebody_point(r, polar, FRAC_PI_2 * k as f64 / (s.n_azimuth - 1) as f64)
+            spherical_forebody_point(
+                shell.radius_at(i, polar),
+                polar,
+                FRAC_PI_2 * k as f64 / (s.n_azimuth - 1) as f64,
+            )
         };
         let canonical = |i: usize, j: usize, k: usize| if j == 0 { [i, 0, 0] } else { [i, j, k] };
         mesh_block(&BlockSpec {
@@ -457,6 +451,140 @@ impl SphereBluntBody {
             ],
         })
     }
+}
+
+/// The radial extent shared by the blunt-body shells: from the sphere to an
+/// outer boundary whose distance from the centre grows with the square of the
+/// polar angle (the bow shock recedes towards the shoulder).
+#[derive(Debug, Clone, Copy)]
+struct BluntBodyShell {
+    radius: f64,
+    outer_on_axis: f64,
+    outer_at_shoulder: f64,
+    n_radial: usize,
+}
+
+impl BluntBodyShell {
+    fn new(
+        radius: f64,
+        outer_on_axis: f64,
+        outer_at_shoulder: f64,
+        n_radial: usize,
+    ) -> Result<Self, StructuredMeshError> {
+        require("n_radial", n_radial, 2)?;
+        require_positive("radius", radius)?;
+        for (field, value) in [
+            ("outer_on_axis", outer_on_axis),
+            ("outer_at_shoulder", outer_at_shoulder),
+        ] {
+            if !(value > 1.0 && value.is_finite()) {
+                return Err(StructuredMeshError::OutOfRange {
+                    field,
+                    value,
+                    reason: "must exceed one sphere radius",
+                });
+            }
+        }
+        Ok(BluntBodyShell {
+            radius,
+            outer_on_axis,
+            outer_at_shoulder,
+            n_radial,
+        })
+    }
+
+    /// Distance from the centre of radial node `i` at polar angle `polar`.
+    fn radius_at(&self, i: usize, polar: f64) -> f64 {
+        let shape = (polar / FRAC_PI_2).powi(2);
+        let outer = self.outer_on_axis + (self.outer_at_shoulder - self.outer_on_axis) * shape;
+        self.radius * (1.0 + (outer - 1.0) * i as f64 / (self.n_radial - 1) as f64)
+    }
+}
+
+/// The same blunt-body domain as [`SphereBluntBody`] on a grid without the
+/// collapsed polar axis: the quarter cap is one logically square patch whose
+/// corner (0, 0) is the stagnation point, so every node, the stagnation line
+/// included, has a regular hexahedral neighbourhood.
+///
+/// The patch is a Coons (transfinite) interpolation in the azimuthal
+/// equidistant projection about the stagnation line, where the quarter cap is
+/// the quarter disc of radius 90 deg: its sides j = 0 and k = 0 are the two
+/// symmetry planes, its sides j = n - 1 and k = n - 1 the two halves of the
+/// shoulder arc, which meet at 45 deg azimuth (the one corner with a
+/// straight angle, far from the stagnation region).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SphereBluntBodyAxisFree {
+    /// Sphere radius, m.
+    pub radius: f64,
+    /// Outer boundary distance from the centre on the stagnation line, in radii.
+    pub outer_on_axis: f64,
+    /// Outer boundary distance from the centre at 90 deg, in radii.
+    pub outer_at_shoulder: f64,
+    /// Nodes from the wall to the outer boundary.
+    pub n_radial: usize,
+    /// Nodes along each side of the square cap patch.
+    pub n_side: usize,
+}
+
+impl SphereBluntBodyAxisFree {
+    /// Builds the shell. Patches as [`SphereBluntBody`]: `sphere` (Wall),
+    /// `inflow` (SupersonicInflow), `outflow` (SupersonicOutflow),
+    /// `symmetry`. Node i (0 <= i < n_radial) lies on the stagnation line at
+    /// distance `radius_at(i, 0)` from the centre, numbered from the wall.
+    pub fn mesh(&self) -> Result<VolumeMesh, StructuredMeshError> {
+        require("n_side", self.n_side, 3)?;
+        let shell = BluntBodyShell::new(
+            self.radius,
+            self.outer_on_axis,
+            self.outer_at_shoulder,
+            self.n_radial,
+        )?;
+        let last = (self.n_side - 1) as f64;
+        let position = move |i: usize, j: usize, k: usize| {
+            let [east, north] = quarter_disc_point(j as f64 / last, k as f64 / last, FRAC_PI_2);
+            let polar = east.hypot(north);
+            let azimuth = north.atan2(east);
+            spherical_forebody_point(shell.radius_at(i, polar), polar, azimuth)
+        };
+        let identity = |i: usize, j: usize, k: usize| [i, j, k];
+        mesh_block(&BlockSpec {
+            dims: [self.n_radial, self.n_side, self.n_side],
+            position: &position,
+            canonical: &identity,
+            side_patches: [Some(0), Some(1), Some(3), Some(2), Some(3), Some(2)],
+            patches: vec![
+                patch("sphere", BoundaryKind::Wall),
+                patch("inflow", BoundaryKind::SupersonicInflow),
+                patch("outflow", BoundaryKind::SupersonicOutflow),
+                patch("symmetry", BoundaryKind::Symmetry),
+            ],
+        })
+    }
+}
+
+/// Coons patch of the quarter disc of radius `radius` in the first quadrant:
+/// (u, v) in [0, 1]^2, corner (0, 0) at the centre, u = 0 and v = 0 on the
+/// axes (uniformly spaced), u = 1 and v = 1 on the arc (uniform in angle),
+/// meeting at 45 deg.
+fn quarter_disc_point(u: f64, v: f64, radius: f64) -> [f64; 2] {
+    let quarter = std::f64::consts::FRAC_PI_4;
+    let arc = |angle: f64| [radius * angle.cos(), radius * angle.sin()];
+    let on_v0 = [radius * u, 0.0];
+    let on_v1 = arc(FRAC_PI_2 - quarter * u);
+    let on_u0 = [0.0, radius * v];
+    let on_u1 = arc(quarter * v);
+    // Corner (0, 0) is the origin and drops out of the bilinear correction.
+    let corner10 = [radius, 0.0];
+    let corner01 = [0.0, radius];
+    let corner11 = arc(quarter);
+    let mut point = [0.0; 2];
+    for d in 0..2 {
+        let bilinear =
+            u * (1.0 - v) * corner10[d] + (1.0 - u) * v * corner01[d] + u * v * corner11[d];
+        point[d] =
+            (1.0 - v) * on_v0[d] + v * on_v1[d] + (1.0 - u) * on_u0[d] + u * on_u1[d] - bilinear;
+    }
+    point
 }
 
 /// Point at distance `r` from the origin, polar angle from the -x axis
@@ -636,6 +764,39 @@ mod tests {
         // Analytic quarter shell volume within polyhedral discretisation error.
         let exact = std::f64::consts::PI / 3.0 * (512.0 - 1.0);
         assert!((total_volume(&f) - exact).abs() / exact < 0.15);
+    }
+
+    // Reference: a quarter hemisphere has wall area pi R^2 / 2; the
+    // polyhedral surface of a 13 x 13 patch is within 1 % of it. The
+    // stagnation line must be nodes 0..n_radial, on -x from the wall out.
+    #[test]
+    fn axis_free_blunt_body_is_valid_closed_and_numbers_the_axis_first() {
+        let shape = SphereBluntBodyAxisFree {
+            radius: 1.0,
+            outer_on_axis: 1.6,
+            outer_at_shoulder: 3.2,
+            n_radial: 7,
+            n_side: 13,
+        };
+        let mesh = shape.mesh().unwrap();
+        assert!(boundary_closure(&mesh) < 1e-12);
+        let wall_area: f64 = mesh
+            .boundary_faces
+            .iter()
+            .filter(|f| f.patch == 0)
+            .map(|f| {
+                let p = f.nodes.map(|n| mesh.nodes[n as usize]);
+                let a = cross(sub(p[1], p[0]), sub(p[2], p[0]));
+                0.5 * dot(a, a).sqrt()
+            })
+            .sum();
+        let exact = std::f64::consts::PI / 2.0;
+        assert!((wall_area - exact).abs() / exact < 0.01, "{wall_area}");
+        for i in 0..7 {
+            let x = mesh.nodes[i];
+            let r = 1.0 + 0.6 * i as f64 / 6.0;
+            assert!((x[0] + r).abs() < 1e-12 && x[1].abs() < 1e-12 && x[2].abs() < 1e-12);
+        }
     }
 
     #[test]
