@@ -216,7 +216,7 @@ fn sphere_mach05_observed_order() {
 /// Known gap (measured 2026-12-13): p0/p_inf 11.839, -1.84 % against the
 /// Rayleigh pitot value (fails the 1 % tolerance), while the stand-off
 /// improves to 0.2072 R (+1.1 % against Billig). The coarse CI mesh gives
-/// +0.50 %. Converging to 5 orders gives -1.74 %. The collapsed polar axis
+/// +0.50 %. Converging to 5 orders gives -1.83 %. The collapsed polar axis
 /// is not the cause (the axis-free series below is worse); the shock layer
 /// on the stagnation line carries +1.7 % too much entropy and +0.7 % too
 /// much total enthalpy (docs/euler.md, `euler_sphere_diag`).
