@@ -69,7 +69,7 @@ pub struct MonteCarloArgs {
     /// Histogram bins.
     #[arg(long, default_value_t = 30)]
     pub bins: usize,
-    /// Output directory: montecarlo.json, montecarlo.md, histograms (PNG).
+    /// Output directory: montecarlo.json, montecarlo.md, histograms (SVG).
     #[arg(long, default_value = "montecarlo-out")]
     pub out: PathBuf,
     /// With --reference: also write the table with the per-node sigma
@@ -282,7 +282,7 @@ pub fn run_modes(args: &ModesArgs) -> Result<String, CliError> {
 
 /// Runs `analyze` and returns the text to print.
 pub fn run_analyze(args: &AnalyzeArgs) -> Result<String, CliError> {
-    use crate::trajectory::{analyse_trajectory, TrajectorySettings};
+    use crate::trajectory::analyse_trajectory;
     let table_name = args.table.display().to_string();
     let bytes = read_bytes(&args.table)?;
     let table = stab_core::table::Table::parse(&bytes).map_err(|e| CliError::Analysis {
@@ -290,11 +290,7 @@ pub fn run_analyze(args: &AnalyzeArgs) -> Result<String, CliError> {
         message: format!("table rejected: {e}"),
     })?;
     let points = read_trajectory(args.trajectory.as_deref())?;
-    let mut settings = TrajectorySettings::horus();
-    if let Some(com) = &args.center_of_mass {
-        settings.moments =
-            stab_core::coefficients::MomentReference::CenterOfMass([com[0], com[1], com[2]]);
-    }
+    let mut settings = trajectory_settings(args.center_of_mass.as_deref());
     settings.body_flap_deg = args.body_flap_deg;
     settings.trim_elevon = !args.no_trim;
     settings.neglect_mach = args.neglect_mach;
@@ -404,6 +400,16 @@ pub fn run_sweep_command(args: &SweepArgs) -> Result<String, CliError> {
     Ok(out)
 }
 
+/// HORUS trajectory settings with moments about `--center-of-mass` when
+/// given (clap guarantees three values).
+fn trajectory_settings(center_of_mass: Option<&[f64]>) -> crate::trajectory::TrajectorySettings {
+    let mut settings = crate::trajectory::TrajectorySettings::horus();
+    if let Some(&[x, y, z]) = center_of_mass {
+        settings.moments = stab_core::coefficients::MomentReference::CenterOfMass([x, y, z]);
+    }
+    settings
+}
+
 fn read_bytes(path: &std::path::Path) -> Result<Vec<u8>, CliError> {
     std::fs::read(path).map_err(|source| {
         CliError::Point(PointError::Io {
@@ -439,7 +445,7 @@ fn read_trajectory(
 /// Runs `montecarlo` and returns the summary table to print.
 pub fn run_monte_carlo_command(args: &MonteCarloArgs) -> Result<String, CliError> {
     use crate::montecarlo::{run, sigma_between_tables, MonteCarloSettings, SamplingModel};
-    use crate::trajectory::{monte_carlo_conditions, TrajectorySettings};
+    use crate::trajectory::{monte_carlo_condition, points_nearest};
     let table_name = args.table.display().to_string();
     let fail = |path: &str, message: String| CliError::Analysis {
         path: path.to_string(),
@@ -463,24 +469,14 @@ pub fn run_monte_carlo_command(args: &MonteCarloArgs) -> Result<String, CliError
     };
     let mut points = read_trajectory(args.trajectory.as_deref())?;
     if !args.mach.is_empty() {
-        let all = points;
-        points = Vec::new();
-        for mach in &args.mach {
-            let nearest = all
-                .iter()
-                .min_by(|a, b| (a.mach - mach).abs().total_cmp(&(b.mach - mach).abs()));
-            if let Some(p) = nearest.filter(|p| !points.contains(*p)) {
-                points.push(*p);
-            }
-        }
+        points = points_nearest(&points, &args.mach);
     }
-    let mut settings = TrajectorySettings::horus();
-    if let Some(com) = &args.center_of_mass {
-        settings.moments =
-            stab_core::coefficients::MomentReference::CenterOfMass([com[0], com[1], com[2]]);
-    }
-    let conditions =
-        monte_carlo_conditions(&table, &points, &settings).map_err(|m| fail(&table_name, m))?;
+    let settings = trajectory_settings(args.center_of_mass.as_deref());
+    let conditions = points
+        .iter()
+        .map(|point| monte_carlo_condition(&table, point, &settings))
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(|m| fail(&table_name, m))?;
     let run_settings = MonteCarloSettings {
         samples: args.samples,
         seed: args.seed,

@@ -113,6 +113,33 @@ impl ResultIndex {
         self.record(key, altitude, transfer, |a| a.friction)
     }
 
+    /// The clean case that a case of `purpose` at `condition` and
+    /// `alpha_deg` is differenced against: the clean case on the full-model
+    /// mesh for full-model purposes when the plan has it (so no increment
+    /// mixes the half- and full-model meshes), else the half-model clean
+    /// case.
+    pub fn increment_base(
+        &self,
+        purpose: CasePurpose,
+        condition: usize,
+        alpha_deg: f64,
+        altitude: usize,
+        transfer: &MomentTransfer,
+    ) -> Option<CoefficientRecord> {
+        let clean = |kind| {
+            self.total(
+                &ResultKey::new(kind, condition, alpha_deg, 0.0, None),
+                altitude,
+                transfer,
+            )
+        };
+        let full_model = purpose.symmetry(0.0) == crate::plan::Symmetry::Full;
+        full_model
+            .then(|| clean(CasePurpose::CleanFull))
+            .flatten()
+            .or_else(|| clean(CasePurpose::Clean))
+    }
+
     fn record(
         &self,
         key: &ResultKey,
@@ -293,16 +320,9 @@ pub fn condition_derivatives(
         .copied()
         .filter(|b| *b > 0.0)
         .min_by(f64::total_cmp);
-    // Full-model cases are differenced against the clean case on the full
-    // mesh where the plan has it (mesh differences cancel), else against
-    // the half-model reference.
-    let full_base = clean(CasePurpose::CleanFull, a0, 0.0);
+    let base = |purpose| index.increment_base(purpose, condition, a0, altitude, &transfer);
     let beta = beta_step.and_then(|b| {
-        let sideslip = clean(CasePurpose::Sideslip, a0, b)?;
-        let change = match &full_base {
-            Some(base) => sideslip.minus(base),
-            None => sideslip,
-        };
+        let change = clean(CasePurpose::Sideslip, a0, b)?.minus(&base(CasePurpose::Sideslip)?);
         // Half the difference to the mirror image keeps the antisymmetric
         // (lateral) part; the longitudinal coefficients are even in beta.
         Some(scale(
@@ -317,18 +337,12 @@ pub fn condition_derivatives(
         .map(|stepped| scale(&reference.minus(&stepped), 1.0 / s.mach_step));
 
     let increment = |purpose, part: &str, deg: f64| {
-        let full_model = matches!(purpose, CasePurpose::Elevon | CasePurpose::Rudder);
-        let base = match (&full_base, full_model) {
-            (Some(base), true) => base,
-            _ => &reference,
-        };
-        index
-            .total(
-                &ResultKey::new(purpose, condition, a0, 0.0, Some((part, deg))),
-                altitude,
-                &transfer,
-            )
-            .map(|r| r.minus(base))
+        let deflected = index.total(
+            &ResultKey::new(purpose, condition, a0, 0.0, Some((part, deg))),
+            altitude,
+            &transfer,
+        )?;
+        Some(deflected.minus(&base(purpose)?))
     };
     let body_flap = smallest_nonzero(&s.body_flap_deg).and_then(|d| {
         let delta = increment(CasePurpose::BodyFlap, "body_flap", d)?;

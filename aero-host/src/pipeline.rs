@@ -364,28 +364,14 @@ fn plan_monte_carlo(
     dir: &Path,
 ) -> Result<String, String> {
     use crate::montecarlo::{run, MonteCarloSettings, SamplingModel};
-    let mut chosen: Vec<crate::trajectory::TrajectoryPoint> = Vec::new();
-    for c in &plan.conditions {
-        let nearest = points
-            .iter()
-            .min_by(|a, b| (a.mach - c.mach).abs().total_cmp(&(b.mach - c.mach).abs()));
-        if let Some(p) = nearest {
-            if !chosen.contains(p) {
-                chosen.push(*p);
-            }
-        }
-    }
+    let machs: Vec<f64> = plan.conditions.iter().map(|c| c.mach).collect();
     // A point without trim or table coverage is left out and named; the
     // trajectory summary reports the same failure.
     let mut conditions = Vec::new();
     let mut skipped = String::new();
-    for point in &chosen {
-        match crate::trajectory::monte_carlo_conditions(
-            table,
-            std::slice::from_ref(point),
-            settings,
-        ) {
-            Ok(mut one) => conditions.append(&mut one),
+    for point in crate::trajectory::points_nearest(points, &machs) {
+        match crate::trajectory::monte_carlo_condition(table, &point, settings) {
+            Ok(condition) => conditions.push(condition),
             Err(e) => skipped.push_str(&format!("\nLeft out: {e}.\n")),
         }
     }

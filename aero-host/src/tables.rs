@@ -299,30 +299,18 @@ pub fn assemble_grids(plan: &Plan, index: &ResultIndex) -> TableGrids {
     betas.extend(positive_betas.iter().copied());
     let betas = sorted_unique(betas);
 
-    let clean_at = |condition: usize, alpha: f64| {
-        index.total(
-            &ResultKey::new(CasePurpose::Clean, condition, alpha, 0.0, None),
-            0,
-            &none,
-        )
+    let base_at = |purpose, condition: usize, alpha: f64| {
+        index.increment_base(purpose, condition, alpha, 0, &none)
     };
-    let full_base_at = |condition: usize, alpha: f64| {
-        index.total(
-            &ResultKey::new(CasePurpose::CleanFull, condition, alpha, 0.0, None),
-            0,
-            &none,
-        )
-    };
-    // The change a sideslip makes, on the full mesh (against its clean
-    // full-mesh case where the plan has one, else the half-model clean case).
+    // The change a sideslip makes, taken on the full mesh (see
+    // `ResultIndex::increment_base`).
     let sideslip_change = |condition: usize, alpha: f64, beta: f64| {
         let sideslip = index.total(
             &ResultKey::new(CasePurpose::Sideslip, condition, alpha, beta, None),
             0,
             &none,
         )?;
-        let base = full_base_at(condition, alpha).or_else(|| clean_at(condition, alpha))?;
-        Some(sideslip.minus(&base))
+        Some(sideslip.minus(&base_at(CasePurpose::Sideslip, condition, alpha)?))
     };
     let mut clean = GridData::new(machs.iter().map(|m| m.1).collect(), &alphas, &betas);
     for (i, &(condition, _, purpose)) in machs.iter().enumerate() {
@@ -362,13 +350,9 @@ pub fn assemble_grids(plan: &Plan, index: &ResultIndex) -> TableGrids {
             return None;
         }
         let mut grid = GridData::new(condition_machs.clone(), &alphas, axis);
-        let full_model = purpose.symmetry(0.0) == crate::plan::Symmetry::Full;
         for (i, &(condition, _)) in nominal_machs.iter().enumerate() {
             for (j, &alpha) in alphas.iter().enumerate() {
-                let base = match full_base_at(condition, alpha) {
-                    Some(full) if full_model => Some(full),
-                    _ => clean_at(condition, alpha),
-                };
+                let base = base_at(purpose, condition, alpha);
                 for (k, &d) in axis.iter().enumerate() {
                     let record = if d == 0.0 {
                         base.map(|_| CoefficientRecord::default())

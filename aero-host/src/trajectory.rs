@@ -200,26 +200,36 @@ fn point_lookup(
     Ok((reference, lookup(table, &request, settings.policy)?))
 }
 
-/// The Monte Carlo conditions of a trajectory: each point's reference state
-/// and its (trimmed) table query, named `M<mach>`.
-pub fn monte_carlo_conditions(
+/// The Monte Carlo condition of a trajectory point: its reference state and
+/// its (trimmed) table query, named `M<mach>`.
+pub fn monte_carlo_condition(
     table: &Table<'_>,
-    points: &[TrajectoryPoint],
+    point: &TrajectoryPoint,
     settings: &TrajectorySettings,
-) -> Result<Vec<crate::montecarlo::Condition>, String> {
-    points
-        .iter()
-        .map(|point| {
-            let (reference, looked_up) = point_lookup(table, point, settings)
-                .map_err(|e| format!("Mach {:.2}: {e}", point.mach))?;
-            Ok(crate::montecarlo::Condition {
-                name: format!("M{:.2}", point.mach),
-                query: looked_up.query,
-                reference,
-                moments: settings.moments,
-            })
-        })
-        .collect()
+) -> Result<crate::montecarlo::Condition, String> {
+    let (reference, looked_up) =
+        point_lookup(table, point, settings).map_err(|e| format!("Mach {:.2}: {e}", point.mach))?;
+    Ok(crate::montecarlo::Condition {
+        name: format!("M{:.2}", point.mach),
+        query: looked_up.query,
+        reference,
+        moments: settings.moments,
+    })
+}
+
+/// For each Mach number the trajectory point nearest to it, each point at
+/// most once, in the order of `machs`.
+pub fn points_nearest(points: &[TrajectoryPoint], machs: &[f64]) -> Vec<TrajectoryPoint> {
+    let mut chosen: Vec<TrajectoryPoint> = Vec::new();
+    for mach in machs {
+        let nearest = points
+            .iter()
+            .min_by(|a, b| (a.mach - mach).abs().total_cmp(&(b.mach - mach).abs()));
+        if let Some(p) = nearest.filter(|p| !chosen.contains(*p)) {
+            chosen.push(*p);
+        }
+    }
+    chosen
 }
 
 /// Analyses one point.
