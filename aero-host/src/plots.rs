@@ -218,10 +218,15 @@ pub struct PanelGrid<P> {
 }
 
 impl<P> PanelGrid<P> {
+    /// (rows, columns) of the layout: at least one of each.
+    fn layout(&self) -> (usize, usize) {
+        let columns = self.columns.clamp(1, self.panels.len().max(1));
+        (self.panels.len().div_ceil(columns).max(1), columns)
+    }
+
     /// Pixel size for panels of `panel` px each.
     pub fn size(&self, panel: (u32, u32)) -> (u32, u32) {
-        let columns = self.columns.clamp(1, self.panels.len().max(1));
-        let rows = self.panels.len().div_ceil(columns).max(1);
+        let (rows, columns) = self.layout();
         (panel.0 * columns as u32, panel.1 * rows as u32)
     }
 }
@@ -231,9 +236,7 @@ impl<P: Plot> Plot for PanelGrid<P> {
     where
         DB::ErrorType: 'static,
     {
-        let columns = self.columns.clamp(1, self.panels.len().max(1));
-        let rows = self.panels.len().div_ceil(columns).max(1);
-        for (panel, area) in self.panels.iter().zip(root.split_evenly((rows, columns))) {
+        for (panel, area) in self.panels.iter().zip(root.split_evenly(self.layout())) {
             panel.draw(&area)?;
         }
         Ok(())
