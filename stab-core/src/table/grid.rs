@@ -19,6 +19,13 @@ impl<'a> Axis<'a> {
         self.bytes.len() / AXIS_VALUE_LEN
     }
 
+    /// `true` if both axes store the same values (byte for byte), so a
+    /// query places identically on them.
+    #[inline]
+    pub fn same_values(&self, other: &Axis<'_>) -> bool {
+        self.bytes == other.bytes
+    }
+
     /// `true` if the axis has no points (never for a parsed table).
     pub fn is_empty(&self) -> bool {
         self.len() == 0

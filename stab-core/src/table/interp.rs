@@ -38,8 +38,8 @@ pub(crate) struct Stencil<T> {
 }
 
 impl<T: Scalar> Stencil<T> {
-    fn iter(&self) -> impl Iterator<Item = &StencilNode<T>> {
-        self.nodes.iter().take(self.len)
+    fn nodes(&self) -> &[StencilNode<T>] {
+        self.nodes.get(..self.len).unwrap_or(&[])
     }
 
     fn new(nodes: &[(usize, T, T)]) -> Self {
@@ -253,31 +253,40 @@ pub(crate) fn sample<T: Scalar>(
     };
     let [s_mach, s_alpha, s_third] = stencils;
     let [mach_points, alpha_points, third_points] = grid.points();
-    for a in s_mach.iter() {
-        for b in s_alpha.iter() {
+    for a in s_mach.nodes() {
+        for b in s_alpha.nodes() {
             let row = (a.index * alpha_points + b.index) * third_points;
-            for c in s_third.iter() {
-                let value_weight = a.value_weight * b.value_weight * c.value_weight;
+            // The (Mach, alpha) factors of the four weights, shared by the
+            // row (same products, same order as weighting each node whole).
+            let ab_value = a.value_weight * b.value_weight;
+            let ab_mach = a.slope_weight * b.value_weight;
+            let ab_alpha = a.value_weight * b.slope_weight;
+            let row_on_grid = a.index < mach_points && b.index < alpha_points;
+            for c in s_third.nodes() {
+                let value_weight = ab_value * c.value_weight;
                 let slope_weights = [
-                    a.slope_weight * b.value_weight * c.value_weight,
-                    a.value_weight * b.slope_weight * c.value_weight,
-                    a.value_weight * b.value_weight * c.slope_weight,
+                    ab_mach * c.value_weight,
+                    ab_alpha * c.value_weight,
+                    ab_value * c.slope_weight,
                 ];
-                if value_weight == T::zero() && slope_weights.iter().all(|w| *w == T::zero()) {
+                let [w_mach, w_alpha, w_third] = slope_weights;
+                if value_weight == T::zero()
+                    && w_mach == T::zero()
+                    && w_alpha == T::zero()
+                    && w_third == T::zero()
+                {
                     continue;
                 }
                 let indices = [a.index, b.index, c.index];
-                let on_grid =
-                    a.index < mach_points && b.index < alpha_points && c.index < third_points;
-                let node = on_grid.then_some(row + c.index);
+                let node = (row_on_grid && c.index < third_points).then_some(row + c.index);
                 let Some(stored) = node.and_then(|node| grid.valid_value_bytes(node)) else {
                     return Err(grid.unreadable_node(indices));
                 };
                 accumulate_with_slopes(&mut out, value_weight, slope_weights, stored);
-                if let (Some(sigma_sum), Some(sigma)) =
-                    (out.sigma.as_mut(), grid.sigma_at(indices)?)
-                {
-                    accumulate(sigma_sum, value_weight.abs(), &sigma);
+                if let Some(sigma_sum) = out.sigma.as_mut() {
+                    if let Some(sigma) = grid.sigma_at(indices)? {
+                        accumulate(sigma_sum, value_weight.abs(), &sigma);
+                    }
                 }
             }
         }
@@ -285,36 +294,41 @@ pub(crate) fn sample<T: Scalar>(
     Ok(out)
 }
 
+/// A stencil with its out-of-domain flag.
+pub(crate) type Placed<T> = (Stencil<T>, bool);
+
 /// The three stencils of `grid` for the query `coordinates` (Mach, alpha,
 /// beta or deflection), and whether each coordinate was out of domain.
+///
+/// `reuse` may hold the Mach and alpha placements of the same coordinates on
+/// an axis storing the same values (the clean grid's, see
+/// [`super::Table::parse`]); those are taken over instead of searching the
+/// axis again, since a placement depends on nothing but the axis values,
+/// the coordinate and the policy.
 pub(crate) fn place_all<T: Scalar>(
     grid: &GridView<'_>,
     coordinates: [T; 3],
     policy: DomainPolicy,
+    reuse: [Option<Placed<T>>; 2],
 ) -> Result<([Stencil<T>; 3], [bool; 3]), TableError> {
-    let axes = grid.axes.as_array();
-    let variables = super::format::grid_variables(grid.id);
-    let mut flags = [false; 3];
-    let mut placements = [None, None, None];
-    for ((((slot, flag), axis), x), variable) in placements
-        .iter_mut()
-        .zip(flags.iter_mut())
-        .zip(axes.iter())
-        .zip(coordinates)
-        .zip(variables)
-    {
+    let [mach_axis, alpha_axis, third_axis] = grid.axes.as_array();
+    let [mach_variable, alpha_variable, third_variable] = super::format::grid_variables(grid.id);
+    let [mach, alpha, third] = coordinates;
+    let [reuse_mach, reuse_alpha] = reuse;
+    let place_one = |axis: &Axis<'_>, x: T, variable, reused: Option<Placed<T>>| {
+        if let Some(placed) = reused {
+            return Ok(placed);
+        }
         let id = AxisId {
             grid: grid.id,
             variable,
         };
-        let placement = place(axis, x, policy, id)?;
-        *flag = placement.out_of_domain;
-        *slot = Some(placement.stencil);
-    }
-    match placements {
-        [Some(a), Some(b), Some(c)] => Ok(([a, b, c], flags)),
-        _ => Err(TableError::Malformed("grid without three axes")),
-    }
+        place(axis, x, policy, id).map(|p| (p.stencil, p.out_of_domain))
+    };
+    let (s_mach, f_mach) = place_one(&mach_axis, mach, mach_variable, reuse_mach)?;
+    let (s_alpha, f_alpha) = place_one(&alpha_axis, alpha, alpha_variable, reuse_alpha)?;
+    let (s_third, f_third) = place_one(&third_axis, third, third_variable, None)?;
+    Ok(([s_mach, s_alpha, s_third], [f_mach, f_alpha, f_third]))
 }
 
 /// Checks a query variable for NaN and infinity.

@@ -437,6 +437,10 @@ pub struct Table<'a> {
     header: Header<'a>,
     clean: GridView<'a>,
     surfaces: [Option<GridView<'a>>; SURFACE_COUNT],
+    /// Per surface grid: whether its Mach and its alpha axis store the same
+    /// values as the clean grid's (then a query's placement on the clean
+    /// axis is reused for it).
+    shares_clean_axes: [[bool; 2]; SURFACE_COUNT],
 }
 
 fn read_u16(bytes: &[u8], at: usize) -> Option<u16> {
@@ -541,10 +545,19 @@ impl<'a> Table<'a> {
                 *slot = Some(GridView::decode(GridId::Surface(surface), layout, data)?);
             }
         }
+        let shares_clean_axes = surfaces.map(|grid| {
+            grid.map_or([false; 2], |grid| {
+                [
+                    grid.axes.mach.same_values(&clean.axes.mach),
+                    grid.axes.alpha.same_values(&clean.axes.alpha),
+                ]
+            })
+        });
         Ok(Self {
             header,
             clean,
             surfaces,
+            shares_clean_axes,
         })
     }
 
@@ -623,8 +636,9 @@ impl<'a> Table<'a> {
         }
 
         let (stencils, [mach_out, alpha_out, beta_out]) =
-            place_all(&self.clean, [mach, alpha, beta], policy)?;
+            place_all(&self.clean, [mach, alpha, beta], policy, [None, None])?;
         let clean = sample(&self.clean, &stencils)?;
+        let [clean_mach, clean_alpha, _] = stencils;
         let mut flags = DomainFlags {
             mach: mach_out,
             alpha: alpha_out,
@@ -637,9 +651,10 @@ impl<'a> Table<'a> {
         let zero = [T::zero(); COEFFICIENT_COUNT];
         let mut d_deflection = [zero; SURFACE_COUNT];
 
-        for (((grid, delta), (slope_out, flag_out)), surface) in self
+        for ((((grid, shared), delta), (slope_out, flag_out)), surface) in self
             .surfaces
             .iter()
+            .zip(self.shares_clean_axes)
             .zip(deflections)
             .zip(d_deflection.iter_mut().zip(flags.deflection.iter_mut()))
             .zip(ControlSurface::ALL)
@@ -648,7 +663,13 @@ impl<'a> Table<'a> {
                 *flag_out = absent_surface_out_of_domain(delta, policy, surface)?;
                 continue;
             };
-            let (stencils, [m_out, a_out, d_out]) = place_all(grid, [mach, alpha, delta], policy)?;
+            let [mach_shared, alpha_shared] = shared;
+            let reuse = [
+                mach_shared.then_some((clean_mach, mach_out)),
+                alpha_shared.then_some((clean_alpha, alpha_out)),
+            ];
+            let (stencils, [m_out, a_out, d_out]) =
+                place_all(grid, [mach, alpha, delta], policy, reuse)?;
             let increment = sample(grid, &stencils)?;
             let [s_mach, s_alpha, s_delta] = increment.slopes;
             add_into(&mut value, &increment.value);
