@@ -384,10 +384,10 @@ pub fn analyse_modes<T: Scalar>(
     // A root this small relative to the spectrum is rounding noise of the
     // decomposition, whose backward error is a few EPS * |A|.
     let neutral_limit = largest * T::lit(NEUTRAL_RELATIVE).larger(T::lit(64.0) * T::EPS);
-    for (index, &lambda) in decomposition.values.iter().enumerate() {
-        if lambda.im < T::zero() {
+    for &(index, _) in &by_decreasing_frequency(&decomposition.values) {
+        let Some(&lambda) = decomposition.values.get(index) else {
             continue;
-        }
+        };
         let characteristics = MotionCharacteristics::of(lambda);
         let neutral = characteristics.natural_frequency <= neutral_limit;
         let (shape, coupling_ratio) = shape_of(decomposition, index, velocity);
@@ -404,12 +404,6 @@ pub fn analyse_modes<T: Scalar>(
             break;
         }
     }
-    modes.sort_unstable_by(|a, b| {
-        b.characteristics
-            .natural_frequency
-            .partial_cmp(&a.characteristics.natural_frequency)
-            .unwrap_or(core::cmp::Ordering::Equal)
-    });
     name_longitudinal(&mut modes);
     name_lateral(&mut modes);
     for mode in modes.iter_mut() {
@@ -424,6 +418,38 @@ pub fn analyse_modes<T: Scalar>(
         }
     }
     modes
+}
+
+/// Indices of the real eigenvalues and of the +Im member of each pair, by
+/// decreasing |lambda|; equal moduli keep their order in `values` (a stable
+/// insertion sort, so the modes are ordered before they are built instead
+/// of moving whole modes).
+fn by_decreasing_frequency<T: Scalar, const N: usize>(
+    values: &[Complex<T>; N],
+) -> heapless::Vec<(usize, T), N> {
+    let mut order = heapless::Vec::<(usize, T), N>::new();
+    for (index, &lambda) in values.iter().enumerate() {
+        if lambda.im < T::zero() {
+            continue;
+        }
+        let frequency = modulus(lambda);
+        if order.push((index, frequency)).is_err() {
+            break;
+        }
+        let mut slot = order.len() - 1;
+        while slot > 0 {
+            let (Some(&before), Some(&current)) = (order.get(slot - 1), order.get(slot)) else {
+                break;
+            };
+            // Moves only past a strictly smaller modulus (NaN never moves).
+            if current.1.partial_cmp(&before.1) != Some(core::cmp::Ordering::Greater) {
+                break;
+            }
+            order.swap(slot - 1, slot);
+            slot -= 1;
+        }
+    }
+    order
 }
 
 /// Number of eigenvalues a mode stands for (2 for a complex pair).

@@ -21,7 +21,7 @@ impl<'a> Axis<'a> {
 
     /// `true` if both axes store the same values (byte for byte), so a
     /// query places identically on them.
-    #[inline]
+    #[inline(never)]
     pub fn same_values(&self, other: &Axis<'_>) -> bool {
         self.bytes == other.bytes
     }

@@ -294,41 +294,60 @@ pub(crate) fn sample<T: Scalar>(
     Ok(out)
 }
 
-/// A stencil with its out-of-domain flag.
-pub(crate) type Placed<T> = (Stencil<T>, bool);
+/// The placements of a query on the clean grid, for [`place_all`] on the
+/// surface grids: `shared[k]` says whether the grid's axis k (0 Mach,
+/// 1 alpha) stores the same values as the clean grid's (see
+/// [`super::Table::parse`]).
+pub(crate) struct CleanPlacements<'s, T> {
+    pub stencils: &'s [Stencil<T>; 3],
+    pub flags: &'s [bool; 3],
+    pub shared: [bool; 2],
+}
 
 /// The three stencils of `grid` for the query `coordinates` (Mach, alpha,
 /// beta or deflection), and whether each coordinate was out of domain.
 ///
-/// `reuse` may hold the Mach and alpha placements of the same coordinates on
-/// an axis storing the same values (the clean grid's, see
-/// [`super::Table::parse`]); those are taken over instead of searching the
-/// axis again, since a placement depends on nothing but the axis values,
-/// the coordinate and the policy.
+/// Where `clean` says an axis stores the same values as the clean grid's,
+/// its placement there is taken over instead of searching the axis again:
+/// a placement depends on nothing but the axis values, the coordinate and
+/// the policy.
 pub(crate) fn place_all<T: Scalar>(
     grid: &GridView<'_>,
     coordinates: [T; 3],
     policy: DomainPolicy,
-    reuse: [Option<Placed<T>>; 2],
+    clean: Option<&CleanPlacements<'_, T>>,
 ) -> Result<([Stencil<T>; 3], [bool; 3]), TableError> {
     let [mach_axis, alpha_axis, third_axis] = grid.axes.as_array();
     let [mach_variable, alpha_variable, third_variable] = super::format::grid_variables(grid.id);
     let [mach, alpha, third] = coordinates;
-    let [reuse_mach, reuse_alpha] = reuse;
-    let place_one = |axis: &Axis<'_>, x: T, variable, reused: Option<Placed<T>>| {
-        if let Some(placed) = reused {
-            return Ok(placed);
-        }
-        let id = AxisId {
-            grid: grid.id,
-            variable,
-        };
-        place(axis, x, policy, id).map(|p| (p.stencil, p.out_of_domain))
+    let id = |variable| AxisId {
+        grid: grid.id,
+        variable,
     };
-    let (s_mach, f_mach) = place_one(&mach_axis, mach, mach_variable, reuse_mach)?;
-    let (s_alpha, f_alpha) = place_one(&alpha_axis, alpha, alpha_variable, reuse_alpha)?;
-    let (s_third, f_third) = place_one(&third_axis, third, third_variable, None)?;
+    let reused = |k: usize| {
+        let clean = clean.filter(|clean| clean.shared.get(k).copied().unwrap_or(false))?;
+        Some((*clean.stencils.get(k)?, *clean.flags.get(k)?))
+    };
+    let (s_mach, f_mach) = place_or_reuse(&mach_axis, mach, policy, id(mach_variable), reused(0))?;
+    let (s_alpha, f_alpha) =
+        place_or_reuse(&alpha_axis, alpha, policy, id(alpha_variable), reused(1))?;
+    let (s_third, f_third) = place_or_reuse(&third_axis, third, policy, id(third_variable), None)?;
     Ok(([s_mach, s_alpha, s_third], [f_mach, f_alpha, f_third]))
+}
+
+/// `known` if given, else the placement of `x` on `axis`.
+#[inline(never)]
+fn place_or_reuse<T: Scalar>(
+    axis: &Axis<'_>,
+    x: T,
+    policy: DomainPolicy,
+    id: AxisId,
+    known: Option<(Stencil<T>, bool)>,
+) -> Result<(Stencil<T>, bool), TableError> {
+    match known {
+        Some(placed) => Ok(placed),
+        None => place(axis, x, policy, id).map(|p| (p.stencil, p.out_of_domain)),
+    }
 }
 
 /// Checks a query variable for NaN and infinity.

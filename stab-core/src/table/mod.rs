@@ -114,7 +114,7 @@ use crate::crc32::crc32;
 use crate::Scalar;
 use format::{layout_all, Header, CRC_LEN, PREFIX_LEN};
 use grid::GridView;
-use interp::{check_finite, place_all, sample};
+use interp::{check_finite, place_all, sample, CleanPlacements};
 
 /// First eight bytes of every table.
 pub const MAGIC: [u8; 8] = *b"STABCOEF";
@@ -545,14 +545,15 @@ impl<'a> Table<'a> {
                 *slot = Some(GridView::decode(GridId::Surface(surface), layout, data)?);
             }
         }
-        let shares_clean_axes = surfaces.map(|grid| {
-            grid.map_or([false; 2], |grid| {
-                [
+        let mut shares_clean_axes = [[false; 2]; SURFACE_COUNT];
+        for (shares, grid) in shares_clean_axes.iter_mut().zip(&surfaces) {
+            if let Some(grid) = grid {
+                *shares = [
                     grid.axes.mach.same_values(&clean.axes.mach),
                     grid.axes.alpha.same_values(&clean.axes.alpha),
-                ]
-            })
-        });
+                ];
+            }
+        }
         Ok(Self {
             header,
             clean,
@@ -635,10 +636,10 @@ impl<'a> Table<'a> {
             *deflection = check_finite(*deflection, Variable::Deflection(surface))?;
         }
 
-        let (stencils, [mach_out, alpha_out, beta_out]) =
-            place_all(&self.clean, [mach, alpha, beta], policy, [None, None])?;
-        let clean = sample(&self.clean, &stencils)?;
-        let [clean_mach, clean_alpha, _] = stencils;
+        let (clean_stencils, clean_flags) =
+            place_all(&self.clean, [mach, alpha, beta], policy, None)?;
+        let clean = sample(&self.clean, &clean_stencils)?;
+        let [mach_out, alpha_out, beta_out] = clean_flags;
         let mut flags = DomainFlags {
             mach: mach_out,
             alpha: alpha_out,
@@ -663,13 +664,13 @@ impl<'a> Table<'a> {
                 *flag_out = absent_surface_out_of_domain(delta, policy, surface)?;
                 continue;
             };
-            let [mach_shared, alpha_shared] = shared;
-            let reuse = [
-                mach_shared.then_some((clean_mach, mach_out)),
-                alpha_shared.then_some((clean_alpha, alpha_out)),
-            ];
+            let known = CleanPlacements {
+                stencils: &clean_stencils,
+                flags: &clean_flags,
+                shared,
+            };
             let (stencils, [m_out, a_out, d_out]) =
-                place_all(grid, [mach, alpha, delta], policy, reuse)?;
+                place_all(grid, [mach, alpha, delta], policy, Some(&known))?;
             let increment = sample(grid, &stencils)?;
             let [s_mach, s_alpha, s_delta] = increment.slopes;
             add_into(&mut value, &increment.value);
