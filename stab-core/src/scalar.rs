@@ -127,6 +127,18 @@ impl Scalar for f64 {
     }
 }
 
+/// `true` if every value is finite, in one multiply-add per value: `x * 0`
+/// is zero for every finite x and NaN for an infinity or a NaN, and a sum
+/// of zeros stays zero while a single NaN makes it NaN. Cheaper than
+/// testing each value (compare, flag transfer and branch) on an FPU.
+#[inline]
+pub fn all_finite<T: Scalar>(values: impl IntoIterator<Item = T>) -> bool {
+    values
+        .into_iter()
+        .fold(T::zero(), |sum, x| sum + x * T::zero())
+        .is_finite_value()
+}
+
 /// Shorthand for `T::lit`.
 #[inline]
 pub fn c<T: Scalar>(value: f64) -> T {

@@ -52,6 +52,7 @@ mod vectors;
 #[cfg(test)]
 mod tests;
 
+use crate::scalar::all_finite;
 use crate::Scalar;
 use access::{pow2, safe_min, ulp};
 use nalgebra::{Complex, SMatrix};
@@ -130,8 +131,7 @@ pub fn decompose<T: Scalar, const N: usize>(
     let mut vectors = SMatrix::<Complex<T>, N, N>::from_element(Complex::new(T::zero(), T::zero()));
     vectors::eigenvectors(&prepared.h, &q, &prepared.balance, &mut vectors);
     unscale(&mut values, prepared.scale);
-    let finite = |z: &Complex<T>| z.re.is_finite_value() && z.im.is_finite_value();
-    if !values.iter().all(finite) || !vectors.iter().all(finite) {
+    if !all_finite_complex(values.iter().chain(vectors.as_slice())) {
         return Err(EigenError::NonFiniteResult);
     }
     Ok(EigenDecomposition {
@@ -159,13 +159,19 @@ pub fn eigenvalues<T: Scalar, const N: usize>(
     };
     let (mut values, _) = schur::schur(&mut prepared.h, None, job)?;
     unscale(&mut values, prepared.scale);
-    if !values
-        .iter()
-        .all(|z| z.re.is_finite_value() && z.im.is_finite_value())
-    {
+    if !all_finite_complex(values.iter()) {
         return Err(EigenError::NonFiniteResult);
     }
     Ok(values)
+}
+
+/// [`all_finite`] for complex values (both parts).
+fn all_finite_complex<'z, T: Scalar>(values: impl Iterator<Item = &'z Complex<T>>) -> bool {
+    values
+        .fold(T::zero(), |sum, z| {
+            sum + z.re * T::zero() + z.im * T::zero()
+        })
+        .is_finite_value()
 }
 
 /// The working matrix after range scaling and balancing.
@@ -181,7 +187,7 @@ fn prepare<T: Scalar, const N: usize>(
     a: &SMatrix<T, N, N>,
     options: &EigenOptions,
 ) -> Result<Prepared<T, N>, EigenError> {
-    if !a.iter().all(|v| v.is_finite_value()) {
+    if !all_finite(a.as_slice().iter().copied()) {
         return Err(EigenError::NonFiniteInput);
     }
     let mut h = *a;
@@ -200,7 +206,10 @@ fn prepare<T: Scalar, const N: usize>(
 /// Power of two bringing max|a_ij| into `[smlnum, bignum]` with
 /// `smlnum = sqrt(safmin)/eps` (`dgeev`'s range), or 1 if already inside.
 fn range_scale<T: Scalar, const N: usize>(a: &SMatrix<T, N, N>) -> T {
-    let anrm = a.iter().fold(T::zero(), |m, v| m.larger(v.abs()));
+    let anrm = a
+        .as_slice()
+        .iter()
+        .fold(T::zero(), |m, v| m.larger(v.abs()));
     let smlnum = safe_min::<T>().square_root() / ulp::<T>();
     let bignum = T::one() / smlnum;
     let target = if anrm > T::zero() && anrm < smlnum {

@@ -690,11 +690,13 @@ impl<'a> Table<'a> {
         }
 
         let outputs = [value, d_mach, d_alpha, d_beta];
-        let finite = outputs
-            .iter()
-            .chain(d_deflection.iter())
-            .chain(sigma_squared.iter())
-            .all(|set| set.iter().all(|x| x.is_finite_value()));
+        let finite = crate::scalar::all_finite(
+            outputs
+                .iter()
+                .chain(d_deflection.iter())
+                .chain(sigma_squared.iter())
+                .flat_map(|set| set.iter().copied()),
+        );
         if !finite {
             return Err(TableError::NonFiniteResult);
         }
