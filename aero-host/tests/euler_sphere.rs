@@ -3,8 +3,10 @@
 //! observed order of accuracy).
 
 mod euler_common;
-use aero_host::euler::{EulerSettings, FlowSolution};
+use aero_host::euler::{EulerSettings, FlowSolution, FluxScheme};
 use aero_host::exact;
+use aero_host::mesh::job::generate_sphere_shell_mesh;
+use aero_host::mesh::sphere_shell::SphereShellDomain;
 use aero_host::mesh::structured::{SphereBluntBody, SphereBluntBodyAxisFree, SphereFarField};
 use aero_host::mesh::VolumeMesh;
 use euler_common::*;
@@ -44,11 +46,11 @@ fn blunt_body(n_radial: usize, n_polar: usize, n_azimuth: usize) -> (f64, f64) {
 /// nodes 0..n_radial are the stagnation line, from the wall outwards.
 fn blunt_body_on(mesh: &VolumeMesh, n_radial: usize) -> (f64, f64) {
     let fs = freestream(3.0);
-    let mut settings = EulerSettings::default();
-    settings.cfl.initial = 1.0;
-    settings.cfl.max = 50.0;
-    settings.reference.area = std::f64::consts::PI / 4.0;
-    let solution = run(mesh, &fs, &settings);
+    let solution = run(
+        mesh,
+        &fs,
+        &blunt_settings(FluxScheme::Roe { entropy_fix: 0.1 }),
+    );
     // Both sphere meshes number the stagnation line first: nodes
     // 0..n_radial at x = -r, from the wall outwards.
     let p = |i: usize| solution.pressure[i] / fs.pressure;
@@ -67,13 +69,134 @@ fn blunt_body_on(mesh: &VolumeMesh, n_radial: usize) -> (f64, f64) {
     (stagnation, shock_radius - 1.0)
 }
 
+/// Settings of every Mach-3 blunt-body run.
+fn blunt_settings(flux: FluxScheme) -> EulerSettings {
+    let mut settings = EulerSettings {
+        flux,
+        ..EulerSettings::default()
+    };
+    settings.cfl.initial = 1.0;
+    settings.cfl.max = 50.0;
+    settings.reference.area = std::f64::consts::PI / 4.0;
+    settings
+}
+
+/// The gmsh half shell of the Mach-3 sphere; `size_on_axis` in radii, the
+/// size growing by `size_growth` per radius of distance from the axis.
+fn half_shell_mesh(size_on_axis: f64, size_growth: f64) -> VolumeMesh {
+    generate_sphere_shell_mesh(&SphereShellDomain {
+        radius: 1.0,
+        outer_on_axis: 1.6,
+        outer_at_shoulder: 3.2,
+        size_on_axis,
+        size_growth,
+    })
+    .unwrap()
+}
+
+/// Polar-angle window of the stagnation-pressure fit.
+const FIT_WINDOW_DEG: f64 = 15.0;
+
+/// Stagnation pressure / p_inf of a sphere (centre at the origin, flow along
+/// +x) from its wall nodes: least-squares fit of p = a + b sin^2(theta) over
+/// theta <= FIT_WINDOW_DEG, returning a. A single wall node of an
+/// unstructured surface carries the faceting of its triangles (up to +-2 %
+/// here, as on the gmsh cone), so the fit, like the cone's azimuthal mean,
+/// compares the surface pressure rather than one node; sin^2 is the
+/// Newtonian shape, whose next term (sin^4) is below 0.05 % of p0 inside
+/// the window.
+fn fitted_stagnation_pressure(solution: &FlowSolution, p_inf: f64) -> (f64, usize) {
+    let wall = solution.surface_flow();
+    let window = FIT_WINDOW_DEG.to_radians().sin().powi(2);
+    let (mut n, mut sx, mut sy, mut sxx, mut sxy) = (0.0, 0.0, 0.0, 0.0, 0.0);
+    for (x, p) in wall.nodes.iter().zip(&wall.pressure) {
+        let r2 = x[0] * x[0] + x[1] * x[1] + x[2] * x[2];
+        let sin2 = (x[1] * x[1] + x[2] * x[2]) / r2;
+        if x[0] < 0.0 && sin2 <= window {
+            let y = p / p_inf;
+            n += 1.0;
+            sx += sin2;
+            sy += y;
+            sxx += sin2 * sin2;
+            sxy += sin2 * y;
+        }
+    }
+    let slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+    ((sy - slope * sx) / n, n as usize)
+}
+
+/// Pressure / p_inf at `point`, linear in the tetrahedron containing it
+/// (None outside the mesh).
+fn pressure_at(mesh: &VolumeMesh, pressure: &[f64], point: [f64; 3]) -> Option<f64> {
+    mesh.tetrahedra.iter().find_map(|t| {
+        let v = t.map(|i| mesh.nodes[i as usize]);
+        let weights = barycentric(v, point)?;
+        Some((0..4).map(|k| weights[k] * pressure[t[k] as usize]).sum())
+    })
+}
+
+/// Barycentric coordinates of `point` in the tetrahedron `v` if it lies
+/// inside (boundary included, 1e-9 tolerance).
+fn barycentric(v: [[f64; 3]; 4], point: [f64; 3]) -> Option<[f64; 4]> {
+    let sub = |a: [f64; 3], b: [f64; 3]| [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+    let det = |a: [f64; 3], b: [f64; 3], c: [f64; 3]| {
+        a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
+            + a[2] * (b[0] * c[1] - b[1] * c[0])
+    };
+    let (e1, e2, e3, d) = (
+        sub(v[1], v[0]),
+        sub(v[2], v[0]),
+        sub(v[3], v[0]),
+        sub(point, v[0]),
+    );
+    let volume = det(e1, e2, e3);
+    let l1 = det(d, e2, e3) / volume;
+    let l2 = det(e1, d, e3) / volume;
+    let l3 = det(e1, e2, d) / volume;
+    let w = [1.0 - l1 - l2 - l3, l1, l2, l3];
+    w.iter().all(|&x| x >= -1e-9).then_some(w)
+}
+
+/// Shock stand-off / R on the stagnation line: where the pressure, sampled
+/// every R/1000 from the inflow boundary, first exceeds the mean of the
+/// free-stream and normal-shock pressures.
+fn standoff_on_axis(mesh: &VolumeMesh, solution: &FlowSolution, p_inf: f64) -> f64 {
+    let behind_shock = exact::normal_shock(3.0, GAMMA).unwrap().pressure_ratio;
+    let mid = 0.5 * (1.0 + behind_shock);
+    let relative: Vec<f64> = solution.pressure.iter().map(|p| p / p_inf).collect();
+    let mut previous: Option<(f64, f64)> = None;
+    for step in 0..=600 {
+        let x = -1.6 + 0.001 * step as f64;
+        let Some(p) = pressure_at(mesh, &relative, [x, 0.0, 0.0]) else {
+            continue;
+        };
+        if let Some((x0, p0)) = previous {
+            if p0 < mid && p >= mid {
+                return -(x0 + (mid - p0) / (p - p0) * (x - x0)) - 1.0;
+            }
+        }
+        previous = Some((x, p));
+    }
+    f64::NAN
+}
+
+/// (fitted stagnation pressure / p_inf, stand-off / R, nodes) on the half shell.
+fn half_shell_blunt_body(mesh: &VolumeMesh, flux: FluxScheme) -> (f64, f64, usize) {
+    let fs = freestream(3.0);
+    let solution = run(mesh, &fs, &blunt_settings(flux));
+    let (stagnation, _) = fitted_stagnation_pressure(&solution, fs.pressure);
+    let standoff = standoff_on_axis(mesh, &solution, fs.pressure);
+    (stagnation, standoff, mesh.nodes.len())
+}
+
 #[test]
 fn sphere_mach3_stagnation_pressure_and_standoff() {
-    let (stagnation, standoff) = blunt_body(25, 19, 7);
+    let mesh = half_shell_mesh(0.014, 0.045);
+    let (stagnation, standoff, nodes) = half_shell_blunt_body(&mesh, FluxScheme::AusmPlusUp);
     let pitot = exact::rayleigh_pitot_ratio(3.0, GAMMA).unwrap();
     let billig = exact::billig_sphere_standoff(3.0);
     eprintln!(
-        "sphere M3: p0/p_inf {stagnation:.4} (Rayleigh pitot {pitot:.4}, {:+.2} %), stand-off {standoff:.4} R (Billig {billig:.4}, {:+.1} %)",
+        "sphere M3, gmsh half shell ({nodes} nodes), AUSM+-up: p0/p_inf {stagnation:.4} (Rayleigh pitot {pitot:.4}, {:+.2} %), stand-off {standoff:.4} R (Billig {billig:.4}, {:+.1} %)",
         100.0 * (stagnation / pitot - 1.0),
         100.0 * (standoff / billig - 1.0)
     );
@@ -82,6 +205,52 @@ fn sphere_mach3_stagnation_pressure_and_standoff() {
     // Billig's correlation is empirical (a few per cent scatter) and the
     // captured shock is two to three cells thick: 10 % tolerance.
     assert!((standoff / billig - 1.0).abs() < 0.10);
+}
+
+/// Refinement series on the gmsh half shell with both fluxes. Run with
+/// `--ignored`; the measured table is in docs/euler.md.
+#[test]
+#[ignore]
+fn sphere_mach3_half_shell_series() {
+    let pitot = exact::rayleigh_pitot_ratio(3.0, GAMMA).unwrap();
+    let billig = exact::billig_sphere_standoff(3.0);
+    let mut finest = Vec::new();
+    for (size, growth) in [(0.03, 0.08), (0.02, 0.06), (0.014, 0.045), (0.01, 0.035)] {
+        let mesh = half_shell_mesh(size, growth);
+        finest.clear();
+        for flux in [FluxScheme::AusmPlusUp, FluxScheme::Roe { entropy_fix: 0.1 }] {
+            let (stagnation, standoff, nodes) = half_shell_blunt_body(&mesh, flux);
+            eprintln!(
+                "half shell h {size} + {growth} r ({nodes} nodes), {flux:?}: p0/p_inf {stagnation:.4} ({:+.2} %), stand-off {standoff:.4} R ({:+.1} %)",
+                100.0 * (stagnation / pitot - 1.0),
+                100.0 * (standoff / billig - 1.0)
+            );
+            finest.push((stagnation / pitot - 1.0).abs());
+        }
+    }
+    // Tolerance 1 % against the Rayleigh pitot formula on the finest mesh,
+    // for both fluxes (issue 4).
+    assert!(finest.iter().all(|e| *e < 0.01), "{finest:?}");
+}
+
+/// The structured polar quarter-sector grid (collapsed axis on the edge of
+/// the two symmetry planes). Run with `--ignored`.
+///
+/// Measured 2026-12-13 (Roe, wall node on the axis): 25 x 19 x 7 gives
+/// 12.121 (+0.50 %) and a stand-off of 0.190 R (-7.4 %); the agreement is
+/// error cancellation, see `sphere_mach3_fine`.
+#[test]
+#[ignore]
+fn sphere_mach3_polar_grid() {
+    let (stagnation, standoff) = blunt_body(25, 19, 7);
+    let pitot = exact::rayleigh_pitot_ratio(3.0, GAMMA).unwrap();
+    let billig = exact::billig_sphere_standoff(3.0);
+    eprintln!(
+        "sphere M3 polar grid: p0/p_inf {stagnation:.4} ({:+.2} %), stand-off {standoff:.4} R ({:+.1} %)",
+        100.0 * (stagnation / pitot - 1.0),
+        100.0 * (standoff / billig - 1.0)
+    );
+    assert!((stagnation / pitot - 1.0).abs() < 0.01);
 }
 
 fn subsonic_mesh(scale: usize) -> VolumeMesh {
@@ -211,15 +380,17 @@ fn sphere_mach05_observed_order() {
     assert!(order > 1.2);
 }
 
-/// Finer blunt-body run. Run with `--ignored`.
+/// Finer structured polar grid. Run with `--ignored`.
 ///
 /// Known gap (measured 2026-12-13): p0/p_inf 11.839, -1.84 % against the
 /// Rayleigh pitot value (fails the 1 % tolerance), while the stand-off
-/// improves to 0.2072 R (+1.1 % against Billig). The coarse CI mesh gives
-/// +0.50 %. Converging to 5 orders gives -1.83 %. The collapsed polar axis
-/// is not the cause (the axis-free series below is worse); the shock layer
-/// on the stagnation line carries +1.7 % too much entropy and +0.7 % too
-/// much total enthalpy (docs/euler.md, `euler_sphere_diag`).
+/// improves to 0.2072 R (+1.1 % against Billig). Converging to 5 orders
+/// gives -1.83 %. The shock layer on the stagnation line carries +1.7 % too
+/// much entropy and +0.7 % too much total enthalpy, produced behind the
+/// shock where the axis nodes, on the edge of the two symmetry planes, carry
+/// a cross-flow through them (docs/euler.md, `euler_sphere_diag`); the gmsh
+/// half shell, whose stagnation line lies in one symmetry plane, meets the
+/// tolerance (`sphere_mach3_stagnation_pressure_and_standoff`).
 #[test]
 #[ignore]
 fn sphere_mach3_fine() {
@@ -248,11 +419,12 @@ fn sphere_mach3_fine() {
 /// | 49 x 25 x 25 | 30 625 | 11.695 (-3.03 %) | 0.2065 R (+0.7 %) |
 ///
 /// The series fails the 1 % tolerance and is worse than the polar grid, so
-/// the collapsed axis is not the cause of the gap of `sphere_mach3_fine`:
-/// on both topologies the shock layer on the stagnation line carries too
-/// much entropy (+1.7 to +1.8 % in p/rho^gamma against the normal-shock
-/// value) and a total-enthalpy error of +0.5 to +0.7 %, and the wall node on
-/// the axis keeps a cross-flow (up to 90 m/s) through the symmetry planes.
+/// the collapsed axis alone is not the cause of the gap of
+/// `sphere_mach3_fine`: on both topologies the stagnation line is the edge
+/// of the two symmetry planes, the shock layer on it carries too much
+/// entropy (+1.7 to +1.8 % in p/rho^gamma against the normal-shock value)
+/// and a total-enthalpy error of +0.5 to +0.7 %, and the wall node on the
+/// axis keeps a cross-flow (up to 90 m/s) through the symmetry planes.
 #[test]
 #[ignore]
 fn sphere_mach3_axis_free_series() {

@@ -12,6 +12,7 @@ use crate::geometry::{
 use crate::mesh::checks::{check_surface, check_volume, Defect, VolumeQuality};
 use crate::mesh::cone_sector::ConeSectorDomain;
 use crate::mesh::gmsh::{read_volume_msh, run_gmsh, write_geo, Domain, GmshError, VolumeSizing};
+use crate::mesh::sphere_shell::SphereShellDomain;
 use crate::mesh::{BoundaryKind, VolumeMesh};
 use crate::vtu::{write_atomically, UnstructuredGrid, VtuEncoding, VtuError};
 use serde::{Deserialize, Serialize};
@@ -335,10 +336,21 @@ pub fn generate_volume_mesh_in(
 
 /// Checked gmsh mesh of a cone quarter sector (see [`ConeSectorDomain`]).
 pub fn generate_cone_sector_mesh(domain: &ConeSectorDomain) -> Result<VolumeMesh, MeshError> {
+    generate_scripted_mesh(&domain.geo_script(), "cone_sector")
+}
+
+/// Checked gmsh half-model mesh of a sphere forebody (see [`SphereShellDomain`]).
+pub fn generate_sphere_shell_mesh(domain: &SphereShellDomain) -> Result<VolumeMesh, MeshError> {
+    generate_scripted_mesh(&domain.geo_script(), "sphere_shell")
+}
+
+/// Meshes a complete gmsh `.geo` script (named `name` in the scratch
+/// directory) and checks the volume mesh.
+fn generate_scripted_mesh(geo: &str, name: &str) -> Result<VolumeMesh, MeshError> {
     let scratch = Scratch::new()?;
-    let geo_path = scratch.0.join("cone_sector.geo");
-    let msh_path = scratch.0.join("cone_sector.msh");
-    std::fs::write(&geo_path, domain.geo_script()).map_err(io_err(&geo_path))?;
+    let geo_path = scratch.0.join(format!("{name}.geo"));
+    let msh_path = scratch.0.join(format!("{name}.msh"));
+    std::fs::write(&geo_path, geo).map_err(io_err(&geo_path))?;
     run_gmsh(&geo_path, &msh_path)?;
     let bytes = std::fs::read(&msh_path).map_err(io_err(&msh_path))?;
     let mesh = read_volume_msh(&bytes, &msh_path)?;

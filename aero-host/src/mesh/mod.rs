@@ -6,6 +6,7 @@ pub mod cone_sector;
 pub mod gmsh;
 pub mod job;
 pub mod msh2;
+pub mod sphere_shell;
 pub mod types;
 pub use job::{generate_volume_mesh, run_mesh_job, MeshError, MeshLevel, MeshReport, MeshRequest};
 pub use types::*;
