@@ -1,6 +1,8 @@
-//! Taylor-Maccoll cone, M = 2, half-angle 10 deg, quarter sector between
-//! symmetry planes. Reference: aero_host::exact::taylor_maccoll (own RK4
-//! integrator, itself checked against verification-cases.md: Cp 0.10447).
+//! Taylor-Maccoll cones, quarter sector between symmetry planes: M = 2,
+//! half-angle 10 deg, and the other spot cases of verification-cases.md
+//! (M = 3 / 10 deg, M = 2.5 / 15 deg). Reference:
+//! aero_host::exact::taylor_maccoll (own RK4 integrator, itself checked
+//! against verification-cases.md: Cp 0.10447, p_c/p_inf 1.55113, 1.80519).
 
 mod euler_common;
 use aero_host::euler::{EulerSettings, FlowSolution};
@@ -10,8 +12,17 @@ use aero_host::mesh::VolumeMesh;
 use euler_common::*;
 
 pub fn cone_mesh(n_radial: usize, n_polar: usize, n_azimuth: usize) -> VolumeMesh {
+    cone_mesh_with_angle(10.0, n_radial, n_polar, n_azimuth)
+}
+
+fn cone_mesh_with_angle(
+    half_angle_deg: f64,
+    n_radial: usize,
+    n_polar: usize,
+    n_azimuth: usize,
+) -> VolumeMesh {
     ConeSector {
-        half_angle: 10f64.to_radians(),
+        half_angle: half_angle_deg.to_radians(),
         outer_angle: 36f64.to_radians(),
         length: 1.0,
         n_radial,
@@ -26,7 +37,18 @@ pub fn cone_mesh(n_radial: usize, n_polar: usize, n_azimuth: usize) -> VolumeMes
 /// the azimuthal mean at one radial station). The ring on the outflow
 /// boundary (half control volumes, extrapolated state) is excluded.
 fn aft_cp_error(mesh: &VolumeMesh, solution: &FlowSolution) -> (f64, f64, f64) {
-    let exact = exact::taylor_maccoll(2.0, 10f64.to_radians(), GAMMA).unwrap();
+    aft_cp_error_of(mesh, solution, 2.0, 10.0)
+}
+
+/// As [`aft_cp_error`] for the cone of `half_angle_deg` at `mach`.
+fn aft_cp_error_of(
+    mesh: &VolumeMesh,
+    solution: &FlowSolution,
+    mach: f64,
+    half_angle_deg: f64,
+) -> (f64, f64, f64) {
+    let half_angle = half_angle_deg.to_radians();
+    let exact = exact::taylor_maccoll(mach, half_angle, GAMMA).unwrap();
     let cp_exact = exact.surface_pressure_coefficient;
     let s = solution.surface_flow();
     let f = &s.freestream;
@@ -36,14 +58,14 @@ fn aft_cp_error(mesh: &VolumeMesh, solution: &FlowSolution) -> (f64, f64, f64) {
         .nodes
         .iter()
         .zip(&s.pressure)
-        .filter(|(x, _)| x[0] >= 0.5 * length * 10f64.to_radians().cos())
+        .filter(|(x, _)| x[0] >= 0.5 * length * half_angle.cos())
         .filter(|(x, _)| x.iter().map(|v| v * v).sum::<f64>().sqrt() < 0.999 * length)
         .map(|(_, p)| (p - f.pressure) / q)
         .collect();
     let mut stations: Vec<(f64, f64, usize)> = Vec::new();
     for (x, p) in s.nodes.iter().zip(&s.pressure) {
         let r = x.iter().map(|v| v * v).sum::<f64>().sqrt();
-        if x[0] < 0.5 * length * 10f64.to_radians().cos() || r >= 0.999 * length {
+        if x[0] < 0.5 * length * half_angle.cos() || r >= 0.999 * length {
             continue;
         }
         let cp = (p - f.pressure) / q;
@@ -88,6 +110,24 @@ fn cone_mach2_10deg_aft_cp_within_2_percent() {
     // on the 90 deg symmetry plane read 2.2 % low (Kuhn-split asymmetry);
     // the mean is +0.25 %.
     assert!(worst < 0.02);
+}
+
+#[test]
+fn cone_spot_cases_aft_cp_within_2_percent() {
+    for (mach, half_angle_deg) in [(3.0, 10.0), (2.5, 15.0)] {
+        let mesh = cone_mesh_with_angle(half_angle_deg, 21, 17, 11);
+        let solution = run(&mesh, &freestream(mach), &EulerSettings::default());
+        let (mean, mean_err, worst) = aft_cp_error_of(&mesh, &solution, mach, half_angle_deg);
+        eprintln!(
+            "cone M{mach} / {half_angle_deg} deg ({} tets): aft Cp mean {mean:.5} (error {:+.2} %), worst station {:.2} %",
+            mesh.tetrahedra.len(),
+            100.0 * mean_err,
+            100.0 * worst
+        );
+        // Tolerance: 2 % of the exact Cp (issue 4) for the azimuthal mean at
+        // every aft-half station, as for the M2 / 10 deg case.
+        assert!(worst < 0.02, "M{mach} / {half_angle_deg} deg");
+    }
 }
 
 #[test]
