@@ -5,7 +5,7 @@
 //! against verification-cases.md: Cp 0.10447, p_c/p_inf 1.55113, 1.80519).
 
 mod euler_common;
-use aero_host::euler::{EulerSettings, FlowSolution};
+use aero_host::euler::{EulerSettings, FlowSolution, TimeIntegration};
 use aero_host::exact;
 use aero_host::mesh::structured::ConeSector;
 use aero_host::mesh::VolumeMesh;
@@ -128,6 +128,36 @@ fn cone_spot_cases_aft_cp_within_2_percent() {
         // every aft-half station, as for the M2 / 10 deg case.
         assert!(worst < 0.02, "M{mach} / {half_angle_deg} deg");
     }
+}
+
+/// Both implicit solvers converge to the same discrete steady state.
+/// Reference: the DP-LUR solution on the same mesh; tolerance 1e-4 relative
+/// in the aft Cp mean, the level left by a 5-order residual drop.
+#[test]
+fn lu_sgs_reaches_the_dp_lur_solution() {
+    let mesh = cone_mesh(21, 17, 11);
+    let mut settings = EulerSettings::default();
+    settings.convergence.residual_drop_orders = Some(5.0);
+    settings.convergence.coefficient_tolerance = None;
+    settings.convergence.max_iterations = 2000;
+    let dp_lur = run(&mesh, &freestream(2.0), &settings);
+    settings.time = TimeIntegration::LuSgs {
+        dissipation_factor: 1.2,
+    };
+    let lu_sgs = run(&mesh, &freestream(2.0), &settings);
+    let (cp_dp_lur, _, _) = aft_cp_error(&mesh, &dp_lur);
+    let (cp_lu_sgs, error, _) = aft_cp_error(&mesh, &lu_sgs);
+    let iterations = |s: &FlowSolution| s.history.reports.len();
+    let seconds = |s: &FlowSolution| s.history.reports.last().map_or(0.0, |r| r.elapsed_seconds);
+    eprintln!(
+        "cone coarse: DP-LUR {} iterations {:.2} s, Cp {cp_dp_lur:.6}; LU-SGS {} iterations {:.2} s, Cp {cp_lu_sgs:.6} ({:+.2} % vs exact)",
+        iterations(&dp_lur),
+        seconds(&dp_lur),
+        iterations(&lu_sgs),
+        seconds(&lu_sgs),
+        100.0 * error
+    );
+    assert!(((cp_lu_sgs - cp_dp_lur) / cp_dp_lur).abs() < 1e-4);
 }
 
 #[test]

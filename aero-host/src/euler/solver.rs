@@ -9,8 +9,8 @@ use super::gas::{Conserved, Freestream, Gas, Primitive};
 use super::monitor::{ConvergenceHistory, IterationReport, Monitor};
 use super::residual::{Accuracy, Discretisation};
 use super::time::{
-    implicit_update, positivity_relaxation, ImplicitSystem, ImplicitWork, TimeIntegration,
-    RK_STAGES,
+    implicit_update, lu_sgs_update, positivity_relaxation, ImplicitSystem, ImplicitWork,
+    TimeIntegration, RK_STAGES,
 };
 use super::{EulerError, EulerSettings, FlowSolution};
 use crate::forces::{coefficients, integrate_pressure, AeroCoefficients};
@@ -147,10 +147,7 @@ fn validate(freestream: &Freestream, settings: &EulerSettings) -> Result<(), Eul
         });
     }
     positive("max_relative_change", settings.max_relative_change)?;
-    if let TimeIntegration::Implicit {
-        dissipation_factor, ..
-    } = settings.time
-    {
+    if let Some(dissipation_factor) = settings.time.dissipation_factor() {
         if !(dissipation_factor >= 1.0 && dissipation_factor.is_finite()) {
             return Err(EulerError::InvalidSetting {
                 field: "time.dissipation_factor",
@@ -371,20 +368,21 @@ fn run(
         }
         last_good.copy_from_slice(&cons);
         let unphysical = threads.install(|| {
+            let implicit_system = || ImplicitSystem {
+                dual: &dual,
+                gas,
+                state: &cons,
+                residual: &residual,
+                spectral: &spectral,
+                edge_spectral: &disc.edge_spectral,
+                boundary_spectral: &disc.boundary_spectral,
+            };
             match settings.time {
                 TimeIntegration::Implicit {
                     sweeps,
                     dissipation_factor,
                 } => {
-                    let system = ImplicitSystem {
-                        dual: &dual,
-                        gas,
-                        state: &cons,
-                        residual: &residual,
-                        spectral: &spectral,
-                        edge_spectral: &disc.edge_spectral,
-                        boundary_spectral: &disc.boundary_spectral,
-                    };
+                    let system = implicit_system();
                     implicit_update(
                         &system,
                         cfl,
@@ -393,6 +391,11 @@ fn run(
                         &mut work,
                         &mut delta,
                     );
+                    apply_update(&gas, &mut cons, &delta, settings.max_relative_change);
+                }
+                TimeIntegration::LuSgs { dissipation_factor } => {
+                    let system = implicit_system();
+                    lu_sgs_update(&system, cfl, dissipation_factor, &mut work, &mut delta);
                     apply_update(&gas, &mut cons, &delta, settings.max_relative_change);
                 }
                 TimeIntegration::ExplicitRungeKutta => {

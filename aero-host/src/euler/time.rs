@@ -9,8 +9,16 @@
 //!
 //! where dF_j = F(U_j + dU_j) - F(U_j) is evaluated matrix-free. Every
 //! sweep is a per-node gather, so it parallelises without colouring and is
-//! independent of the thread count. Explicit: Jameson's four-stage scheme
-//! with local time steps.
+//! independent of the thread count.
+//!
+//! The same split Jacobian can instead be solved by one symmetric
+//! Gauss-Seidel pass (LU-SGS, Yoon and Jameson 1988, in the matrix-free
+//! unstructured form of Sharov and Nakahashi 1998): a forward sweep
+//! (D + L) dU* = -R over the nodes in mesh order, then a backward sweep
+//! (D + U) dU = D dU*. It is sequential (so trivially independent of the
+//! thread count) and each node sees its neighbours' newest updates.
+//!
+//! Explicit: Jameson's four-stage scheme with local time steps.
 
 // Fixed-size component loops over [f64; 3] and [f64; 5] read clearer with
 // indices than with zipped iterators.
@@ -33,8 +41,26 @@ pub enum TimeIntegration {
         /// robust, smaller converges faster).
         dissipation_factor: f64,
     },
+    /// Backward Euler with one matrix-free LU-SGS pass.
+    LuSgs {
+        /// Dissipation factor w of the split Jacobian (>= 1).
+        dissipation_factor: f64,
+    },
     /// Jameson four-stage Runge-Kutta (CFL up to about 2.5).
     ExplicitRungeKutta,
+}
+
+impl TimeIntegration {
+    /// The split-Jacobian dissipation factor of the implicit schemes.
+    pub fn dissipation_factor(&self) -> Option<f64> {
+        match *self {
+            TimeIntegration::Implicit {
+                dissipation_factor, ..
+            }
+            | TimeIntegration::LuSgs { dissipation_factor } => Some(dissipation_factor),
+            TimeIntegration::ExplicitRungeKutta => None,
+        }
+    }
 }
 
 impl Default for TimeIntegration {
@@ -108,6 +134,90 @@ pub struct ImplicitSystem<'a> {
     pub boundary_spectral: &'a [f64],
 }
 
+/// D_i = V_i / dt_i + w/2 sum_j lambda_ij + sum_b lambda_b per node.
+fn implicit_diagonal(system: &ImplicitSystem, cfl: f64, omega: f64, diagonal: &mut [f64]) {
+    let dual = system.dual;
+    diagonal.par_iter_mut().enumerate().for_each(|(i, d)| {
+        let edges: f64 = dual
+            .neighbours_of(i)
+            .iter()
+            .map(|nb| system.edge_spectral[nb.edge as usize])
+            .sum();
+        let boundary: f64 = dual
+            .boundary_of(i)
+            .map(|b| system.boundary_spectral[b])
+            .sum();
+        *d = system.spectral[i] / cfl + 0.5 * omega * edges + boundary;
+    });
+}
+
+/// F(U + dU) - F(U), zero when either state is not physical.
+#[inline]
+fn flux_change(gas: &Gas, u: &Conserved, du: &[f64; 5]) -> [[f64; 3]; 5] {
+    let mut moved = *u;
+    for k in 0..5 {
+        moved[k] += du[k];
+    }
+    match (flux_tensor(gas, u), flux_tensor(gas, &moved)) {
+        (Some(a), Some(b)) => {
+            let mut d = [[0.0; 3]; 5];
+            for k in 0..5 {
+                for c in 0..3 {
+                    d[k][c] = b[k][c] - a[k][c];
+                }
+            }
+            d
+        }
+        _ => [[0.0; 3]; 5],
+    }
+}
+
+/// Solves for the update `delta` with one LU-SGS pass (forward then
+/// backward Gauss-Seidel sweep over the nodes in mesh order).
+pub fn lu_sgs_update(
+    system: &ImplicitSystem,
+    cfl: f64,
+    dissipation_factor: f64,
+    work: &mut ImplicitWork,
+    delta: &mut [[f64; 5]],
+) {
+    let dual = system.dual;
+    let gas = system.gas;
+    let omega = dissipation_factor;
+    implicit_diagonal(system, cfl, omega, &mut work.diagonal);
+    let n = delta.len();
+    // Off-diagonal product of neighbour j of node i: 1/2 (dF_j . S_ij - w lambda_ij dU_j).
+    let off_diagonal = |i: usize, upper: bool, delta: &[[f64; 5]], change: &[[[f64; 3]; 5]]| {
+        let mut sum = [0.0; 5];
+        for nb in dual.neighbours_of(i) {
+            let j = nb.node as usize;
+            if (j > i) != upper {
+                continue;
+            }
+            let s = dual.outward_area(nb);
+            let lambda = omega * system.edge_spectral[nb.edge as usize];
+            for k in 0..5 {
+                sum[k] += 0.5 * (dot(change[j][k], s) - lambda * delta[j][k]);
+            }
+        }
+        sum
+    };
+    for i in 0..n {
+        let lower = off_diagonal(i, false, delta, &work.flux_change);
+        for k in 0..5 {
+            delta[i][k] = -(system.residual[i][k] + lower[k]) / work.diagonal[i];
+        }
+        work.flux_change[i] = flux_change(&gas, &system.state[i], &delta[i]);
+    }
+    for i in (0..n).rev() {
+        let upper = off_diagonal(i, true, delta, &work.flux_change);
+        for k in 0..5 {
+            delta[i][k] -= upper[k] / work.diagonal[i];
+        }
+        work.flux_change[i] = flux_change(&gas, &system.state[i], &delta[i]);
+    }
+}
+
 /// Solves for the update `delta` with `sweeps` Jacobi sweeps.
 pub fn implicit_update(
     system: &ImplicitSystem,
@@ -120,18 +230,7 @@ pub fn implicit_update(
     let dual = system.dual;
     let gas = system.gas;
     let omega = dissipation_factor;
-    work.diagonal.par_iter_mut().enumerate().for_each(|(i, d)| {
-        let edges: f64 = dual
-            .neighbours_of(i)
-            .iter()
-            .map(|nb| system.edge_spectral[nb.edge as usize])
-            .sum();
-        let boundary: f64 = dual
-            .boundary_of(i)
-            .map(|b| system.boundary_spectral[b])
-            .sum();
-        *d = system.spectral[i] / cfl + 0.5 * omega * edges + boundary;
-    });
+    implicit_diagonal(system, cfl, omega, &mut work.diagonal);
     let diagonal = &work.diagonal;
     delta.par_iter_mut().enumerate().for_each(|(i, du)| {
         for k in 0..5 {
@@ -145,23 +244,7 @@ pub fn implicit_update(
             .par_iter_mut()
             .enumerate()
             .for_each(|(j, g)| {
-                let u = &system.state[j];
-                let mut moved = *u;
-                for k in 0..5 {
-                    moved[k] += previous[j][k];
-                }
-                *g = match (flux_tensor(&gas, u), flux_tensor(&gas, &moved)) {
-                    (Some(a), Some(b)) => {
-                        let mut d = [[0.0; 3]; 5];
-                        for k in 0..5 {
-                            for c in 0..3 {
-                                d[k][c] = b[k][c] - a[k][c];
-                            }
-                        }
-                        d
-                    }
-                    _ => [[0.0; 3]; 5],
-                };
+                *g = flux_change(&gas, &system.state[j], &previous[j]);
             });
         let flux_change = &work.flux_change;
         let diagonal = &work.diagonal;
@@ -203,4 +286,23 @@ pub fn positivity_relaxation(gas: &Gas, u: &Conserved, delta: &[f64; 5], max_cha
         factor *= 0.5;
     }
     0.0
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    // Reference: the `[solver] time` table of docs/euler.md selects LU-SGS.
+    #[test]
+    fn lu_sgs_is_selected_by_its_toml_name() {
+        let time: TimeIntegration =
+            toml::from_str("kind = \"lu_sgs\"\ndissipation_factor = 1.5").unwrap();
+        assert_eq!(
+            time,
+            TimeIntegration::LuSgs {
+                dissipation_factor: 1.5
+            }
+        );
+        assert_eq!(time.dissipation_factor(), Some(1.5));
+    }
 }
