@@ -172,6 +172,34 @@ fn flux_change(gas: &Gas, u: &Conserved, du: &[f64; 5]) -> [[f64; 3]; 5] {
     }
 }
 
+/// `start` plus the sum over the neighbours j of node i that `include`
+/// accepts of the split Jacobian's off-diagonal product
+/// 1/2 (dF_j . S_ij - w lambda_ij dU_j), added in adjacency order.
+#[inline]
+fn off_diagonal_product(
+    system: &ImplicitSystem,
+    omega: f64,
+    i: usize,
+    (delta, change): (&[[f64; 5]], &[[[f64; 3]; 5]]),
+    start: [f64; 5],
+    include: impl Fn(usize) -> bool,
+) -> [f64; 5] {
+    let dual = system.dual;
+    let mut sum = start;
+    for nb in dual.neighbours_of(i) {
+        let j = nb.node as usize;
+        if !include(j) {
+            continue;
+        }
+        let s = dual.outward_area(nb);
+        let lambda = omega * system.edge_spectral[nb.edge as usize];
+        for k in 0..5 {
+            sum[k] += 0.5 * (dot(change[j][k], s) - lambda * delta[j][k]);
+        }
+    }
+    sum
+}
+
 /// Solves for the update `delta` with one LU-SGS pass (forward then
 /// backward Gauss-Seidel sweep over the nodes in mesh order).
 pub fn lu_sgs_update(
@@ -181,36 +209,33 @@ pub fn lu_sgs_update(
     work: &mut ImplicitWork,
     delta: &mut [[f64; 5]],
 ) {
-    let dual = system.dual;
     let gas = system.gas;
     let omega = dissipation_factor;
     implicit_diagonal(system, cfl, omega, &mut work.diagonal);
     let n = delta.len();
-    // Off-diagonal product of neighbour j of node i: 1/2 (dF_j . S_ij - w lambda_ij dU_j).
-    let off_diagonal = |i: usize, upper: bool, delta: &[[f64; 5]], change: &[[[f64; 3]; 5]]| {
-        let mut sum = [0.0; 5];
-        for nb in dual.neighbours_of(i) {
-            let j = nb.node as usize;
-            if (j > i) != upper {
-                continue;
-            }
-            let s = dual.outward_area(nb);
-            let lambda = omega * system.edge_spectral[nb.edge as usize];
-            for k in 0..5 {
-                sum[k] += 0.5 * (dot(change[j][k], s) - lambda * delta[j][k]);
-            }
-        }
-        sum
-    };
     for i in 0..n {
-        let lower = off_diagonal(i, false, delta, &work.flux_change);
+        let rhs = off_diagonal_product(
+            system,
+            omega,
+            i,
+            (delta, &work.flux_change),
+            system.residual[i],
+            |j| j < i,
+        );
         for k in 0..5 {
-            delta[i][k] = -(system.residual[i][k] + lower[k]) / work.diagonal[i];
+            delta[i][k] = -rhs[k] / work.diagonal[i];
         }
         work.flux_change[i] = flux_change(&gas, &system.state[i], &delta[i]);
     }
     for i in (0..n).rev() {
-        let upper = off_diagonal(i, true, delta, &work.flux_change);
+        let upper = off_diagonal_product(
+            system,
+            omega,
+            i,
+            (delta, &work.flux_change),
+            [0.0; 5],
+            |j| j > i,
+        );
         for k in 0..5 {
             delta[i][k] -= upper[k] / work.diagonal[i];
         }
@@ -227,7 +252,6 @@ pub fn implicit_update(
     work: &mut ImplicitWork,
     delta: &mut [[f64; 5]],
 ) {
-    let dual = system.dual;
     let gas = system.gas;
     let omega = dissipation_factor;
     implicit_diagonal(system, cfl, omega, &mut work.diagonal);
@@ -249,15 +273,14 @@ pub fn implicit_update(
         let flux_change = &work.flux_change;
         let diagonal = &work.diagonal;
         delta.par_iter_mut().enumerate().for_each(|(i, du)| {
-            let mut rhs = system.residual[i];
-            for nb in dual.neighbours_of(i) {
-                let j = nb.node as usize;
-                let s = dual.outward_area(nb);
-                let lambda = omega * system.edge_spectral[nb.edge as usize];
-                for k in 0..5 {
-                    rhs[k] += 0.5 * (dot(flux_change[j][k], s) - lambda * previous[j][k]);
-                }
-            }
+            let rhs = off_diagonal_product(
+                system,
+                omega,
+                i,
+                (previous, flux_change),
+                system.residual[i],
+                |_| true,
+            );
             for k in 0..5 {
                 du[k] = -rhs[k] / diagonal[i];
             }
