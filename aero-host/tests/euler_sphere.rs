@@ -190,6 +190,32 @@ fn half_shell_blunt_body(mesh: &VolumeMesh, flux: FluxScheme) -> (f64, f64, usiz
 }
 
 #[test]
+fn sphere_shell_patches_follow_the_geometry() {
+    let mesh = half_shell_mesh(0.08, 0.1);
+    let mut names: Vec<&str> = mesh.patches.iter().map(|p| p.name.as_str()).collect();
+    names.sort_unstable();
+    assert_eq!(names, ["inflow", "outflow", "symmetry", "wall"]);
+    // Reference: the geometry (outer sphere through x = -1.6 on the axis and
+    // r = 3.2 in the plane x = 0: centre x = 2.4, radius 4). gmsh places every
+    // node of a patch on its CAD surface; tolerance 1e-6 R (rounding of the
+    // OpenCASCADE parametrisation).
+    let distance =
+        |x: [f64; 3], centre: f64| ((x[0] - centre).powi(2) + x[1] * x[1] + x[2] * x[2]).sqrt();
+    for face in &mesh.boundary_faces {
+        let patch = &mesh.patches[face.patch as usize];
+        for x in face.nodes.map(|n| mesh.nodes[n as usize]) {
+            let on = match patch.name.as_str() {
+                "wall" => (distance(x, 0.0) - 1.0).abs() < 1e-6,
+                "inflow" => (distance(x, 2.4) - 4.0).abs() < 1e-6,
+                "outflow" => x[0].abs() < 1e-9,
+                _ => x[2].abs() < 1e-9,
+            };
+            assert!(on, "{} node {x:?} off its surface", patch.name);
+        }
+    }
+}
+
+#[test]
 fn sphere_mach3_stagnation_pressure_and_standoff() {
     let mesh = half_shell_mesh(0.014, 0.045);
     let (stagnation, standoff, nodes) = half_shell_blunt_body(&mesh, FluxScheme::AusmPlusUp);

@@ -5,6 +5,7 @@
 //! the patches `cone` (wall), `inflow` (outer cone, outside the shock),
 //! `outflow` (x = length) and `symmetry` (the planes y = 0 and z = 0).
 
+use super::geo_text::{surface_in_box, write_patch_groups, VOLUME_OPTIONS};
 use std::fmt::Write as _;
 
 /// Geometry and size of the sector mesh. Cone axis along +x, tip at the origin.
@@ -55,34 +56,22 @@ impl ConeSectorDomain {
             self.max_size,
             MIN_SIZE_FRACTION * self.max_size
         );
+        let _ = writeln!(w, "{VOLUME_OPTIONS}");
+        let (lo, hi) = ([0.0; 3], [l, r_outer, r_outer]);
         let _ = writeln!(
             w,
-            "Mesh.Algorithm3D = 1;\nMesh.Optimize = 1;\nMesh.SaveAll = 0;\nGeneral.NumThreads = 1;"
+            "cone() = {};",
+            surface_in_box(lo, [l, r_cone, r_cone], eps)
         );
-        let bbox = |x0: f64, y0: f64, z0: f64, x1: f64, y1: f64, z1: f64| {
-            format!(
-                "Surface In BoundingBox {{{:e}, {:e}, {:e}, {:e}, {:e}, {:e}}}",
-                x0 - eps,
-                y0 - eps,
-                z0 - eps,
-                x1 + eps,
-                y1 + eps,
-                z1 + eps
-            )
-        };
-        let _ = writeln!(w, "cone() = {};", bbox(0.0, 0.0, 0.0, l, r_cone, r_cone));
-        let _ = writeln!(w, "outflow() = {};", bbox(l, 0.0, 0.0, l, r_outer, r_outer));
-        let _ = writeln!(w, "sym() = {};", bbox(0.0, 0.0, 0.0, l, 0.0, r_outer));
-        let _ = writeln!(w, "sym() += {};", bbox(0.0, 0.0, 0.0, l, r_outer, 0.0));
+        let _ = writeln!(w, "outflow() = {};", surface_in_box([l, 0.0, 0.0], hi, eps));
+        let _ = writeln!(w, "sym() = {};", surface_in_box(lo, [l, 0.0, r_outer], eps));
         let _ = writeln!(
             w,
-            "inflow() = Surface{{:}};\ninflow() -= {{cone(), outflow(), sym()}};"
+            "sym() += {};",
+            surface_in_box(lo, [l, r_outer, 0.0], eps)
         );
-        let _ = writeln!(w, "Physical Surface(\"cone\", 1) = {{cone()}};");
-        let _ = writeln!(w, "Physical Surface(\"inflow\", 2) = {{inflow()}};");
-        let _ = writeln!(w, "Physical Surface(\"outflow\", 3) = {{outflow()}};");
-        let _ = writeln!(w, "Physical Surface(\"symmetry\", 4) = {{sym()}};");
-        let _ = writeln!(w, "Physical Volume(\"fluid\", 5) = {{5}};");
+        let _ = writeln!(w, "wall() = cone();");
+        write_patch_groups(w, "cone", 5);
         geo
     }
 }

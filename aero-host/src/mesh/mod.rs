@@ -3,6 +3,7 @@
 
 pub mod checks;
 pub mod cone_sector;
+mod geo_text;
 pub mod gmsh;
 pub mod job;
 pub mod msh2;

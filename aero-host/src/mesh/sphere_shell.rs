@@ -11,6 +11,7 @@
 //! around it: the structured quarter-sector grids of `mesh::structured`
 //! carry a cross-flow through the symmetry planes on that edge (docs/euler.md).
 
+use super::geo_text::{surface_in_box, write_patch_groups, VOLUME_OPTIONS};
 use std::fmt::Write as _;
 
 /// Geometry and sizes of the shell. Sphere centre at the origin, flow along +x.
@@ -80,37 +81,24 @@ impl SphereShellDomain {
             w,
             "Mesh.CharacteristicLengthExtendFromBoundary = 0;\nMesh.CharacteristicLengthFromPoints = 0;\nMesh.CharacteristicLengthFromCurvature = 0;"
         );
+        let _ = writeln!(w, "{VOLUME_OPTIONS}");
+        let front = -1.05 * front;
         let _ = writeln!(
             w,
-            "Mesh.Algorithm3D = 1;\nMesh.Optimize = 1;\nMesh.SaveAll = 0;\nGeneral.NumThreads = 1;"
+            "wall() = {};",
+            surface_in_box([-r, -r, 0.0], [0.0, r, r], eps)
         );
-        let bbox = |x0: f64, y0: f64, z0: f64, x1: f64, y1: f64, z1: f64| {
-            format!(
-                "Surface In BoundingBox {{{:e}, {:e}, {:e}, {:e}, {:e}, {:e}}}",
-                x0 - eps,
-                y0 - eps,
-                z0 - eps,
-                x1 + eps,
-                y1 + eps,
-                z1 + eps
-            )
-        };
-        let _ = writeln!(w, "wall() = {};", bbox(-r, -r, 0.0, 0.0, r, r));
-        let _ = writeln!(w, "outflow() = {};", bbox(0.0, -side, 0.0, 0.0, side, side));
+        let _ = writeln!(
+            w,
+            "outflow() = {};",
+            surface_in_box([0.0, -side, 0.0], [0.0, side, side], eps)
+        );
         let _ = writeln!(
             w,
             "sym() = {};",
-            bbox(-1.05 * front, -side, 0.0, 0.0, side, 0.0)
+            surface_in_box([front, -side, 0.0], [0.0, side, 0.0], eps)
         );
-        let _ = writeln!(
-            w,
-            "inflow() = Surface{{:}};\ninflow() -= {{wall(), outflow(), sym()}};"
-        );
-        let _ = writeln!(w, "Physical Surface(\"wall\", 1) = {{wall()}};");
-        let _ = writeln!(w, "Physical Surface(\"inflow\", 2) = {{inflow()}};");
-        let _ = writeln!(w, "Physical Surface(\"outflow\", 3) = {{outflow()}};");
-        let _ = writeln!(w, "Physical Surface(\"symmetry\", 4) = {{sym()}};");
-        let _ = writeln!(w, "Physical Volume(\"fluid\", 5) = {{5}};");
+        write_patch_groups(w, "wall", 5);
         geo
     }
 }
