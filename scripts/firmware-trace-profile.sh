@@ -12,13 +12,14 @@
 # trajectory points, DEPTH levels deep (default 4). Needs qemu-system-arm,
 # llvm-objdump and llvm-addr2line (Debian package llvm) and python3.
 # Sums are over the whole run: divide by the number of points for a mean.
+# Honours CARGO_TARGET_DIR (a relative one is taken from firmware-sim/).
 set -euo pipefail
 root="${1:-taem_trajectory::analyse_trajectory_point}"
 depth="${2:-4}"
 here="$(cd "$(dirname "$0")/.." && pwd)"
 cd "$here/firmware-sim"
 cargo build --release --quiet
-elf=target/thumbv7em-none-eabihf/release/firmware-sim
+elf="${CARGO_TARGET_DIR:-target}/thumbv7em-none-eabihf/release/firmware-sim"
 trace="$(mktemp "${TMPDIR:-/tmp}/firmware-trace.XXXXXX")"
 trap 'rm -f "$trace"' EXIT
 timeout 300 qemu-system-arm -machine mps2-an386 -cpu cortex-m4 -nographic -monitor none \

@@ -188,8 +188,21 @@ pub(super) fn safe_max<T: Scalar>() -> T {
     T::max_value().unwrap_or_else(|| T::one() / safe_min::<T>())
 }
 
-/// Euclidean norm of a slice (up to 1024 entries); see [`norm2_of`].
+/// Euclidean norm of a slice (up to 1024 entries); the value of [`norm2_of`].
+///
+/// The plain sum of squares comes first. When it lies in
+/// `[2 n sqrt(safmin)^2, ssmax^2 / 2]` (ssmax from [`square_safe_max`]), the
+/// largest entry must lie in the range where [`norm2_of`] takes the square
+/// root of that same sum, so that is returned without looking for the
+/// largest entry; otherwise [`norm2_of`] decides.
 pub(super) fn norm2<T: Scalar>(x: &[T]) -> T {
+    let sum = x.iter().fold(T::zero(), |s, &v| s + v * v);
+    let len = T::lit(x.len() as f64);
+    let ssmin = square_safe_min::<T>();
+    let ssmax = square_safe_max::<T>();
+    if sum >= T::lit(2.0) * len * (ssmin * ssmin) && sum <= T::lit(0.5) * (ssmax * ssmax) {
+        return sum.square_root();
+    }
     norm2_of(x.iter().copied())
 }
 

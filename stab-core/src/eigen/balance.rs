@@ -15,7 +15,7 @@
 //!    with extreme entry ratios and ruin their eigenvector residuals (measured:
 //!    254 vs 230 of 300 such matrices with residual > 100 eps; LAPACK 229).
 
-use super::access::{at, cget, column, get, norm2_and_max_of, put, safe_min, set, ulp};
+use super::access::{at, cget, column, norm2_and_max_of, put, safe_min, set, ulp};
 use crate::Scalar;
 use nalgebra::{Complex, SMatrix};
 
@@ -42,13 +42,10 @@ impl<T: Scalar, const N: usize> Balancing<T, N> {
         }
     }
 
-    /// Maps an eigenvector y of the balanced matrix to `P D y`, one of A
-    /// (LAPACK `dgebak`: scale the window, then undo the swaps in reverse).
-    pub fn undo(&self, v: &mut [Complex<T>; N]) {
-        for (i, vi) in v.iter_mut().enumerate() {
-            let s = get(&self.scale, i);
-            *vi = Complex::new(vi.re * s, vi.im * s);
-        }
+    /// Maps `D y` (an eigenvector y of the balanced matrix, already scaled
+    /// by D) to `P D y`, one of A (LAPACK `dgebak`: the scaling, then the
+    /// swaps undone in reverse).
+    pub fn undo_swaps(&self, v: &mut [Complex<T>; N]) {
         let below = (0..self.ilo).rev();
         let above = self.ihi + 1..N;
         for i in below.chain(above) {

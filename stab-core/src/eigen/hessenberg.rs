@@ -100,47 +100,60 @@ pub(super) fn reduce<T: Scalar, const N: usize>(
                 .zip(v_window)
                 .for_each(|(x, &vi)| *x -= ts * vi);
         }
-        // Right: rows 0..end (rows below the window are zero there).
-        apply_right(h, &v, end, window.clone(), tau);
+        // Right: all rows (below the window they are zero in these columns,
+        // so the update leaves them unchanged).
+        apply_right(h, &v, window.clone(), tau);
         if let Some(q) = q.as_deref_mut() {
-            apply_right(q, &v, N, window, tau);
+            apply_right(q, &v, window, tau);
         }
     }
 }
 
-/// `m[0..rows] <- m[0..rows] (I - tau v v^T)` where v lives in `cols`.
+/// `m <- m (I - tau v v^T)` where v lives in `cols`.
 ///
-/// Column by column over the contiguous column-major storage: first
-/// `w = m v` (each `w[i]` summed over the columns in increasing order, as a
-/// row-wise dot product would), then `m[:, j] -= (tau w) v[j]`.
+/// First `w = m v`, each `w[i]` summed over the columns in increasing order
+/// (as a row-wise dot product would), then `m[:, j] -= (tau w) v[j]`. Both
+/// passes take whole columns two at a time, so each `w[i]` is loaded and
+/// stored once per pair of columns.
 fn apply_right<T: Scalar, const N: usize>(
     m: &mut SMatrix<T, N, N>,
     v: &[T; N],
-    rows: usize,
     cols: core::ops::Range<usize>,
     tau: T,
 ) {
-    let rows = rows.min(N);
     let v_cols = v.get(cols.clone()).unwrap_or(&[]);
+    let Some(columns) = m.data.0.get_mut(cols) else {
+        return;
+    };
     let mut w = [T::zero(); N];
-    let w_rows = w.get_mut(..rows).unwrap_or_default();
-    let columns = || m.as_slice().chunks_exact(N).skip(cols.start).zip(v_cols);
-    for (column, &vj) in columns() {
-        w_rows
-            .iter_mut()
-            .zip(column)
-            .for_each(|(wi, &x)| *wi += x * vj);
+    let pairs = columns.chunks_exact(2).zip(v_cols.chunks_exact(2));
+    for (pair, vs) in pairs {
+        if let ([c0, c1], [v0, v1]) = (pair, vs) {
+            for ((wi, &x0), &x1) in w.iter_mut().zip(c0).zip(c1) {
+                *wi = *wi + x0 * *v0 + x1 * *v1;
+            }
+        }
     }
-    w_rows.iter_mut().for_each(|wi| *wi *= tau);
-    for (column, &vj) in m
-        .as_mut_slice()
-        .chunks_exact_mut(N)
-        .skip(cols.start)
-        .zip(v_cols)
-    {
-        column
-            .iter_mut()
-            .zip(w_rows.iter())
-            .for_each(|(x, &twi)| *x -= twi * vj);
+    let single = columns.chunks_exact(2).remainder().iter();
+    for (c0, v0) in single.zip(v_cols.chunks_exact(2).remainder()) {
+        for (wi, &x0) in w.iter_mut().zip(c0) {
+            *wi += x0 * *v0;
+        }
+    }
+    w.iter_mut().for_each(|wi| *wi *= tau);
+    let mut pairs = columns.chunks_exact_mut(2);
+    for (pair, vs) in pairs.by_ref().zip(v_cols.chunks_exact(2)) {
+        if let ([c0, c1], [v0, v1]) = (pair, vs) {
+            for ((x0, x1), &twi) in c0.iter_mut().zip(c1.iter_mut()).zip(&w) {
+                *x0 -= twi * *v0;
+                *x1 -= twi * *v1;
+            }
+        }
+    }
+    let single = pairs.into_remainder().iter_mut();
+    for (c0, v0) in single.zip(v_cols.chunks_exact(2).remainder()) {
+        for (x0, &twi) in c0.iter_mut().zip(&w) {
+            *x0 -= twi * *v0;
+        }
     }
 }

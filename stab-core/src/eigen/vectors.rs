@@ -321,16 +321,21 @@ fn back_transform<T: Scalar, const N: usize>(
     }
     let vmax = v.iter().fold(T::zero(), |m, e| m.larger(abs1(*e)));
     let vmax = if vmax > T::zero() { vmax } else { T::one() };
-    v.iter_mut().for_each(|vr| *vr = cdiv_real(*vr, vmax));
-    d.undo(&mut v);
-    normalise(&mut v);
+    // v / vmax, then D, in one pass that also finds the largest magnitude
+    // for the normalisation (the swaps that follow do not change it).
+    let mut largest = T::zero();
+    for (vr, &s) in v.iter_mut().zip(d.scale.iter()) {
+        *vr = cscale(cdiv_real(*vr, vmax), s);
+        largest = largest.larger(abs1(*vr));
+    }
+    d.undo_swaps(&mut v);
+    normalise(&mut v, largest);
     v
 }
 
 /// Scales v to unit 2-norm and rotates its largest component onto the
-/// positive real axis.
-fn normalise<T: Scalar, const N: usize>(v: &mut [Complex<T>; N]) {
-    let scale = v.iter().fold(T::zero(), |m, e| m.larger(abs1(*e)));
+/// positive real axis; `scale` is the largest `abs1` of its components.
+fn normalise<T: Scalar, const N: usize>(v: &mut [Complex<T>; N], scale: T) {
     if scale == T::zero() || !scale.is_finite_value() {
         return;
     }
