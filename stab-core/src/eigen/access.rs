@@ -188,22 +188,25 @@ pub(super) fn safe_max<T: Scalar>() -> T {
     T::max_value().unwrap_or_else(|| T::one() / safe_min::<T>())
 }
 
-/// Euclidean norm of a slice (up to 1024 entries); the value of [`norm2_of`].
-///
-/// The plain sum of squares comes first. When it lies in
-/// `[2 n sqrt(safmin)^2, ssmax^2 / 2]` (ssmax from [`square_safe_max`]), the
-/// largest entry must lie in the range where [`norm2_of`] takes the square
-/// root of that same sum, so that is returned without looking for the
-/// largest entry; otherwise [`norm2_of`] decides.
+/// Euclidean norm of a slice (up to 1024 entries): [`plain_norm2`] when it
+/// applies, otherwise [`norm2_of`] (the same value wherever both apply).
 pub(super) fn norm2<T: Scalar>(x: &[T]) -> T {
-    let sum = x.iter().fold(T::zero(), |s, &v| s + v * v);
-    let len = T::lit(x.len() as f64);
+    plain_norm2(x.iter().copied(), x.len()).unwrap_or_else(|| norm2_of(x.iter().copied()))
+}
+
+/// The square root of the plain sum of squares of `len` values, when that
+/// sum lies in `[2 len ssmin^2, ssmax^2 / 2]` (ssmin and ssmax from
+/// [`square_safe_min`] and [`square_safe_max`]). The largest magnitude then
+/// lies in `[ssmin, ssmax]`, where [`norm2_of`] returns this same square
+/// root, so the caller gets its value without the search for the largest
+/// entry; `None` otherwise.
+#[inline]
+pub(super) fn plain_norm2<T: Scalar>(values: impl Iterator<Item = T>, len: usize) -> Option<T> {
+    let sum = values.fold(T::zero(), |s, v| s + v * v);
     let ssmin = square_safe_min::<T>();
     let ssmax = square_safe_max::<T>();
-    if sum >= T::lit(2.0) * len * (ssmin * ssmin) && sum <= T::lit(0.5) * (ssmax * ssmax) {
-        return sum.square_root();
-    }
-    norm2_of(x.iter().copied())
+    let lowest = T::lit(2.0) * T::lit(len as f64) * (ssmin * ssmin);
+    (sum >= lowest && sum <= T::lit(0.5) * (ssmax * ssmax)).then(|| sum.square_root())
 }
 
 /// Euclidean norm of up to 1024 values, scaled so it neither overflows nor

@@ -15,7 +15,7 @@
 //!    with extreme entry ratios and ruin their eigenvector residuals (measured:
 //!    254 vs 230 of 300 such matrices with residual > 100 eps; LAPACK 229).
 
-use super::access::{at, cget, column, norm2_and_max_of, put, safe_min, set, ulp};
+use super::access::{at, cget, column, norm2_and_max_of, plain_norm2, put, safe_min, set, ulp};
 use crate::Scalar;
 use nalgebra::{Complex, SMatrix};
 
@@ -152,21 +152,7 @@ fn scale<T: Scalar, const N: usize>(a: &mut SMatrix<T, N, N>, ilo: usize, ihi: u
     for _ in 0..MAX_SWEEPS {
         let mut changed = false;
         for i in ilo..=ihi {
-            // Column i is contiguous; row i is every N-th element from i.
-            let col = column(a, i).get(..=ihi).unwrap_or(&[]);
-            let row = || a.as_slice().iter().skip(i + ilo * N).step_by(N).copied();
-            let window = ihi + 1 - ilo;
-            let (mut c, col_window_max) = norm2_and_max_of(col.iter().skip(ilo).copied());
-            let (mut r, row_window_max) = norm2_and_max_of(row().take(window));
-            // Largest entries of the parts that the scaling multiplies: the
-            // window's, found with the norms, and those outside it.
-            let mut ca = col
-                .iter()
-                .take(ilo)
-                .fold(col_window_max, |m, x| m.larger(x.abs()));
-            let mut ra = row()
-                .skip(window)
-                .fold(row_window_max, |m, x| m.larger(x.abs()));
+            let (mut c, mut r, mut ca, mut ra) = norms_and_largest(a, i, ilo, ihi, sfmin2);
             if c == T::zero() || r == T::zero() {
                 continue;
             }
@@ -229,4 +215,50 @@ fn scale<T: Scalar, const N: usize>(a: &mut SMatrix<T, N, N>, ilo: usize, ihi: u
         }
     }
     scale
+}
+
+/// Column and row 2-norms of index i over the window, and the largest
+/// magnitudes of column i (rows `0..=ihi`) and row i (columns `ilo..N`): the
+/// parts the scaling multiplies, which guard the radix steps.
+///
+/// When the window is the whole matrix and both norms come from
+/// [`plain_norm2`] with `min(c, r) > 16 N sfmin2`, the norms themselves are
+/// returned as the largest magnitudes, which leaves every guard decision as
+/// it is: a largest entry never exceeds its 2-norm (`sqrt` of a sum that
+/// holds its exact square), so the `larger` guards are unchanged, and during
+/// the radix steps the norm the scaling divides stays above `min(c, r) / 4`,
+/// so its largest entry, at least that over `sqrt(N)`, stays above `sfmin2`
+/// and the `smaller` guards are unchanged too.
+fn norms_and_largest<T: Scalar, const N: usize>(
+    a: &SMatrix<T, N, N>,
+    i: usize,
+    ilo: usize,
+    ihi: usize,
+    sfmin2: T,
+) -> (T, T, T, T) {
+    // Column i is contiguous; row i is every N-th element from i.
+    let col = column(a, i).get(..=ihi).unwrap_or(&[]);
+    let row = || a.as_slice().iter().skip(i + ilo * N).step_by(N).copied();
+    let window = ihi + 1 - ilo;
+    if ilo == 0 && window == N {
+        let c = plain_norm2(col.iter().copied(), N);
+        let r = plain_norm2(row(), N);
+        if let (Some(c), Some(r)) = (c, r) {
+            if c.smaller(r) > T::lit(16.0) * T::lit(N as f64) * sfmin2 {
+                return (c, r, c, r);
+            }
+        }
+    }
+    let (c, col_window_max) = norm2_and_max_of(col.iter().skip(ilo).copied());
+    let (r, row_window_max) = norm2_and_max_of(row().take(window));
+    // Largest entries of the parts that the scaling multiplies: the
+    // window's, found with the norms, and those outside it.
+    let ca = col
+        .iter()
+        .take(ilo)
+        .fold(col_window_max, |m, x| m.larger(x.abs()));
+    let ra = row()
+        .skip(window)
+        .fold(row_window_max, |m, x| m.larger(x.abs()));
+    (c, r, ca, ra)
 }

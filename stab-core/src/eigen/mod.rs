@@ -116,10 +116,11 @@ pub fn decompose<T: Scalar, const N: usize>(
     a: &SMatrix<T, N, N>,
     options: &EigenOptions,
 ) -> Result<EigenDecomposition<T, N>, EigenError> {
-    let mut prepared = prepare(a, options)?;
+    let mut h = *a;
+    let (scale, balance) = prepare(&mut h, options)?;
     let mut q = SMatrix::<T, N, N>::identity();
-    let (ilo, ihi) = (prepared.balance.ilo, prepared.balance.ihi);
-    hessenberg::reduce(&mut prepared.h, Some(&mut q), ilo, ihi);
+    let (ilo, ihi) = (balance.ilo, balance.ihi);
+    hessenberg::reduce(&mut h, Some(&mut q), ilo, ihi);
     let budget = options.max_iterations_per_eigenvalue;
     let job = schur::SchurJob {
         want_t: true,
@@ -127,18 +128,19 @@ pub fn decompose<T: Scalar, const N: usize>(
         ilo,
         ihi,
     };
-    let (mut values, iterations) = schur::schur(&mut prepared.h, Some(&mut q), job)?;
-    let mut vectors = SMatrix::<Complex<T>, N, N>::from_element(Complex::new(T::zero(), T::zero()));
-    vectors::eigenvectors(&prepared.h, &q, &prepared.balance, &mut vectors);
-    unscale(&mut values, prepared.scale);
-    if !all_finite_complex(values.iter().chain(vectors.as_slice())) {
+    let (values, iterations) = schur::schur(&mut h, Some(&mut q), job)?;
+    // Built in place, so the vectors are not copied into the result.
+    let mut result = EigenDecomposition {
+        values,
+        vectors: SMatrix::from_element(Complex::new(T::zero(), T::zero())),
+        iterations,
+    };
+    vectors::eigenvectors(&h, &q, &balance, &mut result.vectors);
+    unscale(&mut result.values, scale);
+    if !all_finite_complex(result.values.iter().chain(result.vectors.as_slice())) {
         return Err(EigenError::NonFiniteResult);
     }
-    Ok(EigenDecomposition {
-        values,
-        vectors,
-        iterations,
-    })
+    Ok(result)
 }
 
 /// Eigenvalues of `a` only (no Schur vectors, no full T: about half the work
@@ -147,9 +149,10 @@ pub fn eigenvalues<T: Scalar, const N: usize>(
     a: &SMatrix<T, N, N>,
     options: &EigenOptions,
 ) -> Result<[Complex<T>; N], EigenError> {
-    let mut prepared = prepare(a, options)?;
-    let (ilo, ihi) = (prepared.balance.ilo, prepared.balance.ihi);
-    hessenberg::reduce(&mut prepared.h, None, ilo, ihi);
+    let mut h = *a;
+    let (scale, balance) = prepare(&mut h, options)?;
+    let (ilo, ihi) = (balance.ilo, balance.ihi);
+    hessenberg::reduce(&mut h, None, ilo, ihi);
     let budget = options.max_iterations_per_eigenvalue;
     let job = schur::SchurJob {
         want_t: false,
@@ -157,8 +160,8 @@ pub fn eigenvalues<T: Scalar, const N: usize>(
         ilo,
         ihi,
     };
-    let (mut values, _) = schur::schur(&mut prepared.h, None, job)?;
-    unscale(&mut values, prepared.scale);
+    let (mut values, _) = schur::schur(&mut h, None, job)?;
+    unscale(&mut values, scale);
     if !all_finite_complex(values.iter()) {
         return Err(EigenError::NonFiniteResult);
     }
@@ -174,33 +177,26 @@ fn all_finite_complex<'z, T: Scalar>(values: impl Iterator<Item = &'z Complex<T>
         .is_finite_value()
 }
 
-/// The working matrix after range scaling and balancing.
-struct Prepared<T: Scalar, const N: usize> {
-    h: SMatrix<T, N, N>,
-    /// A was multiplied by this power of two.
-    scale: T,
-    /// Balancing similarity (`h = D^-1 P^T (scale A) P D`).
-    balance: balance::Balancing<T, N>,
-}
-
+/// Range-scales and balances `h` (a copy of A) in place: `h = D^-1 P^T
+/// (scale A) P D`. Returns the power of two A was multiplied by and the
+/// balancing similarity.
 fn prepare<T: Scalar, const N: usize>(
-    a: &SMatrix<T, N, N>,
+    h: &mut SMatrix<T, N, N>,
     options: &EigenOptions,
-) -> Result<Prepared<T, N>, EigenError> {
-    if !all_finite(a.as_slice().iter().copied()) {
+) -> Result<(T, balance::Balancing<T, N>), EigenError> {
+    if !all_finite(h.as_slice().iter().copied()) {
         return Err(EigenError::NonFiniteInput);
     }
-    let mut h = *a;
-    let scale = range_scale(a);
+    let scale = range_scale(h);
     if scale != T::one() {
         h.scale_mut(scale);
     }
     let balance = if options.balance {
-        balance::balance(&mut h)
+        balance::balance(h)
     } else {
         balance::Balancing::identity()
     };
-    Ok(Prepared { h, scale, balance })
+    Ok((scale, balance))
 }
 
 /// Power of two bringing max|a_ij| into `[smlnum, bignum]` with
