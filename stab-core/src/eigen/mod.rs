@@ -52,7 +52,6 @@ mod vectors;
 #[cfg(test)]
 mod tests;
 
-use crate::scalar::all_finite;
 use crate::Scalar;
 use access::{pow2, safe_min, ulp};
 use nalgebra::{Complex, SMatrix};
@@ -168,7 +167,7 @@ pub fn eigenvalues<T: Scalar, const N: usize>(
     Ok(values)
 }
 
-/// [`all_finite`] for complex values (both parts).
+/// [`all_finite`](crate::scalar::all_finite) for complex values (both parts).
 fn all_finite_complex<'z, T: Scalar>(values: impl Iterator<Item = &'z Complex<T>>) -> bool {
     values
         .fold(T::zero(), |sum, z| {
@@ -184,10 +183,9 @@ fn prepare<T: Scalar, const N: usize>(
     h: &mut SMatrix<T, N, N>,
     options: &EigenOptions,
 ) -> Result<(T, balance::Balancing<T, N>), EigenError> {
-    if !all_finite(h.as_slice().iter().copied()) {
+    let Some(scale) = range_scale(h) else {
         return Err(EigenError::NonFiniteInput);
-    }
-    let scale = range_scale(h);
+    };
     if scale != T::one() {
         h.scale_mut(scale);
     }
@@ -200,12 +198,19 @@ fn prepare<T: Scalar, const N: usize>(
 }
 
 /// Power of two bringing max|a_ij| into `[smlnum, bignum]` with
-/// `smlnum = sqrt(safmin)/eps` (`dgeev`'s range), or 1 if already inside.
-fn range_scale<T: Scalar, const N: usize>(a: &SMatrix<T, N, N>) -> T {
-    let anrm = a
+/// `smlnum = sqrt(safmin)/eps` (`dgeev`'s range), or 1 if already inside;
+/// `None` if an entry is not finite (tested in the same pass, as
+/// [`all_finite`](crate::scalar::all_finite) does).
+fn range_scale<T: Scalar, const N: usize>(a: &SMatrix<T, N, N>) -> Option<T> {
+    let (anrm, probe) = a
         .as_slice()
         .iter()
-        .fold(T::zero(), |m, v| m.larger(v.abs()));
+        .fold((T::zero(), T::zero()), |(m, p), &v| {
+            (m.larger(v.abs()), p + v * T::zero())
+        });
+    if !probe.is_finite_value() {
+        return None;
+    }
     let smlnum = safe_min::<T>().square_root() / ulp::<T>();
     let bignum = T::one() / smlnum;
     let target = if anrm > T::zero() && anrm < smlnum {
@@ -213,12 +218,12 @@ fn range_scale<T: Scalar, const N: usize>(a: &SMatrix<T, N, N>) -> T {
     } else if anrm > bignum {
         bignum
     } else {
-        return T::one();
+        return Some(T::one());
     };
     // Exponents of anrm and target; a power of two keeps the scaling exact.
     let (_, e_a) = libm::frexp(anrm.widen());
     let (_, e_t) = libm::frexp(target.widen());
-    pow2::<T>(e_t - e_a)
+    Some(pow2::<T>(e_t - e_a))
 }
 
 fn unscale<T: Scalar, const N: usize>(values: &mut [Complex<T>; N], scale: T) {

@@ -383,7 +383,8 @@ fn apply_to_rows<T: Scalar, const N: usize>(
 }
 
 /// `rows k..k+height of the given columns  <-  (I - tau v v^T) (that
-/// block)` for the sweep reflector (`height` 2 or 3).
+/// block)` for the sweep reflector (`height` 2 or 3); the height is decided
+/// once, outside the loop over the columns.
 #[inline(always)]
 fn apply_to_columns<T: Scalar, const N: usize>(
     m: &mut SMatrix<T, N, N>,
@@ -395,21 +396,25 @@ fn apply_to_columns<T: Scalar, const N: usize>(
     v3: T,
 ) {
     let [t1, t2, t3] = t;
-    let chunks = m.as_mut_slice().chunks_exact_mut(N);
-    for column in chunks.skip(columns.start).take(columns.len()) {
-        match column.get_mut(k..k + height) {
-            Some([x0, x1, x2]) => {
+    let Some(columns) = m.data.0.get_mut(columns) else {
+        return;
+    };
+    if height == 3 {
+        for column in columns.iter_mut() {
+            if let Some([x0, x1, x2]) = column.get_mut(k..k + 3) {
                 let sum = *x0 + v2 * *x1 + v3 * *x2;
                 *x0 -= sum * t1;
                 *x1 -= sum * t2;
                 *x2 -= sum * t3;
             }
-            Some([x0, x1]) => {
+        }
+    } else {
+        for column in columns.iter_mut() {
+            if let Some([x0, x1]) = column.get_mut(k..k + 2) {
                 let sum = *x0 + v2 * *x1;
                 *x0 -= sum * t1;
                 *x1 -= sum * t2;
             }
-            _ => {}
         }
     }
 }

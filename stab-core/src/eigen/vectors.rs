@@ -310,10 +310,23 @@ fn back_transform<T: Scalar, const N: usize>(
     // reciprocals: a subnormal maximum has no finite reciprocal.
     let xmax = x.iter().fold(T::zero(), |m, v| m.larger(abs1(*v)));
     let xmax = if xmax > T::zero() { xmax } else { T::one() };
-    // Column by column (contiguous in Q), each v[r] still summed over c in
-    // increasing order.
+    // Column by column (contiguous in Q), two at a time, each v[r] still
+    // summed over c in increasing order.
     let mut v = [czero::<T>(); N];
-    for (column, &xc) in q.as_slice().chunks_exact(N).zip(x.iter()).take(last + 1) {
+    let used = last + 1;
+    let columns = q.data.0.get(..used).unwrap_or(&[]);
+    let x_used = x.get(..used).unwrap_or(&[]);
+    let pairs = columns.chunks_exact(2).zip(x_used.chunks_exact(2));
+    for (pair, xs) in pairs {
+        if let ([c0, c1], [x0, x1]) = (pair, xs) {
+            let (x0, x1) = (cdiv_real(*x0, xmax), cdiv_real(*x1, xmax));
+            for ((vr, &q0), &q1) in v.iter_mut().zip(c0).zip(c1) {
+                *vr = cadd(cadd(*vr, cscale(x0, q0)), cscale(x1, q1));
+            }
+        }
+    }
+    let single = columns.chunks_exact(2).remainder().iter();
+    for (column, &xc) in single.zip(x_used.chunks_exact(2).remainder()) {
         let xc = cdiv_real(xc, xmax);
         for (vr, &qrc) in v.iter_mut().zip(column) {
             *vr = cadd(*vr, cscale(xc, qrc));
