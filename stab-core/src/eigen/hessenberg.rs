@@ -85,20 +85,31 @@ pub(super) fn reduce<T: Scalar, const N: usize>(
         }
         let window = k + 1..end;
         let tau = refl.tau;
-        // Left: rows k+1..end, every column right of k.
+        // Left: rows k+1..end, every column right of k, two columns at a
+        // time (each column's sum still runs down its rows in order).
         let v_window = v.get(window.clone()).unwrap_or(&[]);
-        for column in h.as_mut_slice().chunks_exact_mut(N).skip(k + 1) {
-            let Some(part) = column.get_mut(window.clone()) else {
-                continue;
-            };
-            let s = part
-                .iter()
-                .zip(v_window)
-                .fold(T::zero(), |s, (&x, &vi)| s + vi * x);
-            let ts = tau * s;
-            part.iter_mut()
-                .zip(v_window)
-                .for_each(|(x, &vi)| *x -= ts * vi);
+        let right_of_k = h.data.0.get_mut(k + 1..).unwrap_or_default();
+        let mut pairs = right_of_k.chunks_exact_mut(2);
+        for pair in pairs.by_ref() {
+            if let [c0, c1] = pair {
+                if let (Some(p0), Some(p1)) =
+                    (c0.get_mut(window.clone()), c1.get_mut(window.clone()))
+                {
+                    reflect_two_columns(p0, p1, v_window, tau);
+                }
+            }
+        }
+        for column in pairs.into_remainder() {
+            if let Some(part) = column.get_mut(window.clone()) {
+                let s = part
+                    .iter()
+                    .zip(v_window)
+                    .fold(T::zero(), |s, (&x, &vi)| s + vi * x);
+                let ts = tau * s;
+                part.iter_mut()
+                    .zip(v_window)
+                    .for_each(|(x, &vi)| *x -= ts * vi);
+            }
         }
         // Right: all rows (below the window they are zero in these columns,
         // so the update leaves them unchanged).
@@ -106,6 +117,20 @@ pub(super) fn reduce<T: Scalar, const N: usize>(
         if let Some(q) = q.as_deref_mut() {
             apply_right(q, &v, window, tau);
         }
+    }
+}
+
+/// `[x0 x1] <- (I - tau v v^T) [x0 x1]` for two column parts of v's length.
+fn reflect_two_columns<T: Scalar>(x0: &mut [T], x1: &mut [T], v: &[T], tau: T) {
+    let (mut s0, mut s1) = (T::zero(), T::zero());
+    for ((&a, &b), &vi) in x0.iter().zip(x1.iter()).zip(v) {
+        s0 += vi * a;
+        s1 += vi * b;
+    }
+    let (ts0, ts1) = (tau * s0, tau * s1);
+    for ((a, b), &vi) in x0.iter_mut().zip(x1.iter_mut()).zip(v) {
+        *a -= ts0 * vi;
+        *b -= ts1 * vi;
     }
 }
 

@@ -445,14 +445,33 @@ fn finish_pair<T: Scalar, const N: usize>(
         for j in i + 1..N {
             rotate(h, (p, j), (i, j), cs, sn);
         }
-        for r in 0..p {
-            rotate(h, (r, p), (r, i), cs, sn);
-        }
+        rotate_columns(h, p, 0..p, cs, sn);
     }
     if let Some(z) = z {
-        for r in 0..N {
-            rotate(z, (r, p), (r, i), cs, sn);
-        }
+        rotate_columns(z, p, 0..N, cs, sn);
+    }
+}
+
+/// [`rotate`] of `(m[r][p], m[r][p+1])` for every r in `rows`, walking the
+/// two contiguous columns together.
+#[inline(always)]
+fn rotate_columns<T: Scalar, const N: usize>(
+    m: &mut SMatrix<T, N, N>,
+    p: usize,
+    rows: core::ops::Range<usize>,
+    cs: T,
+    sn: T,
+) {
+    let Some([cp, ci]) = m.data.0.get_mut(p..p + 2) else {
+        return;
+    };
+    let (Some(cp), Some(ci)) = (cp.get_mut(rows.clone()), ci.get_mut(rows)) else {
+        return;
+    };
+    for (x, y) in cp.iter_mut().zip(ci.iter_mut()) {
+        let (xv, yv) = (*x, *y);
+        *x = cs * xv + sn * yv;
+        *y = cs * yv - sn * xv;
     }
 }
 
