@@ -718,11 +718,11 @@ fn firmware_f64_matches_host() {
 
 /// The per-point cost budget of issue 7 for the f32 build (flash, stack and
 /// heap are checked by [`firmware_f32_matches_host`]). Also prints the cost
-/// per pipeline step. NOT MET (see docs/firmware.md): about 130 000
+/// per pipeline step. NOT MET (see docs/firmware.md): about 115 000
 /// instructions per point against 84 000, so this check is ignored. Run it
 /// with `cargo test --release -p integration-tests --test firmware_qemu -- --ignored`.
 #[test]
-#[ignore = "f32 analysis ~130 000 instructions/point vs the 84 000 budget: see docs/firmware.md"]
+#[ignore = "f32 analysis ~115 000 instructions/point vs the 84 000 budget: see docs/firmware.md"]
 fn firmware_f32_cost_within_budget() {
     let Some((report, _)) = run_and_report(Precision::F32) else {
         return;
