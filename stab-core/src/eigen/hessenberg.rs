@@ -85,62 +85,100 @@ pub(super) fn reduce<T: Scalar, const N: usize>(
         }
         let window = k + 1..end;
         let tau = refl.tau;
-        // Left: rows k+1..end, every column right of k.
+        // Left: rows k+1..end, every column right of k, two columns at a
+        // time (each column's sum still runs down its rows in order).
         let v_window = v.get(window.clone()).unwrap_or(&[]);
-        for column in h.as_mut_slice().chunks_exact_mut(N).skip(k + 1) {
-            let Some(part) = column.get_mut(window.clone()) else {
-                continue;
-            };
-            let s = part
-                .iter()
-                .zip(v_window)
-                .fold(T::zero(), |s, (&x, &vi)| s + vi * x);
-            let ts = tau * s;
-            part.iter_mut()
-                .zip(v_window)
-                .for_each(|(x, &vi)| *x -= ts * vi);
+        let right_of_k = h.data.0.get_mut(k + 1..).unwrap_or_default();
+        let mut pairs = right_of_k.chunks_exact_mut(2);
+        for pair in pairs.by_ref() {
+            if let [c0, c1] = pair {
+                if let (Some(p0), Some(p1)) =
+                    (c0.get_mut(window.clone()), c1.get_mut(window.clone()))
+                {
+                    reflect_two_columns(p0, p1, v_window, tau);
+                }
+            }
         }
-        // Right: rows 0..end (rows below the window are zero there).
-        apply_right(h, &v, end, window.clone(), tau);
+        for column in pairs.into_remainder() {
+            if let Some(part) = column.get_mut(window.clone()) {
+                let s = part
+                    .iter()
+                    .zip(v_window)
+                    .fold(T::zero(), |s, (&x, &vi)| s + vi * x);
+                let ts = tau * s;
+                part.iter_mut()
+                    .zip(v_window)
+                    .for_each(|(x, &vi)| *x -= ts * vi);
+            }
+        }
+        // Right: all rows (below the window they are zero in these columns,
+        // so the update leaves them unchanged).
+        apply_right(h, &v, window.clone(), tau);
         if let Some(q) = q.as_deref_mut() {
-            apply_right(q, &v, N, window, tau);
+            apply_right(q, &v, window, tau);
         }
     }
 }
 
-/// `m[0..rows] <- m[0..rows] (I - tau v v^T)` where v lives in `cols`.
+/// `[x0 x1] <- (I - tau v v^T) [x0 x1]` for two column parts of v's length.
+fn reflect_two_columns<T: Scalar>(x0: &mut [T], x1: &mut [T], v: &[T], tau: T) {
+    let (mut s0, mut s1) = (T::zero(), T::zero());
+    for ((&a, &b), &vi) in x0.iter().zip(x1.iter()).zip(v) {
+        s0 += vi * a;
+        s1 += vi * b;
+    }
+    let (ts0, ts1) = (tau * s0, tau * s1);
+    for ((a, b), &vi) in x0.iter_mut().zip(x1.iter_mut()).zip(v) {
+        *a -= ts0 * vi;
+        *b -= ts1 * vi;
+    }
+}
+
+/// `m <- m (I - tau v v^T)` where v lives in `cols`.
 ///
-/// Column by column over the contiguous column-major storage: first
-/// `w = m v` (each `w[i]` summed over the columns in increasing order, as a
-/// row-wise dot product would), then `m[:, j] -= (tau w) v[j]`.
+/// First `w = m v`, each `w[i]` summed over the columns in increasing order
+/// (as a row-wise dot product would), then `m[:, j] -= (tau w) v[j]`. Both
+/// passes take whole columns two at a time, so each `w[i]` is loaded and
+/// stored once per pair of columns.
 fn apply_right<T: Scalar, const N: usize>(
     m: &mut SMatrix<T, N, N>,
     v: &[T; N],
-    rows: usize,
     cols: core::ops::Range<usize>,
     tau: T,
 ) {
-    let rows = rows.min(N);
     let v_cols = v.get(cols.clone()).unwrap_or(&[]);
+    let Some(columns) = m.data.0.get_mut(cols) else {
+        return;
+    };
     let mut w = [T::zero(); N];
-    let w_rows = w.get_mut(..rows).unwrap_or_default();
-    let columns = || m.as_slice().chunks_exact(N).skip(cols.start).zip(v_cols);
-    for (column, &vj) in columns() {
-        w_rows
-            .iter_mut()
-            .zip(column)
-            .for_each(|(wi, &x)| *wi += x * vj);
+    let pairs = columns.chunks_exact(2).zip(v_cols.chunks_exact(2));
+    for (pair, vs) in pairs {
+        if let ([c0, c1], [v0, v1]) = (pair, vs) {
+            for ((wi, &x0), &x1) in w.iter_mut().zip(c0).zip(c1) {
+                *wi = *wi + x0 * *v0 + x1 * *v1;
+            }
+        }
     }
-    w_rows.iter_mut().for_each(|wi| *wi *= tau);
-    for (column, &vj) in m
-        .as_mut_slice()
-        .chunks_exact_mut(N)
-        .skip(cols.start)
-        .zip(v_cols)
-    {
-        column
-            .iter_mut()
-            .zip(w_rows.iter())
-            .for_each(|(x, &twi)| *x -= twi * vj);
+    let single = columns.chunks_exact(2).remainder().iter();
+    for (c0, v0) in single.zip(v_cols.chunks_exact(2).remainder()) {
+        for (wi, &x0) in w.iter_mut().zip(c0) {
+            *wi += x0 * *v0;
+        }
+    }
+    w.iter_mut().for_each(|wi| *wi *= tau);
+    let mut pairs = columns.chunks_exact_mut(2);
+    for (pair, vs) in pairs.by_ref().zip(v_cols.chunks_exact(2)) {
+        if let ([c0, c1], [v0, v1]) = (pair, vs) {
+            for ((x0, x1), &twi) in c0.iter_mut().zip(c1.iter_mut()).zip(&w) {
+                *x0 -= twi * *v0;
+                *x1 -= twi * *v1;
+            }
+        }
+    }
+    let single = pairs.into_remainder().iter_mut();
+    for (c0, v0) in single.zip(v_cols.chunks_exact(2).remainder()) {
+        for (x0, &twi) in c0.iter_mut().zip(&w) {
+            *x0 -= twi * *v0;
+        }
     }
 }

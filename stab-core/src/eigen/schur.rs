@@ -383,7 +383,8 @@ fn apply_to_rows<T: Scalar, const N: usize>(
 }
 
 /// `rows k..k+height of the given columns  <-  (I - tau v v^T) (that
-/// block)` for the sweep reflector (`height` 2 or 3).
+/// block)` for the sweep reflector (`height` 2 or 3); the height is decided
+/// once, outside the loop over the columns.
 #[inline(always)]
 fn apply_to_columns<T: Scalar, const N: usize>(
     m: &mut SMatrix<T, N, N>,
@@ -395,21 +396,25 @@ fn apply_to_columns<T: Scalar, const N: usize>(
     v3: T,
 ) {
     let [t1, t2, t3] = t;
-    let chunks = m.as_mut_slice().chunks_exact_mut(N);
-    for column in chunks.skip(columns.start).take(columns.len()) {
-        match column.get_mut(k..k + height) {
-            Some([x0, x1, x2]) => {
+    let Some(columns) = m.data.0.get_mut(columns) else {
+        return;
+    };
+    if height == 3 {
+        for column in columns.iter_mut() {
+            if let Some([x0, x1, x2]) = column.get_mut(k..k + 3) {
                 let sum = *x0 + v2 * *x1 + v3 * *x2;
                 *x0 -= sum * t1;
                 *x1 -= sum * t2;
                 *x2 -= sum * t3;
             }
-            Some([x0, x1]) => {
+        }
+    } else {
+        for column in columns.iter_mut() {
+            if let Some([x0, x1]) = column.get_mut(k..k + 2) {
                 let sum = *x0 + v2 * *x1;
                 *x0 -= sum * t1;
                 *x1 -= sum * t2;
             }
-            _ => {}
         }
     }
 }
@@ -440,14 +445,33 @@ fn finish_pair<T: Scalar, const N: usize>(
         for j in i + 1..N {
             rotate(h, (p, j), (i, j), cs, sn);
         }
-        for r in 0..p {
-            rotate(h, (r, p), (r, i), cs, sn);
-        }
+        rotate_columns(h, p, 0..p, cs, sn);
     }
     if let Some(z) = z {
-        for r in 0..N {
-            rotate(z, (r, p), (r, i), cs, sn);
-        }
+        rotate_columns(z, p, 0..N, cs, sn);
+    }
+}
+
+/// [`rotate`] of `(m[r][p], m[r][p+1])` for every r in `rows`, walking the
+/// two contiguous columns together.
+#[inline(always)]
+fn rotate_columns<T: Scalar, const N: usize>(
+    m: &mut SMatrix<T, N, N>,
+    p: usize,
+    rows: core::ops::Range<usize>,
+    cs: T,
+    sn: T,
+) {
+    let Some([cp, ci]) = m.data.0.get_mut(p..p + 2) else {
+        return;
+    };
+    let (Some(cp), Some(ci)) = (cp.get_mut(rows.clone()), ci.get_mut(rows)) else {
+        return;
+    };
+    for (x, y) in cp.iter_mut().zip(ci.iter_mut()) {
+        let (xv, yv) = (*x, *y);
+        *x = cs * xv + sn * yv;
+        *y = cs * yv - sn * xv;
     }
 }
 
