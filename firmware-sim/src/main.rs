@@ -39,22 +39,26 @@ use stab_core::analysis::PointAnalysis;
 use stab_core::table::Table;
 #[cfg(feature = "profile-steps")]
 use taem_trajectory::TrajectoryPoint;
-use taem_trajectory::{analyse_trajectory_point, Stage, TRAJECTORY};
+use taem_trajectory::{Stage, TrajectoryAnalysis, TRAJECTORY};
 
 /// The scalar type of the whole analysis (cargo feature `f64`, default f32).
 #[cfg(not(feature = "f64"))]
 type Real = f32;
+#[cfg(not(feature = "f64"))]
+use taem_trajectory::analyse_trajectory_point_f32 as analyse_point_in_real;
 #[cfg(feature = "f64")]
 type Real = f64;
+#[cfg(feature = "f64")]
+use taem_trajectory::analyse_trajectory_point_f64 as analyse_point_in_real;
 
 #[cfg(not(feature = "f64"))]
 const SCALAR_NAME: &str = "f32";
 #[cfg(feature = "f64")]
 const SCALAR_NAME: &str = "f64";
 
-/// The coefficient table. To fly the real vehicle, point this at the
-/// HORUS-2B table in `tables/` once the sweep has produced it.
-static TABLE: &[u8] = include_bytes!("../../tables/synthetic-linear.stab");
+/// The coefficient table: HORUS-2B from the built-in plan (Mach 0.8 to 2.0;
+/// trajectory points beyond are clamped to its edge and reported).
+static TABLE: &[u8] = include_bytes!("../../tables/horus-2b-thesis.stab");
 
 /// Instructions per SysTick tick under `-icount shift=0` (1 ns each) with
 /// the mps2 board's 25 MHz SysTick clock.
@@ -207,7 +211,7 @@ fn profile_point(
     };
     let reference = taem_trajectory::reference_state::<Real>(point)?;
     lap(&mut spent[0], &mut start);
-    let aero = taem_trajectory::derivatives::<Real>(table, point)?;
+    let (aero, _) = taem_trajectory::derivatives::<Real>(table, point)?;
     lap(&mut spent[1], &mut start);
     let vehicle = model::Vehicle::<Real>::from_f64(&model::Vehicle::HORUS_2B);
     let linear = model::linearise(&vehicle, &reference, &aero, &Planet::earth())
@@ -296,7 +300,7 @@ fn main() -> ! {
         let start = counter.ticks();
         let mut coefficients = 0;
         let mut modes = 0;
-        let result = analyse_trajectory_point::<Real>(&table, point, |stage| {
+        let result = analyse_point_in_real(&table, point, &mut |stage| {
             let spent = counter.instructions_since(start);
             match stage {
                 Stage::Coefficients => coefficients = spent,
@@ -304,7 +308,13 @@ fn main() -> ! {
             }
         });
         match result {
-            Ok(analysis) => {
+            Ok(TrajectoryAnalysis {
+                analysis,
+                out_of_domain,
+            }) => {
+                if out_of_domain.any() {
+                    defmt::warn!("clamped point={=u8} out_of_domain={}", index, out_of_domain);
+                }
                 defmt::info!(
                     "cost point={=u8} coefficients={=u32} analysis={=u32} total={=u32} eigen_iterations={=u32} unit=instructions",
                     index,

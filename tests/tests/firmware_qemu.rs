@@ -19,8 +19,11 @@ use integration_tests::fixtures::{linear_table, LinearAero};
 use std::path::{Path, PathBuf};
 
 /// Path of the table the firmware embeds (`include_bytes!` in firmware-sim/src/main.rs).
-const FIRMWARE_TABLE: &str = "tables/synthetic-linear.stab";
-const FIRMWARE_TABLE_PROVENANCE: &str = "tables/synthetic-linear.provenance.json";
+const FIRMWARE_TABLE: &str = "tables/horus-2b-thesis.stab";
+/// The synthetic linear fixture (the firmware's table before it flew HORUS-2B;
+/// kept as a known-answer table for the host tests).
+const SYNTHETIC_TABLE: &str = "tables/synthetic-linear.stab";
+const SYNTHETIC_TABLE_PROVENANCE: &str = "tables/synthetic-linear.provenance.json";
 
 fn workspace_root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -70,8 +73,8 @@ fn write_atomically(path: &Path, bytes: &[u8]) {
 #[test]
 fn synthetic_table_matches_fixture() {
     let root = workspace_root();
-    let table_path = root.join(FIRMWARE_TABLE);
-    let provenance_path = root.join(FIRMWARE_TABLE_PROVENANCE);
+    let table_path = root.join(SYNTHETIC_TABLE);
+    let provenance_path = root.join(SYNTHETIC_TABLE_PROVENANCE);
     if std::env::var("STAB_WRITE_TABLES").as_deref() == Ok("1") {
         write_atomically(&table_path, &synthetic_table());
         write_atomically(&provenance_path, provenance_json().as_bytes());
@@ -415,14 +418,16 @@ struct HostPoint {
 }
 
 fn host_reference<T: stab_core::Scalar>() -> Vec<HostPoint> {
-    let bytes = synthetic_table();
-    let table = stab_core::table::Table::parse(&bytes).expect("fixture table parses");
+    let path = workspace_root().join(FIRMWARE_TABLE);
+    let bytes = std::fs::read(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let table = stab_core::table::Table::parse(&bytes).expect("the firmware's table parses");
     taem_trajectory::TRAJECTORY
         .iter()
         .enumerate()
         .map(|(k, point)| {
             let analysis = taem_trajectory::analyse_trajectory_point::<T>(&table, point, |_| {})
-                .unwrap_or_else(|e| panic!("host analysis of point {k}: {e:?}"));
+                .unwrap_or_else(|e| panic!("host analysis of point {k}: {e:?}"))
+                .analysis;
             HostPoint {
                 eigenvalues: analysis
                     .decomposition
@@ -722,7 +727,7 @@ fn firmware_f64_matches_host() {
 /// instructions per point against 84 000, so this check is ignored. Run it
 /// with `cargo test --release -p integration-tests --test firmware_qemu -- --ignored`.
 #[test]
-#[ignore = "f32 analysis ~115 000 instructions/point vs the 84 000 budget: see docs/firmware.md"]
+#[ignore = "f32 analysis ~95 000 instructions/point vs the 84 000 budget: see docs/firmware.md"]
 fn firmware_f32_cost_within_budget() {
     let Some((report, _)) = run_and_report(Precision::F32) else {
         return;

@@ -20,7 +20,7 @@ use stab_core::coefficients::{evaluate_derivatives, MomentReference};
 use stab_core::earth::Planet;
 use stab_core::eigen::EigenOptions;
 use stab_core::model::{AeroDerivatives, FlightPathRate, ReferenceState, Vehicle};
-use stab_core::table::{Deflections, DomainPolicy, Query, Table, TableError};
+use stab_core::table::{Deflections, DomainFlags, DomainPolicy, Query, Table, TableError};
 use stab_core::Scalar;
 
 /// One point of the reference trajectory, as written in the data file.
@@ -111,19 +111,52 @@ pub fn query<T: Scalar>(point: &TrajectoryPoint) -> Query<T> {
 }
 
 /// Model derivatives of a trajectory point about the HORUS-2B centre of
-/// mass. Outside the table's domain is an error, never a silent clamp.
+/// mass, with the variables that lay outside the table's domain. Those are
+/// clamped to the nearest edge node and flagged, as the host's `analyze`
+/// command does; the caller reports the flags.
 pub fn derivatives<T: Scalar>(
     table: &Table<'_>,
     point: &TrajectoryPoint,
-) -> Result<AeroDerivatives<T>, PointError> {
+) -> Result<(AeroDerivatives<T>, DomainFlags), PointError> {
     evaluate_derivatives(
         table,
         &query(point),
-        DomainPolicy::Error,
+        DomainPolicy::ClampAndFlag,
         MomentReference::CenterOfMass(HORUS_2B_CENTER_OF_MASS),
     )
-    .map(|(derivatives, _)| derivatives)
+    .map(|(derivatives, evaluation)| (derivatives, evaluation.flags))
     .map_err(PointError::Table)
+}
+
+/// The analysis of one trajectory point and the table variables that were
+/// clamped for it.
+#[derive(Debug, Clone)]
+pub struct TrajectoryAnalysis<T: Scalar> {
+    /// Model, eigen-decomposition and named modes.
+    pub analysis: PointAnalysis<T>,
+    /// Query variables outside the table's domain (clamped and flagged).
+    pub out_of_domain: DomainFlags,
+}
+
+/// [`analyse_trajectory_point`] in f32. Being concrete, it is instantiated
+/// in this crate and so optimised with this crate's opt-level (3 in the
+/// firmware profile); a generic call from the firmware crate would be
+/// compiled at the firmware's "s" (docs/firmware.md).
+pub fn analyse_trajectory_point_f32(
+    table: &Table<'_>,
+    point: &TrajectoryPoint,
+    on_stage: &mut dyn FnMut(Stage),
+) -> Result<TrajectoryAnalysis<f32>, PointError> {
+    analyse_trajectory_point::<f32>(table, point, on_stage)
+}
+
+/// [`analyse_trajectory_point`] in f64, instantiated here for the same reason.
+pub fn analyse_trajectory_point_f64(
+    table: &Table<'_>,
+    point: &TrajectoryPoint,
+    on_stage: &mut dyn FnMut(Stage),
+) -> Result<TrajectoryAnalysis<f64>, PointError> {
+    analyse_trajectory_point::<f64>(table, point, on_stage)
 }
 
 /// The whole analysis of one trajectory point for HORUS-2B on a spherical
@@ -132,9 +165,9 @@ pub fn analyse_trajectory_point<T: Scalar>(
     table: &Table<'_>,
     point: &TrajectoryPoint,
     mut on_stage: impl FnMut(Stage),
-) -> Result<PointAnalysis<T>, PointError> {
+) -> Result<TrajectoryAnalysis<T>, PointError> {
     let reference = reference_state::<T>(point)?;
-    let aero = derivatives::<T>(table, point)?;
+    let (aero, out_of_domain) = derivatives::<T>(table, point)?;
     on_stage(Stage::Coefficients);
     let analysis = analyse_point(
         &Vehicle::<T>::from_f64(&Vehicle::HORUS_2B),
@@ -145,5 +178,8 @@ pub fn analyse_trajectory_point<T: Scalar>(
     )
     .map_err(PointError::Analysis)?;
     on_stage(Stage::Modes);
-    Ok(analysis)
+    Ok(TrajectoryAnalysis {
+        analysis,
+        out_of_domain,
+    })
 }
