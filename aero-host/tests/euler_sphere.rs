@@ -5,6 +5,7 @@
 mod euler_common;
 use aero_host::euler::{EulerSettings, FlowSolution, FluxScheme};
 use aero_host::exact;
+use aero_host::mesh::checks::tet_volume;
 use aero_host::mesh::job::generate_sphere_shell_mesh;
 use aero_host::mesh::sphere_shell::SphereShellDomain;
 use aero_host::mesh::structured::{SphereBluntBody, SphereBluntBodyAxisFree, SphereFarField};
@@ -105,7 +106,7 @@ const FIT_WINDOW_DEG: f64 = 15.0;
 /// compares the surface pressure rather than one node; sin^2 is the
 /// Newtonian shape, whose next term (sin^4) is below 0.05 % of p0 inside
 /// the window.
-fn fitted_stagnation_pressure(solution: &FlowSolution, p_inf: f64) -> (f64, usize) {
+fn fitted_stagnation_pressure(solution: &FlowSolution, p_inf: f64) -> f64 {
     let wall = solution.surface_flow();
     let window = FIT_WINDOW_DEG.to_radians().sin().powi(2);
     let (mut n, mut sx, mut sy, mut sxx, mut sxy) = (0.0, 0.0, 0.0, 0.0, 0.0);
@@ -122,52 +123,58 @@ fn fitted_stagnation_pressure(solution: &FlowSolution, p_inf: f64) -> (f64, usiz
         }
     }
     let slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
-    ((sy - slope * sx) / n, n as usize)
+    (sy - slope * sx) / n
 }
 
-/// Pressure / p_inf at `point`, linear in the tetrahedron containing it
-/// (None outside the mesh).
-fn pressure_at(mesh: &VolumeMesh, pressure: &[f64], point: [f64; 3]) -> Option<f64> {
-    mesh.tetrahedra.iter().find_map(|t| {
-        let v = t.map(|i| mesh.nodes[i as usize]);
-        let weights = barycentric(v, point)?;
-        Some((0..4).map(|k| weights[k] * pressure[t[k] as usize]).sum())
-    })
+/// The tetrahedra whose bounding box meets the x axis (the stagnation line):
+/// the only ones a point on it can lie in.
+fn tetrahedra_on_axis(mesh: &VolumeMesh) -> Vec<[u32; 4]> {
+    let brackets_zero =
+        |values: [f64; 4]| values.iter().any(|&v| v <= 1e-9) && values.iter().any(|&v| v >= -1e-9);
+    mesh.tetrahedra
+        .iter()
+        .filter(|t| {
+            let v = t.map(|i| mesh.nodes[i as usize]);
+            brackets_zero(v.map(|p| p[1])) && brackets_zero(v.map(|p| p[2]))
+        })
+        .copied()
+        .collect()
 }
 
 /// Barycentric coordinates of `point` in the tetrahedron `v` if it lies
-/// inside (boundary included, 1e-9 tolerance).
+/// inside (boundary included, 1e-9 tolerance): the volumes of the
+/// tetrahedra with one vertex moved to `point`, over the whole volume.
 fn barycentric(v: [[f64; 3]; 4], point: [f64; 3]) -> Option<[f64; 4]> {
-    let sub = |a: [f64; 3], b: [f64; 3]| [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
-    let det = |a: [f64; 3], b: [f64; 3], c: [f64; 3]| {
-        a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
-            + a[2] * (b[0] * c[1] - b[1] * c[0])
-    };
-    let (e1, e2, e3, d) = (
-        sub(v[1], v[0]),
-        sub(v[2], v[0]),
-        sub(v[3], v[0]),
-        sub(point, v[0]),
-    );
-    let volume = det(e1, e2, e3);
-    let l1 = det(d, e2, e3) / volume;
-    let l2 = det(e1, d, e3) / volume;
-    let l3 = det(e1, e2, d) / volume;
-    let w = [1.0 - l1 - l2 - l3, l1, l2, l3];
-    w.iter().all(|&x| x >= -1e-9).then_some(w)
+    let volume = tet_volume(v);
+    let weights: [f64; 4] = std::array::from_fn(|k| {
+        let mut moved = v;
+        moved[k] = point;
+        tet_volume(moved) / volume
+    });
+    weights.iter().all(|&w| w >= -1e-9).then_some(weights)
 }
 
 /// Shock stand-off / R on the stagnation line: where the pressure, sampled
-/// every R/1000 from the inflow boundary, first exceeds the mean of the
-/// free-stream and normal-shock pressures.
+/// every R/1000 from the inflow boundary (linear in the tetrahedron holding
+/// the sample), first exceeds the mean of the free-stream and normal-shock
+/// pressures.
 fn standoff_on_axis(mesh: &VolumeMesh, solution: &FlowSolution, p_inf: f64) -> f64 {
     let behind_shock = exact::normal_shock(3.0, GAMMA).unwrap().pressure_ratio;
     let mid = 0.5 * (1.0 + behind_shock);
-    let relative: Vec<f64> = solution.pressure.iter().map(|p| p / p_inf).collect();
+    let candidates = tetrahedra_on_axis(mesh);
+    let pressure_at = |point: [f64; 3]| {
+        candidates.iter().find_map(|t| {
+            let weights = barycentric(t.map(|i| mesh.nodes[i as usize]), point)?;
+            let p: f64 = (0..4)
+                .map(|k| weights[k] * solution.pressure[t[k] as usize])
+                .sum();
+            Some(p / p_inf)
+        })
+    };
     let mut previous: Option<(f64, f64)> = None;
     for step in 0..=600 {
         let x = -1.6 + 0.001 * step as f64;
-        let Some(p) = pressure_at(mesh, &relative, [x, 0.0, 0.0]) else {
+        let Some(p) = pressure_at([x, 0.0, 0.0]) else {
             continue;
         };
         if let Some((x0, p0)) = previous {
@@ -184,7 +191,7 @@ fn standoff_on_axis(mesh: &VolumeMesh, solution: &FlowSolution, p_inf: f64) -> f
 fn half_shell_blunt_body(mesh: &VolumeMesh, flux: FluxScheme) -> (f64, f64, usize) {
     let fs = freestream(3.0);
     let solution = run(mesh, &fs, &blunt_settings(flux));
-    let (stagnation, _) = fitted_stagnation_pressure(&solution, fs.pressure);
+    let stagnation = fitted_stagnation_pressure(&solution, fs.pressure);
     let standoff = standoff_on_axis(mesh, &solution, fs.pressure);
     (stagnation, standoff, mesh.nodes.len())
 }
@@ -316,12 +323,7 @@ fn entropy_error(mesh: &VolumeMesh, solution: &FlowSolution) -> f64 {
     let mut sum = 0.0;
     let mut volume = 0.0;
     for t in &mesh.tetrahedra {
-        let p = t.map(|v| mesh.nodes[v as usize]);
-        let d = |a: usize| [p[a][0] - p[0][0], p[a][1] - p[0][1], p[a][2] - p[0][2]];
-        let (a, b, c) = (d(1), d(2), d(3));
-        let vol = (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
-            + a[2] * (b[0] * c[1] - b[1] * c[0]))
-            / 6.0;
+        let vol = tet_volume(t.map(|v| mesh.nodes[v as usize]));
         for v in t {
             let i = *v as usize;
             let e = solution.pressure[i] / solution.density[i].powf(GAMMA) / s_inf - 1.0;

@@ -46,7 +46,8 @@ impl SphereShellDomain {
     pub fn geo_script(&self) -> String {
         let r = self.radius;
         let (centre, outer) = self.outer_sphere();
-        let front = self.outer_on_axis * r;
+        // The box that cuts the half model reaches 5 % beyond the outer sphere.
+        let upstream = -1.05 * self.outer_on_axis * r;
         let side = 1.05 * self.outer_at_shoulder * r;
         let eps = 1e-6 * r;
         let mut geo = String::new();
@@ -57,10 +58,9 @@ impl SphereShellDomain {
         let _ = writeln!(w, "Sphere(2) = {{{centre:e}, 0, 0, {outer:e}}};");
         let _ = writeln!(
             w,
-            "Box(3) = {{{:e}, {:e}, 0, {:e}, {:e}, {side:e}}};",
-            -1.05 * front,
+            "Box(3) = {{{upstream:e}, {:e}, 0, {:e}, {:e}, {side:e}}};",
             -side,
-            1.05 * front,
+            -upstream,
             2.0 * side
         );
         let _ = writeln!(
@@ -82,7 +82,6 @@ impl SphereShellDomain {
             "Mesh.CharacteristicLengthExtendFromBoundary = 0;\nMesh.CharacteristicLengthFromPoints = 0;\nMesh.CharacteristicLengthFromCurvature = 0;"
         );
         let _ = writeln!(w, "{VOLUME_OPTIONS}");
-        let front = -1.05 * front;
         let _ = writeln!(
             w,
             "wall() = {};",
@@ -96,7 +95,7 @@ impl SphereShellDomain {
         let _ = writeln!(
             w,
             "sym() = {};",
-            surface_in_box([front, -side, 0.0], [0.0, side, 0.0], eps)
+            surface_in_box([upstream, -side, 0.0], [0.0, side, 0.0], eps)
         );
         write_patch_groups(w, "wall", 5);
         geo
