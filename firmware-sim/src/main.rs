@@ -286,6 +286,8 @@ fn main() -> ! {
         }
     };
 
+    // One result, filled in place at every point (no per-point copies).
+    let mut result = TrajectoryAnalysis::<Real>::zeroed();
     for (index, point) in TRAJECTORY.iter().enumerate() {
         let index = index as u8;
         defmt::info!(
@@ -300,18 +302,24 @@ fn main() -> ! {
         let start = counter.ticks();
         let mut coefficients = 0;
         let mut modes = 0;
-        let result = analyse_point_in_real(&table, point, &mut |stage| {
-            let spent = counter.instructions_since(start);
-            match stage {
-                Stage::Coefficients => coefficients = spent,
-                Stage::Modes => modes = spent - coefficients,
-            }
-        });
-        match result {
-            Ok(TrajectoryAnalysis {
-                analysis,
-                out_of_domain,
-            }) => {
+        let status = analyse_point_in_real(
+            &table,
+            point,
+            &mut |stage| {
+                let spent = counter.instructions_since(start);
+                match stage {
+                    Stage::Coefficients => coefficients = spent,
+                    Stage::Modes => modes = spent - coefficients,
+                }
+            },
+            &mut result,
+        );
+        match status {
+            Ok(()) => {
+                let TrajectoryAnalysis {
+                    analysis,
+                    out_of_domain,
+                } = &result;
                 if out_of_domain.any() {
                     defmt::warn!("clamped point={=u8} out_of_domain={}", index, out_of_domain);
                 }
@@ -323,7 +331,7 @@ fn main() -> ! {
                     coefficients + modes,
                     analysis.decomposition.iterations
                 );
-                log_analysis(index, &analysis);
+                log_analysis(index, analysis);
             }
             Err(e) => {
                 defmt::error!("point {=u8} failed: {}", index, e);

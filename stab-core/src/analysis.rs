@@ -6,7 +6,7 @@ use crate::eigen::{self, EigenDecomposition, EigenError, EigenOptions};
 use crate::model::{
     self, AeroDerivatives, LinearModel, ModelError, ModelFidelity, ReferenceState, Vehicle,
 };
-use crate::modes::{analyse_modes, ModeSet};
+use crate::modes::{analyse_modes_into, ModeSet};
 use crate::stability::{static_stability, StaticStability};
 use crate::Scalar;
 
@@ -81,15 +81,50 @@ pub fn analyse_point_with<T: Scalar>(
     options: &EigenOptions,
     fidelity: ModelFidelity,
 ) -> Result<PointAnalysis<T>, AnalysisError> {
-    let model = model::linearise_with(vehicle, reference, aero, planet, fidelity)?;
-    let decomposition = eigen::decompose(&model.a, options)?;
-    let modes = analyse_modes(&decomposition, reference.velocity);
-    Ok(PointAnalysis {
-        model,
-        decomposition,
-        modes,
-        static_stability: static_stability(aero),
-    })
+    let mut analysis = PointAnalysis::zeroed();
+    analyse_point_into(
+        vehicle,
+        reference,
+        aero,
+        planet,
+        options,
+        fidelity,
+        &mut analysis,
+    )?;
+    Ok(analysis)
+}
+
+/// [`analyse_point_with`] writing into `out`: every stage fills its part of
+/// the result in place. A `PointAnalysis<f32>` is about 2.6 KB, and on a
+/// Cortex-M4 moving it and its parts out of `Result`s cost about 5 000 of
+/// the 95 000 instructions per point (docs/firmware.md). On `Err` the
+/// contents of `out` are unspecified.
+pub fn analyse_point_into<T: Scalar>(
+    vehicle: &Vehicle<T>,
+    reference: &ReferenceState<T>,
+    aero: &AeroDerivatives<T>,
+    planet: &Planet<T>,
+    options: &EigenOptions,
+    fidelity: ModelFidelity,
+    out: &mut PointAnalysis<T>,
+) -> Result<(), AnalysisError> {
+    model::linearise_into(vehicle, reference, aero, planet, fidelity, &mut out.model)?;
+    eigen::decompose_into(&out.model.a, options, &mut out.decomposition)?;
+    analyse_modes_into(&out.decomposition, reference.velocity, &mut out.modes);
+    out.static_stability = static_stability(aero);
+    Ok(())
+}
+
+impl<T: Scalar> PointAnalysis<T> {
+    /// All zeros and no modes: a place for [`analyse_point_into`] to write to.
+    pub fn zeroed() -> Self {
+        Self {
+            model: LinearModel::zeroed(),
+            decomposition: EigenDecomposition::zeroed(),
+            modes: ModeSet::new(),
+            static_stability: StaticStability::zeroed(),
+        }
+    }
 }
 
 #[cfg(test)]
@@ -193,6 +228,39 @@ mod tests {
     #[test]
     fn reproduces_thesis_table_6_8_in_f32() {
         check_against_table::<f32>(0.05);
+    }
+
+    /// A result reused for a second condition holds exactly what a fresh
+    /// analysis of that condition gives (nothing of the first survives,
+    /// e.g. a different number of modes).
+    #[test]
+    fn analysis_into_a_reused_result_equals_a_fresh_one() {
+        let (vehicle, first, aero) = thesis_table_6_7();
+        let mut second = first;
+        second.bank_angle = 0.0;
+        second.alpha = 0.5 * first.alpha;
+        let planet = Planet::earth();
+        let options = EigenOptions::default();
+        let fidelity = ModelFidelity::Thesis;
+        let mut reused = PointAnalysis::zeroed();
+        for reference in [&first, &second] {
+            analyse_point_into(
+                &vehicle,
+                reference,
+                &aero,
+                &planet,
+                &options,
+                fidelity,
+                &mut reused,
+            )
+            .unwrap();
+        }
+        let fresh = analyse_point(&vehicle, &second, &aero, &planet, &options).unwrap();
+        assert_eq!(reused.model, fresh.model);
+        assert_eq!(reused.decomposition.values, fresh.decomposition.values);
+        assert_eq!(reused.decomposition.vectors, fresh.decomposition.vectors);
+        assert_eq!(reused.modes, fresh.modes);
+        assert_eq!(reused.static_stability, fresh.static_stability);
     }
 
     /// With sigma = 0 the model decouples: named longitudinal and lateral

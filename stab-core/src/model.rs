@@ -336,6 +336,29 @@ pub struct LinearModel<T: Scalar> {
     pub flight_path_rate: T,
 }
 
+impl<T: Scalar> LinearModel<T> {
+    /// All zeros: a place for [`linearise_into`] to write to.
+    pub fn zeroed() -> Self {
+        let zero = T::zero();
+        Self {
+            a: SMatrix::zeros(),
+            b: SMatrix::zeros(),
+            reference_rates: ReferenceRates {
+                p: zero,
+                q: zero,
+                r: zero,
+            },
+            dynamic_pressure: zero,
+            mach: zero,
+            gravity: zero,
+            radial_distance: zero,
+            lift: zero,
+            drag: zero,
+            flight_path_rate: zero,
+        }
+    }
+}
+
 /// Why a model could not be built. Each variant names the offending input.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
@@ -467,6 +490,23 @@ pub fn linearise_with<T: Scalar>(
     planet: &Planet<T>,
     fidelity: ModelFidelity,
 ) -> Result<LinearModel<T>, ModelError> {
+    let mut model = LinearModel::zeroed();
+    linearise_into(vehicle, reference, aero, planet, fidelity, &mut model)?;
+    Ok(model)
+}
+
+/// [`linearise_with`] writing into `out`, so that flight software can keep
+/// one model in place instead of moving it out of a `Result` (on a
+/// Cortex-M4 each copy of the model is a few hundred instructions). On
+/// `Err`, `out` is left unchanged.
+pub fn linearise_into<T: Scalar>(
+    vehicle: &Vehicle<T>,
+    reference: &ReferenceState<T>,
+    aero: &AeroDerivatives<T>,
+    planet: &Planet<T>,
+    fidelity: ModelFidelity,
+    out: &mut LinearModel<T>,
+) -> Result<(), ModelError> {
     use state::*;
     validate(vehicle, reference, aero)?;
     let two = T::lit(2.0);
@@ -584,18 +624,17 @@ pub fn linearise_with<T: Scalar>(
         a[SIGMA][GAMMA] /= cos_g * cos_g;
     }
 
-    Ok(LinearModel {
-        a: rows_to_matrix(&a),
-        b: rows_to_matrix(&b),
-        reference_rates,
-        dynamic_pressure: qbar,
-        mach,
-        gravity: g0,
-        radial_distance: r0,
-        lift,
-        drag,
-        flight_path_rate,
-    })
+    out.a = rows_to_matrix(&a);
+    out.b = rows_to_matrix(&b);
+    out.reference_rates = reference_rates;
+    out.dynamic_pressure = qbar;
+    out.mach = mach;
+    out.gravity = g0;
+    out.radial_distance = r0;
+    out.lift = lift;
+    out.drag = drag;
+    out.flight_path_rate = flight_path_rate;
+    Ok(())
 }
 
 fn rows_to_matrix<T: Scalar, const R: usize, const C: usize>(

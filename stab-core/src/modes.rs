@@ -276,46 +276,39 @@ fn dominance_scale<T: Scalar>(velocity: T, omega: T) -> [T; state::COUNT] {
     scale
 }
 
-fn shape_of<T: Scalar, const N: usize>(
-    decomposition: &EigenDecomposition<T, N>,
+/// Writes the mode shape of eigenvector `index` into `shape` and returns the
+/// lateral/longitudinal coupling ratio of its dominance.
+fn fill_shape<T: Scalar>(
+    decomposition: &EigenDecomposition<T, { state::COUNT }>,
     index: usize,
     velocity: T,
-) -> ([ShapeEntry<T>; state::COUNT], T) {
-    let zero = ShapeEntry {
-        modulus: T::zero(),
-        phase: T::zero(),
-        dominance: T::zero(),
+    shape: &mut [ShapeEntry<T>; state::COUNT],
+) -> T {
+    let column = index * state::COUNT..(index + 1) * state::COUNT;
+    let (Some(&lambda), Some(vector)) = (
+        decomposition.values.get(index),
+        decomposition.vectors.as_slice().get(column),
+    ) else {
+        return T::lit(f64::MAX);
     };
-    let mut shape = [zero; state::COUNT];
-    let lambda = decomposition
-        .values
-        .get(index)
-        .copied()
-        .unwrap_or_else(czero);
     let scale = dominance_scale(velocity, modulus(lambda));
-    let component = |k: usize| {
-        decomposition
-            .vectors
-            .get((k, index))
-            .copied()
-            .unwrap_or_else(czero)
-    };
-    // Squared moduli order the components as the moduli do, without the
-    // two square roots per comparison.
-    let pivot = (0..state::COUNT)
-        .max_by(|&i, &j| {
-            squared_modulus(component(i))
-                .partial_cmp(&squared_modulus(component(j)))
-                .unwrap_or(core::cmp::Ordering::Equal)
-        })
-        .unwrap_or(0);
-    let pivot_value = component(pivot);
+    // The largest component, by squared modulus (orders as the modulus does,
+    // without two square roots per comparison); the last of equals.
+    let mut pivot = czero();
+    let mut pivot_size = -T::one();
+    for &component in vector {
+        let size = squared_modulus(component);
+        if size >= pivot_size {
+            pivot_size = size;
+            pivot = component;
+        }
+    }
     let mut max_dominance = T::zero();
-    for (k, entry) in shape.iter_mut().enumerate() {
-        let relative = divide(component(k), pivot_value);
+    for ((entry, &component), &scale) in shape.iter_mut().zip(vector).zip(&scale) {
+        let relative = divide(component, pivot);
         entry.modulus = modulus(relative);
         entry.phase = phase(relative);
-        entry.dominance = modulus(component(k)) * scale.get(k).copied().unwrap_or_else(T::one);
+        entry.dominance = modulus(component) * scale;
         max_dominance = max_dominance.larger(entry.dominance);
     }
     if max_dominance > T::zero() {
@@ -323,20 +316,20 @@ fn shape_of<T: Scalar, const N: usize>(
             entry.dominance /= max_dominance;
         }
     }
-    let pick = |k: usize| shape.get(k).map(|e| e.dominance).unwrap_or_else(T::zero);
-    let norm = |ks: &[usize]| {
-        ks.iter()
-            .map(|&k| pick(k) * pick(k))
-            .fold(T::zero(), |a, b| a + b)
+    let norm = |states: &[usize]| {
+        states
+            .iter()
+            .filter_map(|&k| shape.get(k))
+            .fold(T::zero(), |sum, e| sum + e.dominance * e.dominance)
+            .square_root()
     };
-    let lateral = norm(&[state::BETA, state::SIGMA, state::P, state::YAW_RATE]).square_root();
-    let longitudinal = norm(&[state::GAMMA, state::ALPHA, state::Q]).square_root();
-    let ratio = if longitudinal > T::zero() {
+    let lateral = norm(&[state::BETA, state::SIGMA, state::P, state::YAW_RATE]);
+    let longitudinal = norm(&[state::GAMMA, state::ALPHA, state::Q]);
+    if longitudinal > T::zero() {
         lateral / longitudinal
     } else {
         T::lit(f64::MAX)
-    };
-    (shape, ratio)
+    }
 }
 
 fn rate<T: Scalar>(c: &MotionCharacteristics<T>, neutral: bool) -> HandlingRating {
@@ -345,8 +338,8 @@ fn rate<T: Scalar>(c: &MotionCharacteristics<T>, neutral: bool) -> HandlingRatin
     }
     match c.doubling_time() {
         None => HandlingRating::Stable,
-        Some(t) if t.widen() > CONTROLLABLE_DOUBLING_TIME => HandlingRating::Controllable,
-        Some(t) if t.widen() >= CRITICAL_DOUBLING_TIME => HandlingRating::Hazardous,
+        Some(t) if t > T::lit(CONTROLLABLE_DOUBLING_TIME) => HandlingRating::Controllable,
+        Some(t) if t >= T::lit(CRITICAL_DOUBLING_TIME) => HandlingRating::Hazardous,
         Some(_) => HandlingRating::Critical,
     }
 }
@@ -358,11 +351,14 @@ enum Group {
     Coupled,
 }
 
+// Compared in T: the thresholds 10, 1 and 0.1 round to the type so that no
+// value of T compares differently than it would in f64 (10 and 1 are exact;
+// no f32 lies between 0.1 and its f32 rounding), and the f32 build needs no
+// software f64 comparison.
 fn group_of<T: Scalar>(ratio: T) -> Group {
-    let r = ratio.widen();
-    if r > DECOUPLED_RATIO {
+    if ratio > T::lit(DECOUPLED_RATIO) {
         Group::Lateral
-    } else if r < 1.0 / DECOUPLED_RATIO {
+    } else if ratio < T::lit(1.0 / DECOUPLED_RATIO) {
         Group::Longitudinal
     } else {
         Group::Coupled
@@ -376,6 +372,18 @@ pub fn analyse_modes<T: Scalar>(
     velocity: T,
 ) -> ModeSet<T> {
     let mut modes = ModeSet::new();
+    analyse_modes_into(decomposition, velocity, &mut modes);
+    modes
+}
+
+/// [`analyse_modes`] writing into `modes` (cleared first), so that each
+/// mode is built in its place instead of being moved there.
+pub fn analyse_modes_into<T: Scalar>(
+    decomposition: &EigenDecomposition<T, { state::COUNT }>,
+    velocity: T,
+    modes: &mut ModeSet<T>,
+) {
+    modes.clear();
     let largest = decomposition
         .values
         .iter()
@@ -384,28 +392,33 @@ pub fn analyse_modes<T: Scalar>(
     // A root this small relative to the spectrum is rounding noise of the
     // decomposition, whose backward error is a few EPS * |A|.
     let neutral_limit = largest * T::lit(NEUTRAL_RELATIVE).larger(T::lit(64.0) * T::EPS);
+    let blank_entry = ShapeEntry {
+        modulus: T::zero(),
+        phase: T::zero(),
+        dominance: T::zero(),
+    };
     for &(index, _) in &by_decreasing_frequency(&decomposition.values) {
         let Some(&lambda) = decomposition.values.get(index) else {
             continue;
         };
         let characteristics = MotionCharacteristics::of(lambda);
         let neutral = characteristics.natural_frequency <= neutral_limit;
-        let (shape, coupling_ratio) = shape_of(decomposition, index, velocity);
-        let mode = Mode {
+        let pushed = modes.push(Mode {
             label: ModeLabel::Spiral,
             characteristics,
             stable: !neutral && lambda.re < T::zero(),
             rating: rate(&characteristics, neutral),
             eigen_index: index,
-            shape,
-            coupling_ratio,
-        };
-        if modes.push(mode).is_err() {
+            shape: [blank_entry; state::COUNT],
+            coupling_ratio: T::zero(),
+        });
+        let Some(mode) = modes.last_mut().filter(|_| pushed.is_ok()) else {
             break;
-        }
+        };
+        mode.coupling_ratio = fill_shape(decomposition, index, velocity, &mut mode.shape);
     }
-    name_longitudinal(&mut modes);
-    name_lateral(&mut modes);
+    name_longitudinal(modes);
+    name_lateral(modes);
     for mode in modes.iter_mut() {
         if group_of(mode.coupling_ratio) == Group::Coupled {
             mode.label = if mode.characteristics.period.is_some() {
@@ -417,7 +430,6 @@ pub fn analyse_modes<T: Scalar>(
             };
         }
     }
-    modes
 }
 
 /// Indices of the real eigenvalues and of the +Im member of each pair, by

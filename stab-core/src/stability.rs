@@ -57,6 +57,22 @@ pub struct StaticStability<T> {
 }
 
 impl<T: Scalar> StaticStability<T> {
+    /// Every derivative zero and neutral (what [`static_stability`] gives
+    /// for zero derivatives): a placeholder to be overwritten.
+    pub fn zeroed() -> Self {
+        let neutral = |preferred| JudgedDerivative {
+            value: T::zero(),
+            preferred,
+            verdict: Verdict::Neutral,
+        };
+        Self {
+            pitch_alpha: neutral(PreferredSign::Negative),
+            roll_beta: neutral(PreferredSign::Negative),
+            yaw_beta: neutral(PreferredSign::Positive),
+            pitch_beta: neutral(PreferredSign::Zero),
+        }
+    }
+
     /// `true` when every signed derivative has its preferred sign.
     pub fn all_stable(&self) -> bool {
         [self.pitch_alpha, self.roll_beta, self.yaw_beta]

@@ -14,12 +14,12 @@
 #![no_std]
 #![deny(missing_docs)]
 
-use stab_core::analysis::{analyse_point, AnalysisError, PointAnalysis};
+use stab_core::analysis::{analyse_point_into, AnalysisError, PointAnalysis};
 use stab_core::atmosphere::{us76, AtmosphereError};
 use stab_core::coefficients::{evaluate_derivatives, MomentReference};
 use stab_core::earth::Planet;
 use stab_core::eigen::EigenOptions;
-use stab_core::model::{AeroDerivatives, FlightPathRate, ReferenceState, Vehicle};
+use stab_core::model::{AeroDerivatives, FlightPathRate, ModelFidelity, ReferenceState, Vehicle};
 use stab_core::table::{Deflections, DomainFlags, DomainPolicy, Query, Table, TableError};
 use stab_core::Scalar;
 
@@ -138,25 +138,38 @@ pub struct TrajectoryAnalysis<T: Scalar> {
     pub out_of_domain: DomainFlags,
 }
 
-/// [`analyse_trajectory_point`] in f32. Being concrete, it is instantiated
-/// in this crate and so optimised with this crate's opt-level (3 in the
-/// firmware profile); a generic call from the firmware crate would be
-/// compiled at the firmware's "s" (docs/firmware.md).
+impl<T: Scalar> TrajectoryAnalysis<T> {
+    /// All zeros: a place for [`analyse_trajectory_point_into`] to write to.
+    pub fn zeroed() -> Self {
+        Self {
+            analysis: PointAnalysis::zeroed(),
+            out_of_domain: DomainFlags::default(),
+        }
+    }
+}
+
+/// [`analyse_trajectory_point_into`] in f32. Being concrete, it is
+/// instantiated in this crate and so optimised with this crate's opt-level
+/// (3 in the firmware profile); a generic call from the firmware crate would
+/// be compiled at the firmware's "s" (docs/firmware.md).
 pub fn analyse_trajectory_point_f32(
     table: &Table<'_>,
     point: &TrajectoryPoint,
     on_stage: &mut dyn FnMut(Stage),
-) -> Result<TrajectoryAnalysis<f32>, PointError> {
-    analyse_trajectory_point::<f32>(table, point, on_stage)
+    out: &mut TrajectoryAnalysis<f32>,
+) -> Result<(), PointError> {
+    analyse_trajectory_point_into::<f32>(table, point, on_stage, out)
 }
 
-/// [`analyse_trajectory_point`] in f64, instantiated here for the same reason.
+/// [`analyse_trajectory_point_into`] in f64, instantiated here for the same
+/// reason.
 pub fn analyse_trajectory_point_f64(
     table: &Table<'_>,
     point: &TrajectoryPoint,
     on_stage: &mut dyn FnMut(Stage),
-) -> Result<TrajectoryAnalysis<f64>, PointError> {
-    analyse_trajectory_point::<f64>(table, point, on_stage)
+    out: &mut TrajectoryAnalysis<f64>,
+) -> Result<(), PointError> {
+    analyse_trajectory_point_into::<f64>(table, point, on_stage, out)
 }
 
 /// The whole analysis of one trajectory point for HORUS-2B on a spherical
@@ -164,22 +177,36 @@ pub fn analyse_trajectory_point_f64(
 pub fn analyse_trajectory_point<T: Scalar>(
     table: &Table<'_>,
     point: &TrajectoryPoint,
-    mut on_stage: impl FnMut(Stage),
+    on_stage: impl FnMut(Stage),
 ) -> Result<TrajectoryAnalysis<T>, PointError> {
+    let mut result = TrajectoryAnalysis::zeroed();
+    analyse_trajectory_point_into(table, point, on_stage, &mut result)?;
+    Ok(result)
+}
+
+/// [`analyse_trajectory_point`] writing into `out`, as flight software
+/// would: the 2.6 KB result (f32) is filled in place, not moved out of
+/// `Result`s. On `Err` the contents of `out` are unspecified.
+pub fn analyse_trajectory_point_into<T: Scalar>(
+    table: &Table<'_>,
+    point: &TrajectoryPoint,
+    mut on_stage: impl FnMut(Stage),
+    out: &mut TrajectoryAnalysis<T>,
+) -> Result<(), PointError> {
     let reference = reference_state::<T>(point)?;
     let (aero, out_of_domain) = derivatives::<T>(table, point)?;
+    out.out_of_domain = out_of_domain;
     on_stage(Stage::Coefficients);
-    let analysis = analyse_point(
+    analyse_point_into(
         &Vehicle::<T>::from_f64(&Vehicle::HORUS_2B),
         &reference,
         &aero,
         &Planet::earth(),
         &EigenOptions::default(),
+        ModelFidelity::Thesis,
+        &mut out.analysis,
     )
     .map_err(PointError::Analysis)?;
     on_stage(Stage::Modes);
-    Ok(TrajectoryAnalysis {
-        analysis,
-        out_of_domain,
-    })
+    Ok(())
 }

@@ -106,6 +106,18 @@ pub struct EigenDecomposition<T: Scalar, const N: usize> {
     pub iterations: u32,
 }
 
+impl<T: Scalar, const N: usize> EigenDecomposition<T, N> {
+    /// All zeros: a place for [`decompose_into`] to write to.
+    pub fn zeroed() -> Self {
+        let zero = Complex::new(T::zero(), T::zero());
+        Self {
+            values: [zero; N],
+            vectors: SMatrix::from_element(zero),
+            iterations: 0,
+        }
+    }
+}
+
 /// Eigenvalues and right eigenvectors of `a`.
 ///
 /// Eigenvalues appear in the order of the real Schur form's diagonal (no
@@ -115,6 +127,19 @@ pub fn decompose<T: Scalar, const N: usize>(
     a: &SMatrix<T, N, N>,
     options: &EigenOptions,
 ) -> Result<EigenDecomposition<T, N>, EigenError> {
+    let mut result = EigenDecomposition::zeroed();
+    decompose_into(a, options, &mut result)?;
+    Ok(result)
+}
+
+/// [`decompose`] writing into `out`, so that flight software keeps one
+/// decomposition in place instead of moving it out of a `Result`. On `Err`
+/// the contents of `out` are unspecified (finite or not, but initialised).
+pub fn decompose_into<T: Scalar, const N: usize>(
+    a: &SMatrix<T, N, N>,
+    options: &EigenOptions,
+    out: &mut EigenDecomposition<T, N>,
+) -> Result<(), EigenError> {
     let mut h = *a;
     let (scale, balance) = prepare(&mut h, options)?;
     let mut q = SMatrix::<T, N, N>::identity();
@@ -128,18 +153,14 @@ pub fn decompose<T: Scalar, const N: usize>(
         ihi,
     };
     let (values, iterations) = schur::schur(&mut h, Some(&mut q), job)?;
-    // Built in place, so the vectors are not copied into the result.
-    let mut result = EigenDecomposition {
-        values,
-        vectors: SMatrix::from_element(Complex::new(T::zero(), T::zero())),
-        iterations,
-    };
-    vectors::eigenvectors(&h, &q, &balance, &mut result.vectors);
-    unscale(&mut result.values, scale);
-    if !all_finite_complex(result.values.iter().chain(result.vectors.as_slice())) {
+    out.values = values;
+    out.iterations = iterations;
+    vectors::eigenvectors(&h, &q, &balance, &mut out.vectors);
+    unscale(&mut out.values, scale);
+    if !all_finite_complex(out.values.iter().chain(out.vectors.as_slice())) {
         return Err(EigenError::NonFiniteResult);
     }
-    Ok(result)
+    Ok(())
 }
 
 /// Eigenvalues of `a` only (no Schur vectors, no full T: about half the work
