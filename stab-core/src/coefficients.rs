@@ -231,11 +231,25 @@ pub fn evaluate_derivatives<T: Scalar>(
     policy: DomainPolicy,
     moments: MomentReference,
 ) -> Result<(AeroDerivatives<T>, Evaluation<T>), TableError> {
-    let mut evaluation = table.evaluate(query, policy)?;
+    let mut evaluation = Evaluation::zeroed();
+    let derivatives = evaluate_derivatives_into(table, query, policy, moments, &mut evaluation)?;
+    Ok((derivatives, evaluation))
+}
+
+/// [`evaluate_derivatives`] with the evaluation (moments about `moments`)
+/// written into `evaluation` instead of being returned.
+pub fn evaluate_derivatives_into<T: Scalar>(
+    table: &Table<'_>,
+    query: &Query<T>,
+    policy: DomainPolicy,
+    moments: MomentReference,
+    evaluation: &mut Evaluation<T>,
+) -> Result<AeroDerivatives<T>, TableError> {
+    table.evaluate_into(query, policy, evaluation)?;
     if let MomentReference::CenterOfMass(com) = moments {
         let r = table.reference();
         transfer_moments(
-            &mut evaluation,
+            evaluation,
             query.alpha,
             query.beta,
             r.moment_reference,
@@ -244,7 +258,7 @@ pub fn evaluate_derivatives<T: Scalar>(
             r.c_ref,
         );
     }
-    Ok((derivatives_from_evaluation(&evaluation), evaluation))
+    Ok(derivatives_from_evaluation(evaluation))
 }
 
 /// Symmetric elevon deflection (both elevons equal, rad) that trims C_m = 0

@@ -16,11 +16,13 @@
 
 use stab_core::analysis::{analyse_point_into, AnalysisError, PointAnalysis};
 use stab_core::atmosphere::{us76, AtmosphereError};
-use stab_core::coefficients::{evaluate_derivatives, MomentReference};
+use stab_core::coefficients::{evaluate_derivatives_into, MomentReference};
 use stab_core::earth::Planet;
 use stab_core::eigen::EigenOptions;
 use stab_core::model::{AeroDerivatives, FlightPathRate, ModelFidelity, ReferenceState, Vehicle};
-use stab_core::table::{Deflections, DomainFlags, DomainPolicy, Query, Table, TableError};
+use stab_core::table::{
+    Deflections, DomainFlags, DomainPolicy, Evaluation, Query, Table, TableError,
+};
 use stab_core::Scalar;
 
 /// One point of the reference trajectory, as written in the data file.
@@ -118,13 +120,15 @@ pub fn derivatives<T: Scalar>(
     table: &Table<'_>,
     point: &TrajectoryPoint,
 ) -> Result<(AeroDerivatives<T>, DomainFlags), PointError> {
-    evaluate_derivatives(
+    let mut evaluation = Evaluation::zeroed();
+    evaluate_derivatives_into(
         table,
         &query(point),
         DomainPolicy::ClampAndFlag,
         MomentReference::CenterOfMass(HORUS_2B_CENTER_OF_MASS),
+        &mut evaluation,
     )
-    .map(|(derivatives, evaluation)| (derivatives, evaluation.flags))
+    .map(|derivatives| (derivatives, evaluation.flags))
     .map_err(PointError::Table)
 }
 

@@ -42,15 +42,20 @@ impl<T: Scalar> Stencil<T> {
         self.nodes.get(..self.len).unwrap_or(&[])
     }
 
-    fn new(nodes: &[(usize, T, T)]) -> Self {
-        let mut stencil = Self {
+    /// No nodes yet: a place for [`place`] to write to.
+    pub fn unplaced() -> Self {
+        Self {
             nodes: [StencilNode {
                 index: 0,
                 value_weight: T::zero(),
                 slope_weight: T::zero(),
             }; 3],
             len: 0,
-        };
+        }
+    }
+
+    fn new(nodes: &[(usize, T, T)]) -> Self {
+        let mut stencil = Self::unplaced();
         for (slot, &(index, value_weight, slope_weight)) in stencil.nodes.iter_mut().zip(nodes) {
             *slot = StencilNode {
                 index,
@@ -118,19 +123,17 @@ fn node_stencil<T: Scalar>(
     }
 }
 
-/// Where the query falls on one axis.
-pub(crate) struct Placement<T> {
-    pub stencil: Stencil<T>,
-    pub out_of_domain: bool,
-}
-
-/// Builds the stencil for `x` on `axis` (at least two points) under `policy`.
+/// Builds the stencil for `x` on `axis` (at least two points) under
+/// `policy` into `stencil`; returns whether `x` was out of domain. (Written
+/// in place, as the other stencil and sample functions here: on a
+/// Cortex-M4 every move out of a `Result` is a `memcpy`.)
 pub(crate) fn place<T: Scalar>(
     axis: &Axis<'_>,
     x: T,
     policy: DomainPolicy,
     id: AxisId,
-) -> Result<Placement<T>, TableError> {
+    stencil: &mut Stencil<T>,
+) -> Result<bool, TableError> {
     let points = axis.len();
     if points < 2 {
         return Err(TableError::AxisTooShort { axis: id, points });
@@ -139,7 +142,7 @@ pub(crate) fn place<T: Scalar>(
     let below = x < node::<T>(axis, 0)?;
     let above = x > node::<T>(axis, last)?;
     if below || above {
-        let stencil = match policy {
+        *stencil = match policy {
             DomainPolicy::Error => {
                 return Err(TableError::OutOfDomain {
                     variable: id.variable,
@@ -153,16 +156,11 @@ pub(crate) fn place<T: Scalar>(
                 cell_stencil(axis, if below { 0 } else { last - 1 }, x, id)?
             }
         };
-        return Ok(Placement {
-            stencil,
-            out_of_domain: true,
-        });
+        return Ok(true);
     }
     if x == node::<T>(axis, last)? {
-        return Ok(Placement {
-            stencil: node_stencil(axis, last, id)?,
-            out_of_domain: false,
-        });
+        *stencil = node_stencil(axis, last, id)?;
+        return Ok(false);
     }
     // Bisection keeping x_lo <= x < x_hi; it halves the bracket each step,
     // so it ends after at most log2(MAX_AXIS_POINTS) iterations.
@@ -175,15 +173,12 @@ pub(crate) fn place<T: Scalar>(
             hi = mid;
         }
     }
-    let stencil = if x == node::<T>(axis, lo)? {
+    *stencil = if x == node::<T>(axis, lo)? {
         node_stencil(axis, lo, id)?
     } else {
         cell_stencil(axis, lo, x, id)?
     };
-    Ok(Placement {
-        stencil,
-        out_of_domain: false,
-    })
+    Ok(false)
 }
 
 /// Interpolated coefficients of one grid and their slopes along its axes.
@@ -194,6 +189,18 @@ pub(crate) struct GridSample<T> {
     pub slopes: [[T; COEFFICIENT_COUNT]; 3],
     /// Interpolated sigma, if the grid has a sigma block.
     pub sigma: Option<[T; COEFFICIENT_COUNT]>,
+}
+
+impl<T: Scalar> GridSample<T> {
+    /// All zeros, no sigma: a place for [`sample`] to write to.
+    pub fn zeroed() -> Self {
+        let zero = [T::zero(); COEFFICIENT_COUNT];
+        Self {
+            value: zero,
+            slopes: [zero; 3],
+            sigma: None,
+        }
+    }
 }
 
 fn accumulate<T: Scalar>(
@@ -244,13 +251,12 @@ fn accumulate_with_slopes<T: Scalar>(
 pub(crate) fn sample<T: Scalar>(
     grid: &GridView<'_>,
     stencils: &[Stencil<T>; 3],
-) -> Result<GridSample<T>, TableError> {
+    out: &mut GridSample<T>,
+) -> Result<(), TableError> {
     let zero = [T::zero(); COEFFICIENT_COUNT];
-    let mut out = GridSample {
-        value: zero,
-        slopes: [zero; 3],
-        sigma: grid.has_sigma().then_some(zero),
-    };
+    out.value = zero;
+    out.slopes = [zero; 3];
+    out.sigma = grid.has_sigma().then_some(zero);
     let [s_mach, s_alpha, s_third] = stencils;
     let [mach_points, alpha_points, third_points] = grid.points();
     for a in s_mach.nodes() {
@@ -282,7 +288,7 @@ pub(crate) fn sample<T: Scalar>(
                 let Some(stored) = node.and_then(|node| grid.valid_value_bytes(node)) else {
                     return Err(grid.unreadable_node(indices));
                 };
-                accumulate_with_slopes(&mut out, value_weight, slope_weights, stored);
+                accumulate_with_slopes(out, value_weight, slope_weights, stored);
                 if let Some(sigma_sum) = out.sigma.as_mut() {
                     if let Some(sigma) = grid.sigma_at(indices)? {
                         accumulate(sigma_sum, value_weight.abs(), &sigma);
@@ -291,7 +297,7 @@ pub(crate) fn sample<T: Scalar>(
             }
         }
     }
-    Ok(out)
+    Ok(())
 }
 
 /// The placements of a query on the clean grid, for [`place_all`] on the
@@ -316,7 +322,8 @@ pub(crate) fn place_all<T: Scalar>(
     coordinates: [T; 3],
     policy: DomainPolicy,
     clean: Option<&CleanPlacements<'_, T>>,
-) -> Result<([Stencil<T>; 3], [bool; 3]), TableError> {
+    stencils: &mut [Stencil<T>; 3],
+) -> Result<[bool; 3], TableError> {
     let [mach_axis, alpha_axis, third_axis] = grid.axes.as_array();
     let [mach_variable, alpha_variable, third_variable] = super::format::grid_variables(grid.id);
     let [mach, alpha, third] = coordinates;
@@ -326,27 +333,53 @@ pub(crate) fn place_all<T: Scalar>(
     };
     let reused = |k: usize| {
         let clean = clean.filter(|clean| clean.shared.get(k).copied().unwrap_or(false))?;
-        Some((*clean.stencils.get(k)?, *clean.flags.get(k)?))
+        Some((clean.stencils.get(k)?, *clean.flags.get(k)?))
     };
-    let (s_mach, f_mach) = place_or_reuse(&mach_axis, mach, policy, id(mach_variable), reused(0))?;
-    let (s_alpha, f_alpha) =
-        place_or_reuse(&alpha_axis, alpha, policy, id(alpha_variable), reused(1))?;
-    let (s_third, f_third) = place_or_reuse(&third_axis, third, policy, id(third_variable), None)?;
-    Ok(([s_mach, s_alpha, s_third], [f_mach, f_alpha, f_third]))
+    let [s_mach, s_alpha, s_third] = stencils;
+    let f_mach = place_or_reuse(
+        &mach_axis,
+        mach,
+        policy,
+        id(mach_variable),
+        reused(0),
+        s_mach,
+    )?;
+    let f_alpha = place_or_reuse(
+        &alpha_axis,
+        alpha,
+        policy,
+        id(alpha_variable),
+        reused(1),
+        s_alpha,
+    )?;
+    let f_third = place_or_reuse(
+        &third_axis,
+        third,
+        policy,
+        id(third_variable),
+        None,
+        s_third,
+    )?;
+    Ok([f_mach, f_alpha, f_third])
 }
 
-/// `known` if given, else the placement of `x` on `axis`.
+/// `known` if given, else the placement of `x` on `axis`, into `stencil`;
+/// returns whether `x` was out of domain.
 #[inline(never)]
 fn place_or_reuse<T: Scalar>(
     axis: &Axis<'_>,
     x: T,
     policy: DomainPolicy,
     id: AxisId,
-    known: Option<(Stencil<T>, bool)>,
-) -> Result<(Stencil<T>, bool), TableError> {
+    known: Option<(&Stencil<T>, bool)>,
+    stencil: &mut Stencil<T>,
+) -> Result<bool, TableError> {
     match known {
-        Some(placed) => Ok(placed),
-        None => place(axis, x, policy, id).map(|p| (p.stencil, p.out_of_domain)),
+        Some((placed, out_of_domain)) => {
+            *stencil = *placed;
+            Ok(out_of_domain)
+        }
+        None => place(axis, x, policy, id, stencil),
     }
 }
 

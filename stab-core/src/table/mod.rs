@@ -114,7 +114,7 @@ use crate::crc32::crc32;
 use crate::Scalar;
 use format::{layout_all, Header, CRC_LEN, PREFIX_LEN};
 use grid::GridView;
-use interp::{check_finite, place_all, sample, CleanPlacements};
+use interp::{check_finite, place_all, sample, CleanPlacements, GridSample, Stencil};
 
 /// First eight bytes of every table.
 pub const MAGIC: [u8; 8] = *b"STABCOEF";
@@ -394,6 +394,22 @@ pub struct Evaluation<T> {
     pub flags: DomainFlags,
 }
 
+impl<T: Scalar> Evaluation<T> {
+    /// All zeros, no sigma, no flags: a place for [`Table::evaluate_into`].
+    pub fn zeroed() -> Self {
+        let zero = CoefficientSet::from_array([T::zero(); COEFFICIENT_COUNT]);
+        Self {
+            value: zero,
+            d_mach: zero,
+            d_alpha: zero,
+            d_beta: zero,
+            d_deflection: [zero; SURFACE_COUNT],
+            sigma: None,
+            flags: DomainFlags::default(),
+        }
+    }
+}
+
 /// Reference quantities the coefficients are normalised with.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
@@ -628,6 +644,20 @@ impl<'a> Table<'a> {
         query: &Query<T>,
         policy: DomainPolicy,
     ) -> Result<Evaluation<T>, TableError> {
+        let mut evaluation = Evaluation::zeroed();
+        self.evaluate_into(query, policy, &mut evaluation)?;
+        Ok(evaluation)
+    }
+
+    /// [`Table::evaluate`] writing into `out`, for callers that keep one
+    /// evaluation in place (flight software: no move out of a `Result`).
+    /// On `Err` the contents of `out` are unspecified.
+    pub fn evaluate_into<T: Scalar>(
+        &self,
+        query: &Query<T>,
+        policy: DomainPolicy,
+        out: &mut Evaluation<T>,
+    ) -> Result<(), TableError> {
         let mach = check_finite(query.mach, Variable::Mach)?;
         let alpha = check_finite(query.alpha, Variable::Alpha)?;
         let beta = check_finite(query.beta, Variable::Beta)?;
@@ -636,9 +666,16 @@ impl<'a> Table<'a> {
             *deflection = check_finite(*deflection, Variable::Deflection(surface))?;
         }
 
-        let (clean_stencils, clean_flags) =
-            place_all(&self.clean, [mach, alpha, beta], policy, None)?;
-        let clean = sample(&self.clean, &clean_stencils)?;
+        let mut clean_stencils = [Stencil::unplaced(); 3];
+        let clean_flags = place_all(
+            &self.clean,
+            [mach, alpha, beta],
+            policy,
+            None,
+            &mut clean_stencils,
+        )?;
+        let mut clean = GridSample::zeroed();
+        sample(&self.clean, &clean_stencils, &mut clean)?;
         let [mach_out, alpha_out, beta_out] = clean_flags;
         let mut flags = DomainFlags {
             mach: mach_out,
@@ -651,6 +688,8 @@ impl<'a> Table<'a> {
         let mut sigma_squared = clean.sigma.map(|sigma| sigma.map(|s| s * s));
         let zero = [T::zero(); COEFFICIENT_COUNT];
         let mut d_deflection = [zero; SURFACE_COUNT];
+        let mut stencils = [Stencil::unplaced(); 3];
+        let mut increment = GridSample::zeroed();
 
         for ((((grid, shared), delta), (slope_out, flag_out)), surface) in self
             .surfaces
@@ -669,14 +708,19 @@ impl<'a> Table<'a> {
                 flags: &clean_flags,
                 shared,
             };
-            let (stencils, [m_out, a_out, d_out]) =
-                place_all(grid, [mach, alpha, delta], policy, Some(&known))?;
-            let increment = sample(grid, &stencils)?;
-            let [s_mach, s_alpha, s_delta] = increment.slopes;
+            let [m_out, a_out, d_out] = place_all(
+                grid,
+                [mach, alpha, delta],
+                policy,
+                Some(&known),
+                &mut stencils,
+            )?;
+            sample(grid, &stencils, &mut increment)?;
+            let [s_mach, s_alpha, s_delta] = &increment.slopes;
             add_into(&mut value, &increment.value);
-            add_into(&mut d_mach, &s_mach);
-            add_into(&mut d_alpha, &s_alpha);
-            *slope_out = s_delta;
+            add_into(&mut d_mach, s_mach);
+            add_into(&mut d_alpha, s_alpha);
+            slope_out.copy_from_slice(s_delta);
             flags.mach |= m_out;
             flags.alpha |= a_out;
             *flag_out = d_out;
@@ -700,15 +744,16 @@ impl<'a> Table<'a> {
         if !finite {
             return Err(TableError::NonFiniteResult);
         }
-        Ok(Evaluation {
-            value: CoefficientSet::from_array(value),
-            d_mach: CoefficientSet::from_array(d_mach),
-            d_alpha: CoefficientSet::from_array(d_alpha),
-            d_beta: CoefficientSet::from_array(d_beta),
-            d_deflection: d_deflection.map(CoefficientSet::from_array),
-            sigma: sigma_squared.map(|total| CoefficientSet::from_array(total.map(|s| s.sqrt()))),
-            flags,
-        })
+        out.value = CoefficientSet::from_array(value);
+        out.d_mach = CoefficientSet::from_array(d_mach);
+        out.d_alpha = CoefficientSet::from_array(d_alpha);
+        out.d_beta = CoefficientSet::from_array(d_beta);
+        for (set, slopes) in out.d_deflection.iter_mut().zip(d_deflection) {
+            *set = CoefficientSet::from_array(slopes);
+        }
+        out.sigma = sigma_squared.map(|total| CoefficientSet::from_array(total.map(|s| s.sqrt())));
+        out.flags = flags;
+        Ok(())
     }
 }
 
