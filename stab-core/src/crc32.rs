@@ -1,26 +1,28 @@
 //! CRC-32 as used by IEEE 802.3 (Ethernet), zlib and PNG: reflected
 //! polynomial `0xEDB8_8320`, initial value and final XOR `0xFFFF_FFFF`.
 //!
-//! It protects the binary coefficient tables (see [`crate::table`]). The
-//! 256-entry lookup table is generated at compile time, so the runtime cost
-//! is one table read and two XORs per byte, and nothing lives in RAM.
+//! It protects the binary coefficient tables (see [`crate::table`]). A
+//! 16-entry table of the CRCs of every 4-bit value, generated at compile
+//! time, handles a byte in two steps: 64 bytes of flash instead of the
+//! 1 KiB of a byte-wise table, which on a 64 KiB microcontroller matters
+//! more than the speed of a check that runs once per table load.
 
 /// The reflected IEEE 802.3 generator polynomial.
 pub const POLYNOMIAL: u32 = 0xEDB8_8320;
 
-/// CRC of every byte value, so the update loop handles a byte per step.
-const TABLE: [u32; 256] = build_table();
+/// CRC of every 4-bit value.
+const TABLE: [u32; 16] = build_table();
 
 // Indexing is bounded by the `while` conditions and evaluated at compile
 // time, where an out-of-bounds access would be a build error, not a panic.
 #[allow(clippy::indexing_slicing)]
-const fn build_table() -> [u32; 256] {
-    let mut table = [0u32; 256];
-    let mut byte = 0usize;
-    while byte < 256 {
-        let mut crc = byte as u32;
+const fn build_table() -> [u32; 16] {
+    let mut table = [0u32; 16];
+    let mut nibble = 0usize;
+    while nibble < 16 {
+        let mut crc = nibble as u32;
         let mut bit = 0;
-        while bit < 8 {
+        while bit < 4 {
             crc = if crc & 1 == 1 {
                 (crc >> 1) ^ POLYNOMIAL
             } else {
@@ -28,10 +30,18 @@ const fn build_table() -> [u32; 256] {
             };
             bit += 1;
         }
-        table[byte] = crc;
-        byte += 1;
+        table[nibble] = crc;
+        nibble += 1;
     }
     table
+}
+
+/// One 4-bit step: the low nibble of `state ^ bits` selects the entry.
+fn step(state: u32, bits: u8) -> u32 {
+    let index = usize::from((state as u8 ^ bits) & 0x0F);
+    // `index` is below 16, so the lookup always hits; the fallback only
+    // exists to keep the code free of panicking paths.
+    (state >> 4) ^ TABLE.get(index).copied().unwrap_or(0)
 }
 
 /// Incremental CRC-32 for data that arrives in pieces.
@@ -55,11 +65,8 @@ impl Crc32 {
     /// Feeds `data` into the checksum.
     pub fn update(&mut self, data: &[u8]) {
         for &byte in data {
-            let index = usize::from((self.state as u8) ^ byte);
-            // `index` is a u8, so the lookup always hits; the fallback only
-            // exists to keep the code free of panicking paths.
-            let entry = TABLE.get(index).copied().unwrap_or(0);
-            self.state = (self.state >> 8) ^ entry;
+            // Reflected CRC: the low nibble enters first.
+            self.state = step(step(self.state, byte), byte >> 4);
         }
     }
 
@@ -115,9 +122,35 @@ mod tests {
 
     #[test]
     fn table_matches_bitwise_definition() {
-        // Entry 1 and 128 of the reflected table are fixed by the polynomial:
-        // 1 shifts through 8 steps, 128 needs one reduction at the 8th step.
-        assert_eq!(TABLE[128], POLYNOMIAL);
-        assert_eq!(TABLE[1], 0x7707_3096);
+        // Entry 8 of the reflected nibble table is fixed by the polynomial:
+        // it needs one reduction, at the 4th step; entry 1 shifts through
+        // four steps with a reduction at the first (0x1DB7_1064 is entry 1
+        // of the published 16-entry table of this polynomial).
+        assert_eq!(TABLE[8], POLYNOMIAL);
+        assert_eq!(TABLE[1], 0x1DB7_1064);
+    }
+
+    /// The byte-at-a-time definition (8 shift/reduce steps per byte) on
+    /// every byte value and a few states: the nibble steps agree exactly.
+    #[test]
+    fn nibble_steps_equal_the_bitwise_definition() {
+        let bitwise = |mut state: u32, byte: u8| {
+            state ^= u32::from(byte);
+            for _ in 0..8 {
+                state = if state & 1 == 1 {
+                    (state >> 1) ^ POLYNOMIAL
+                } else {
+                    state >> 1
+                };
+            }
+            state
+        };
+        for state in [0xFFFF_FFFFu32, 0, 0x1234_5678, 0x8000_0001] {
+            for byte in 0..=255u8 {
+                let mut hasher = Crc32 { state };
+                hasher.update(&[byte]);
+                assert_eq!(hasher.state, bitwise(state, byte), "{state:#x} {byte}");
+            }
+        }
     }
 }

@@ -249,7 +249,18 @@ fn modulus<T: Scalar>(z: Complex<T>) -> T {
     squared_modulus(z).square_root()
 }
 
+/// Argument of `z` in (-pi, pi]. A real `z` (every entry of a real mode's
+/// shape) needs no arc tangent: 0 or pi, also for a negative zero
+/// imaginary part, where `atan2` would give -pi.
 fn phase<T: Scalar>(z: Complex<T>) -> T {
+    if z.im == T::zero() {
+        if z.re >= T::zero() {
+            return T::zero();
+        }
+        if z.re < T::zero() {
+            return T::pi();
+        }
+    }
     z.im.atan2(z.re)
 }
 
@@ -548,6 +559,18 @@ mod tests {
         let wn = (0.0227f64.powi(2) + 0.0133f64.powi(2)).sqrt();
         assert!((c.damping_ratio - 0.0227 / wn).abs() < 1e-12);
         assert!((c.natural_frequency - wn).abs() < 1e-15);
+    }
+
+    /// Phases lie in (-pi, pi] and match `atan2` off the real axis.
+    #[test]
+    fn phase_is_in_the_half_open_interval() {
+        let pi = core::f64::consts::PI;
+        assert_eq!(phase(Complex::new(-2.0f64, -0.0)), pi);
+        assert_eq!(phase(Complex::new(-2.0f64, 0.0)), pi);
+        assert_eq!(phase(Complex::new(3.0f64, -0.0)), 0.0);
+        assert_eq!(phase(Complex::new(0.0f64, 0.0)), 0.0);
+        assert_eq!(phase(Complex::new(-1.0f32, 1.0)), 1.0f32.atan2(-1.0));
+        assert!(phase(Complex::new(f64::NAN, 0.0)).is_nan());
     }
 
     /// Thesis Table 6.8 prints zeta = -1 and a negative T_1/2 for lambda_2 = 1.0533.
