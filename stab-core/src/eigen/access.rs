@@ -80,14 +80,14 @@ pub(super) fn get<T: Scalar>(v: &[T], i: usize) -> T {
     }
 }
 
-/// Reads a slot of a complex array, or zero when out of range.
+/// Reads a slot of a real or complex array, or zero when out of range.
 #[inline(always)]
-pub(super) fn cget<T: Scalar>(v: &[Complex<T>], i: usize) -> Complex<T> {
+pub(super) fn slot<T: Scalar, E: Entry<T>>(v: &[E], i: usize) -> E {
     match v.get(i) {
         Some(x) => *x,
         None => {
             note_out_of_range();
-            czero()
+            E::from_real(T::zero())
         }
     }
 }
@@ -98,6 +98,17 @@ pub(super) fn set<T>(v: &mut [T], i: usize, value: T) {
     match v.get_mut(i) {
         Some(x) => *x = value,
         None => note_out_of_range(),
+    }
+}
+
+/// Exchanges two slots of an array; nothing happens when either is out of
+/// range.
+#[inline(always)]
+pub(super) fn swap_slots<T>(v: &mut [T], i: usize, k: usize) {
+    if i < v.len() && k < v.len() {
+        v.swap(i, k);
+    } else {
+        note_out_of_range();
     }
 }
 
@@ -280,7 +291,142 @@ pub(super) fn cdiv<T: Scalar>(a: Complex<T>, b: Complex<T>) -> Complex<T> {
     }
 }
 
-#[inline(always)]
-pub(super) fn czero<T: Scalar>() -> Complex<T> {
-    Complex::new(T::zero(), T::zero())
+/// The arithmetic of one eigenvector entry: `T` itself for a real
+/// eigenvalue, `Complex<T>` for a complex pair, so that code written once
+/// over it skips the imaginary parts (which would be exactly zero) for real
+/// eigenvalues. With zero imaginary parts each complex operation below
+/// rounds exactly as its real counterpart.
+pub(super) trait Entry<T: Scalar>: Copy {
+    fn from_real(value: T) -> Self;
+    fn plus(self, other: Self) -> Self;
+    fn minus(self, other: Self) -> Self;
+    fn times(self, other: Self) -> Self;
+    /// Quotient without forming squared magnitudes (see [`cdiv`]).
+    fn over(self, other: Self) -> Self;
+    fn scaled(self, factor: T) -> Self;
+    /// Division by a real number (not multiplication by its reciprocal,
+    /// which does not exist for a subnormal divisor).
+    fn divided(self, divisor: T) -> Self;
+    fn conjugate(self) -> Self;
+    /// `|re| + |im|` ([`abs1`]).
+    fn abs1(self) -> T;
+    fn squared_modulus(self) -> T;
+    /// The modulus, by [`hypot`] for complex entries.
+    fn modulus(self) -> T;
+    /// The same entry with its imaginary part set to zero.
+    fn real_part(self) -> Self;
+    fn to_complex(self) -> Complex<T>;
+}
+
+impl<T: Scalar> Entry<T> for T {
+    #[inline(always)]
+    fn from_real(value: T) -> Self {
+        value
+    }
+    #[inline(always)]
+    fn plus(self, other: Self) -> Self {
+        self + other
+    }
+    #[inline(always)]
+    fn minus(self, other: Self) -> Self {
+        self - other
+    }
+    #[inline(always)]
+    fn times(self, other: Self) -> Self {
+        self * other
+    }
+    #[inline(always)]
+    fn over(self, other: Self) -> Self {
+        self / other
+    }
+    #[inline(always)]
+    fn scaled(self, factor: T) -> Self {
+        self * factor
+    }
+    #[inline(always)]
+    fn divided(self, divisor: T) -> Self {
+        self / divisor
+    }
+    #[inline(always)]
+    fn conjugate(self) -> Self {
+        self
+    }
+    #[inline(always)]
+    fn abs1(self) -> T {
+        self.abs()
+    }
+    #[inline(always)]
+    fn squared_modulus(self) -> T {
+        self * self
+    }
+    #[inline(always)]
+    fn modulus(self) -> T {
+        // hypot(x, 0): the square root of the rounded square is |x| again in
+        // binary floating point, and |x| is what hypot returns outside its
+        // safe range.
+        self.abs()
+    }
+    #[inline(always)]
+    fn real_part(self) -> Self {
+        self
+    }
+    #[inline(always)]
+    fn to_complex(self) -> Complex<T> {
+        Complex::new(self, T::zero())
+    }
+}
+
+impl<T: Scalar> Entry<T> for Complex<T> {
+    #[inline(always)]
+    fn from_real(value: T) -> Self {
+        Complex::new(value, T::zero())
+    }
+    #[inline(always)]
+    fn plus(self, other: Self) -> Self {
+        cadd(self, other)
+    }
+    #[inline(always)]
+    fn minus(self, other: Self) -> Self {
+        csub(self, other)
+    }
+    #[inline(always)]
+    fn times(self, other: Self) -> Self {
+        cmul(self, other)
+    }
+    #[inline(always)]
+    fn over(self, other: Self) -> Self {
+        cdiv(self, other)
+    }
+    #[inline(always)]
+    fn scaled(self, factor: T) -> Self {
+        cscale(self, factor)
+    }
+    #[inline(always)]
+    fn divided(self, divisor: T) -> Self {
+        Complex::new(self.re / divisor, self.im / divisor)
+    }
+    #[inline(always)]
+    fn conjugate(self) -> Self {
+        Complex::new(self.re, -self.im)
+    }
+    #[inline(always)]
+    fn abs1(self) -> T {
+        abs1(self)
+    }
+    #[inline(always)]
+    fn squared_modulus(self) -> T {
+        self.re * self.re + self.im * self.im
+    }
+    #[inline(always)]
+    fn modulus(self) -> T {
+        hypot(self.re, self.im)
+    }
+    #[inline(always)]
+    fn real_part(self) -> Self {
+        Complex::new(self.re, T::zero())
+    }
+    #[inline(always)]
+    fn to_complex(self) -> Complex<T> {
+        self
+    }
 }

@@ -15,9 +15,11 @@
 //!    with extreme entry ratios and ruin their eigenvector residuals (measured:
 //!    254 vs 230 of 300 such matrices with residual > 100 eps; LAPACK 229).
 
-use super::access::{at, cget, column, norm2_and_max_of, plain_norm2, put, safe_min, set, ulp};
+use super::access::{
+    at, column, norm2_and_max_of, plain_norm2, put, safe_min, set, swap_slots, ulp,
+};
 use crate::Scalar;
-use nalgebra::{Complex, SMatrix};
+use nalgebra::SMatrix;
 
 /// The similarity `P D` applied by [`balance`]: `h = D^-1 P^T A P D`.
 #[derive(Debug, Clone, Copy)]
@@ -44,17 +46,13 @@ impl<T: Scalar, const N: usize> Balancing<T, N> {
 
     /// Maps `D y` (an eigenvector y of the balanced matrix, already scaled
     /// by D) to `P D y`, one of A (LAPACK `dgebak`: the scaling, then the
-    /// swaps undone in reverse).
-    pub fn undo_swaps(&self, v: &mut [Complex<T>; N]) {
+    /// swaps undone in reverse), for real and complex vectors alike.
+    pub fn undo_swaps<E>(&self, v: &mut [E; N]) {
         let below = (0..self.ilo).rev();
         let above = self.ihi + 1..N;
         for i in below.chain(above) {
             let k = self.swap.get(i).copied().unwrap_or(i);
-            if k != i {
-                let (a, b) = (cget(v, i), cget(v, k));
-                set(v, i, b);
-                set(v, k, a);
-            }
+            swap_slots(v, i, k);
         }
     }
 }

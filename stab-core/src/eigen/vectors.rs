@@ -13,12 +13,11 @@
 //!
 //! Then `v = P D Q x` (Schur vectors, then balancing), normalised to unit 2-norm
 //! with its largest component real and positive, the normalisation `dgeev`
-//! uses.
+//! uses. This part runs in real arithmetic for a real lambda (about half of
+//! the modes), and for a complex one applies the real Q and D to the real and
+//! imaginary parts of x in turn, with the same real kernel.
 
-use super::access::{
-    abs1, at, cadd, cdiv, cget, cmul, column, cscale, csub, czero, get, hypot, set, small_number,
-    ulp,
-};
+use super::access::{at, cadd, column, cscale, get, set, slot, small_number, ulp, Entry};
 use super::balance::Balancing;
 use crate::Scalar;
 use nalgebra::{Complex, SMatrix};
@@ -51,21 +50,21 @@ pub(super) fn eigenvectors<T: Scalar, const N: usize>(
     }
     let mut k = 0;
     while k < N {
-        let pair = k + 1 < N && at(t, k + 1, k) != T::zero();
-        let mut x = [czero::<T>(); N];
-        if pair {
+        if k + 1 < N && at(t, k + 1, k) != T::zero() {
+            let mut x = [Complex::from_real(T::zero()); N];
             solve_pair(t, k, &col_norm, limits, &mut x);
-            let v = back_transform(q, d, &x, k + 1);
+            let v = complex_vector(q, d, &x, k + 1);
             for (r, vr) in v.iter().enumerate() {
                 put_c(out, r, k, *vr);
-                put_c(out, r, k + 1, Complex::new(vr.re, -vr.im));
+                put_c(out, r, k + 1, vr.conjugate());
             }
             k += 2;
         } else {
+            let mut x = [T::zero(); N];
             solve_real(t, k, &col_norm, limits, &mut x);
-            let v = back_transform(q, d, &x, k);
+            let v = real_vector(q, d, &x, k);
             for (r, vr) in v.iter().enumerate() {
-                put_c(out, r, k, *vr);
+                put_c(out, r, k, vr.to_complex());
             }
             k += 1;
         }
@@ -84,19 +83,26 @@ fn put_c<T: Scalar, const N: usize>(
 }
 
 /// Eigenvector of T for the real eigenvalue `t[k][k]`.
+///
+/// Solved in complex arithmetic with zero imaginary parts, which rounds as
+/// real arithmetic would: a real instantiation of [`back_substitute`] runs
+/// about 1 000 instructions per firmware point faster but costs about
+/// 1.4 KB of flash (docs/firmware.md).
 fn solve_real<T: Scalar, const N: usize>(
     t: &SMatrix<T, N, N>,
     k: usize,
     col_norm: &[T; N],
     limits: Limits<T>,
-    x: &mut [Complex<T>; N],
+    x: &mut [T; N],
 ) {
-    let lambda = Complex::new(at(t, k, k), T::zero());
-    set(x, k, Complex::new(T::one(), T::zero()));
+    let mut z = [Complex::from_real(T::zero()); N];
+    set(&mut z, k, Complex::from_real(T::one()));
     for r in 0..k {
-        set(x, r, Complex::new(-at(t, r, k), T::zero()));
+        set(&mut z, r, Complex::from_real(-at(t, r, k)));
     }
-    back_substitute(t, lambda, k, col_norm, limits, x);
+    let lambda = Complex::from_real(at(t, k, k));
+    back_substitute(t, lambda, k, col_norm, limits, &mut z);
+    *x = z.map(|v| v.re);
 }
 
 /// Eigenvector of T for `wr + i wi` of the standardised 2x2 block at (k, k+1).
@@ -137,116 +143,98 @@ fn solve_pair<T: Scalar, const N: usize>(
 
 /// Solves rows `0..end` of `(T - lambda I) x = 0` given the right-hand side
 /// already in `x[0..end]` (the contribution of the fixed components).
-fn back_substitute<T: Scalar, const N: usize>(
+fn back_substitute<T: Scalar, E: Entry<T>, const N: usize>(
     t: &SMatrix<T, N, N>,
-    lambda: Complex<T>,
+    lambda: E,
     end: usize,
     col_norm: &[T; N],
     limits: Limits<T>,
-    x: &mut [Complex<T>; N],
+    x: &mut [E; N],
 ) {
-    let smin = (ulp::<T>() * abs1(lambda)).larger(limits.smlnum);
+    let smin = (ulp::<T>() * lambda.abs1()).larger(limits.smlnum);
+    let diagonal = |i: usize| E::from_real(at(t, i, i)).minus(lambda);
     let mut j = end;
     while j > 0 {
         let jj = j - 1;
         if jj > 0 && at(t, jj, jj - 1) != T::zero() {
             let top = jj - 1;
             let block = [
-                [sub_diag(at(t, top, top), lambda), real(at(t, top, jj))],
-                [real(at(t, jj, top)), sub_diag(at(t, jj, jj), lambda)],
+                [diagonal(top), E::from_real(at(t, top, jj))],
+                [E::from_real(at(t, jj, top)), diagonal(jj)],
             ];
-            let rhs = [cget(x, top), cget(x, jj)];
+            let rhs = [slot(x, top), slot(x, jj)];
             let (mut y, mut scale) = solve_2x2(block, rhs, smin, limits.bignum);
-            let ynorm = abs1(y[0]).larger(abs1(y[1]));
+            let ynorm = y[0].abs1().larger(y[1].abs1());
             let cn = get(col_norm, top).larger(get(col_norm, jj));
             if ynorm > T::one() && cn > limits.bignum / ynorm {
-                y = [
-                    cscale(y[0], T::one() / ynorm),
-                    cscale(y[1], T::one() / ynorm),
-                ];
+                y = [y[0].scaled(T::one() / ynorm), y[1].scaled(T::one() / ynorm)];
                 scale /= ynorm;
             }
-            rescale(x, scale);
+            if scale != T::one() {
+                rescale(x, scale);
+            }
             set(x, top, y[0]);
             set(x, jj, y[1]);
             let above = x.iter_mut().zip(column(t, top)).zip(column(t, jj));
             for ((xr, &t_top), &t_jj) in above.take(top) {
-                let upd = cadd(cscale(y[0], t_top), cscale(y[1], t_jj));
-                *xr = csub(*xr, upd);
+                let upd = y[0].scaled(t_top).plus(y[1].scaled(t_jj));
+                *xr = xr.minus(upd);
             }
             j -= 2;
         } else {
-            let (mut y, mut scale) = solve_1x1(
-                sub_diag(at(t, jj, jj), lambda),
-                cget(x, jj),
-                smin,
-                limits.bignum,
-            );
-            let ynorm = abs1(y);
+            let (mut y, mut scale) = solve_1x1(diagonal(jj), slot(x, jj), smin, limits.bignum);
+            let ynorm = y.abs1();
             if ynorm > T::one() && get(col_norm, jj) > limits.bignum / ynorm {
-                y = cscale(y, T::one() / ynorm);
+                y = y.scaled(T::one() / ynorm);
                 scale /= ynorm;
             }
-            rescale(x, scale);
+            if scale != T::one() {
+                rescale(x, scale);
+            }
             set(x, jj, y);
             for (xr, &t_jj) in x.iter_mut().zip(column(t, jj)).take(jj) {
-                *xr = csub(*xr, cscale(y, t_jj));
+                *xr = xr.minus(y.scaled(t_jj));
             }
             j -= 1;
         }
     }
 }
 
-#[inline(always)]
-fn cdiv_real<T: Scalar>(z: Complex<T>, d: T) -> Complex<T> {
-    Complex::new(z.re / d, z.im / d)
-}
-
-#[inline(always)]
-fn real<T: Scalar>(v: T) -> Complex<T> {
-    Complex::new(v, T::zero())
-}
-
-#[inline(always)]
-fn sub_diag<T: Scalar>(diag: T, lambda: Complex<T>) -> Complex<T> {
-    Complex::new(diag - lambda.re, -lambda.im)
-}
-
-fn rescale<T: Scalar, const N: usize>(x: &mut [Complex<T>; N], scale: T) {
-    if scale != T::one() {
-        x.iter_mut().for_each(|v| *v = cscale(*v, scale));
-    }
+/// Multiplies x by `scale` (rarely needed, so kept out of line: one copy
+/// instead of one per block kind).
+#[inline(never)]
+fn rescale<T: Scalar, E: Entry<T>, const N: usize>(x: &mut [E; N], scale: T) {
+    x.iter_mut().for_each(|v| *v = v.scaled(scale));
 }
 
 /// Solves `a y = scale b` with `|a| >= smin` enforced and `scale <= 1` chosen
 /// so that y cannot overflow.
-fn solve_1x1<T: Scalar>(a: Complex<T>, b: Complex<T>, smin: T, bignum: T) -> (Complex<T>, T) {
-    let a = if abs1(a) < smin { real(smin) } else { a };
-    let (b, scale) = protect(abs1(a), b, bignum);
-    (cdiv(b, a), scale)
+fn solve_1x1<T: Scalar, E: Entry<T>>(a: E, b: E, smin: T, bignum: T) -> (E, T) {
+    let a = if a.abs1() < smin {
+        E::from_real(smin)
+    } else {
+        a
+    };
+    let (b, scale) = protect(a.abs1(), b, bignum);
+    (b.over(a), scale)
 }
 
 /// `scale` such that `scale * |b| / pivot` stays below bignum.
-fn protect<T: Scalar>(pivot: T, b: Complex<T>, bignum: T) -> (Complex<T>, T) {
-    let bn = abs1(b);
+fn protect<T: Scalar, E: Entry<T>>(pivot: T, b: E, bignum: T) -> (E, T) {
+    let bn = b.abs1();
     if pivot < T::one() && bn > T::one() && bn > bignum * pivot {
         let s = T::one() / bn;
-        (cscale(b, s), s)
+        (b.scaled(s), s)
     } else {
         (b, T::one())
     }
 }
 
-/// Solves the 2x2 complex system `a y = scale b` by Gaussian elimination with
+/// Solves the 2x2 system `a y = scale b` by Gaussian elimination with
 /// complete pivoting, perturbing pivots below `smin` (as `dlaln2`).
-fn solve_2x2<T: Scalar>(
-    a: [[Complex<T>; 2]; 2],
-    b: [Complex<T>; 2],
-    smin: T,
-    bignum: T,
-) -> ([Complex<T>; 2], T) {
+fn solve_2x2<T: Scalar, E: Entry<T>>(a: [[E; 2]; 2], b: [E; 2], smin: T, bignum: T) -> ([E; 2], T) {
     let [[a00, a01], [a10, a11]] = a;
-    let mags = [abs1(a00), abs1(a01), abs1(a10), abs1(a11)];
+    let mags = [a00.abs1(), a01.abs1(), a10.abs1(), a11.abs1()];
     let mut best = 0;
     for (idx, m) in mags.iter().enumerate() {
         if *m > get(&mags, best) {
@@ -256,99 +244,147 @@ fn solve_2x2<T: Scalar>(
     if get(&mags, best) < smin {
         // The whole block is negligible: use smin * I.
         let (b0, s0) = protect(smin, b[0], bignum);
-        let (b1, s1) = protect(smin, cscale(b[1], s0), bignum);
-        let b0 = cscale(b0, s1);
+        let (b1, s1) = protect(smin, b[1].scaled(s0), bignum);
+        let b0 = b0.scaled(s1);
         return (
-            [cscale(b0, T::one() / smin), cscale(b1, T::one() / smin)],
+            [b0.scaled(T::one() / smin), b1.scaled(T::one() / smin)],
             s0 * s1,
         );
     }
-    // Pivot at (pr, pc); the other row/column are (or, oc).
-    let (pr, pc) = (best / 2, best % 2);
-    let (or, oc) = (1 - pr, 1 - pc);
-    let entry = |r: usize, c: usize| match (r, c) {
-        (0, 0) => a00,
-        (0, _) => a01,
-        (_, 0) => a10,
-        _ => a11,
+    // Exchange rows and columns to bring the pivot to (0, 0).
+    let ([[a00, a01], [a10, a11]], [bp, bo]) = if best >= 2 {
+        ([[a10, a11], [a00, a01]], [b[1], b[0]])
+    } else {
+        ([[a00, a01], [a10, a11]], b)
     };
-    let pivot = entry(pr, pc);
-    let mult = cdiv(entry(or, pc), pivot);
-    let mut u22 = csub(entry(or, oc), cmul(mult, entry(pr, oc)));
-    if abs1(u22) < smin {
-        u22 = real(smin);
+    let swap_columns = best % 2 == 1;
+    let [[pivot, a01], [a10, a11]] = if swap_columns {
+        [[a01, a00], [a11, a10]]
+    } else {
+        [[a00, a01], [a10, a11]]
+    };
+    let mult = a10.over(pivot);
+    let mut u22 = a11.minus(mult.times(a01));
+    if u22.abs1() < smin {
+        u22 = E::from_real(smin);
     }
-    let (bp, bo) = if pr == 0 { (b[0], b[1]) } else { (b[1], b[0]) };
-    let bo = csub(bo, cmul(mult, bp));
+    let bo = bo.minus(mult.times(bp));
     // Scale so that the second unknown cannot overflow, then the first.
-    let bmax = abs1(bp).larger(abs1(bo));
+    let bmax = bp.abs1().larger(bo.abs1());
     let mut scale = T::one();
     let (mut bp, mut bo) = (bp, bo);
-    if abs1(u22) < T::one() && bmax > T::one() && bmax > bignum * abs1(u22) {
+    if u22.abs1() < T::one() && bmax > T::one() && bmax > bignum * u22.abs1() {
         scale = T::one() / bmax;
-        bp = cscale(bp, scale);
-        bo = cscale(bo, scale);
+        bp = bp.scaled(scale);
+        bo = bo.scaled(scale);
     }
-    let yo = cdiv(bo, u22);
-    let rest = csub(bp, cmul(entry(pr, oc), yo));
-    let yp = cdiv(rest, pivot);
-    let mut y = [czero(); 2];
-    set(&mut y, pc, yp);
-    set(&mut y, oc, yo);
+    let yo = bo.over(u22);
+    let yp = bp.minus(a01.times(yo)).over(pivot);
+    let y = if swap_columns { [yo, yp] } else { [yp, yo] };
     (y, scale)
 }
 
-/// `v = P D Q x` for x nonzero in `0..=last`, normalised to unit 2-norm with
-/// the largest component real and positive.
-fn back_transform<T: Scalar, const N: usize>(
+/// `v = P D Q x` for the real eigenvector x (nonzero in `0..=last`),
+/// normalised to unit 2-norm with its largest component positive.
+fn real_vector<T: Scalar, const N: usize>(
+    q: &SMatrix<T, N, N>,
+    d: &Balancing<T, N>,
+    x: &[T; N],
+    last: usize,
+) -> [T; N] {
+    let mut v = q_times(q, d, x, divisor(largest_abs1(x)), last);
+    d.undo_swaps(&mut v);
+    normalise(&mut v);
+    v
+}
+
+/// `v = P D Q x` for the complex eigenvector x (nonzero in `0..=last`),
+/// normalised to unit 2-norm with its largest component real and positive.
+/// Q and D are real: they act on the real and imaginary parts separately.
+fn complex_vector<T: Scalar, const N: usize>(
     q: &SMatrix<T, N, N>,
     d: &Balancing<T, N>,
     x: &[Complex<T>; N],
     last: usize,
 ) -> [Complex<T>; N] {
-    // Normalise x first so Q x and D (Q x) cannot overflow. Divisions, not
-    // reciprocals: a subnormal maximum has no finite reciprocal.
-    let xmax = x.iter().fold(T::zero(), |m, v| m.larger(abs1(*v)));
-    let xmax = if xmax > T::zero() { xmax } else { T::one() };
+    let xmax = divisor(largest_abs1(x));
+    let re = q_times(q, d, &x.map(|z| z.re), xmax, last);
+    let im = q_times(q, d, &x.map(|z| z.im), xmax, last);
+    let mut v = [Complex::from_real(T::zero()); N];
+    for ((vr, &a), &b) in v.iter_mut().zip(&re).zip(&im) {
+        *vr = Complex::new(a, b);
+    }
+    d.undo_swaps(&mut v);
+    normalise(&mut v);
+    v
+}
+
+/// The largest `abs1` of the entries.
+fn largest_abs1<T: Scalar, E: Entry<T>>(v: &[E]) -> T {
+    v.iter().fold(T::zero(), |m, e| m.larger(e.abs1()))
+}
+
+/// `m`, or one where it is zero (a vector's largest entry, to divide by).
+fn divisor<T: Scalar>(m: T) -> T {
+    if m > T::zero() {
+        m
+    } else {
+        T::one()
+    }
+}
+
+/// `D Q (x / xmax)` for one real part x, nonzero in `0..=last`, with xmax
+/// the largest `abs1` of the vector's entries (out of line: real vectors
+/// call it once, complex ones twice).
+///
+/// Dividing by xmax first (a division, not a reciprocal: a subnormal
+/// maximum has none) bounds the 2-norm of each part of `x / xmax` by
+/// sqrt(N), and so, Q being orthogonal, every entry of `Q x / xmax`: Q x
+/// cannot overflow, and D Q x only where D is within a factor sqrt(N) of
+/// overflowing itself. (Dividing `Q x` by its own largest entry before
+/// applying D would gain no more than that factor, so it is not done.)
+#[inline(never)]
+fn q_times<T: Scalar, const N: usize>(
+    q: &SMatrix<T, N, N>,
+    d: &Balancing<T, N>,
+    x: &[T; N],
+    xmax: T,
+    last: usize,
+) -> [T; N] {
     // Column by column (contiguous in Q), two at a time, each v[r] still
     // summed over c in increasing order.
-    let mut v = [czero::<T>(); N];
+    let mut v = [T::zero(); N];
     let used = last + 1;
     let columns = q.data.0.get(..used).unwrap_or(&[]);
     let x_used = x.get(..used).unwrap_or(&[]);
     let pairs = columns.chunks_exact(2).zip(x_used.chunks_exact(2));
     for (pair, xs) in pairs {
         if let ([c0, c1], [x0, x1]) = (pair, xs) {
-            let (x0, x1) = (cdiv_real(*x0, xmax), cdiv_real(*x1, xmax));
+            let (x0, x1) = (*x0 / xmax, *x1 / xmax);
             for ((vr, &q0), &q1) in v.iter_mut().zip(c0).zip(c1) {
-                *vr = cadd(cadd(*vr, cscale(x0, q0)), cscale(x1, q1));
+                *vr = *vr + x0 * q0 + x1 * q1;
             }
         }
     }
     let single = columns.chunks_exact(2).remainder().iter();
     for (column, &xc) in single.zip(x_used.chunks_exact(2).remainder()) {
-        let xc = cdiv_real(xc, xmax);
+        let xc = xc / xmax;
         for (vr, &qrc) in v.iter_mut().zip(column) {
-            *vr = cadd(*vr, cscale(xc, qrc));
+            *vr += xc * qrc;
         }
     }
-    let vmax = v.iter().fold(T::zero(), |m, e| m.larger(abs1(*e)));
-    let vmax = if vmax > T::zero() { vmax } else { T::one() };
-    // v / vmax, then D, in one pass that also finds the largest magnitude
-    // for the normalisation (the swaps that follow do not change it).
-    let mut largest = T::zero();
     for (vr, &s) in v.iter_mut().zip(d.scale.iter()) {
-        *vr = cscale(cdiv_real(*vr, vmax), s);
-        largest = largest.larger(abs1(*vr));
+        *vr *= s;
     }
-    d.undo_swaps(&mut v);
-    normalise(&mut v, largest);
     v
 }
 
 /// Scales v to unit 2-norm and rotates its largest component onto the
-/// positive real axis; `scale` is the largest `abs1` of its components.
-fn normalise<T: Scalar, const N: usize>(v: &mut [Complex<T>; N], scale: T) {
+/// positive real axis (for a real vector: makes it positive).
+fn normalise<T: Scalar, E: Entry<T>, const N: usize>(v: &mut [E; N]) {
+    // Every entry is divided by the largest first, so the sum of squares
+    // lies in [1, N]: it can neither overflow nor underflow.
+    let scale = largest_abs1(v);
     if scale == T::zero() || !scale.is_finite_value() {
         return;
     }
@@ -356,8 +392,7 @@ fn normalise<T: Scalar, const N: usize>(v: &mut [Complex<T>; N], scale: T) {
     let mut big = 0;
     let mut big_mag = T::zero();
     for (r, e) in v.iter().enumerate() {
-        let (re, im) = (e.re / scale, e.im / scale);
-        let mag2 = re * re + im * im;
+        let mag2 = e.divided(scale).squared_modulus();
         sum += mag2;
         if mag2 > big_mag {
             big_mag = mag2;
@@ -365,14 +400,13 @@ fn normalise<T: Scalar, const N: usize>(v: &mut [Complex<T>; N], scale: T) {
         }
     }
     let norm = scale * sum.square_root();
-    let lead = cget(v, big);
-    let lead_abs = hypot(lead.re, lead.im);
+    let lead = slot(v, big);
     // conj(lead) / |lead| rotates the lead onto the positive real axis.
-    let phase = Complex::new(lead.re / lead_abs, -lead.im / lead_abs);
+    let phase = lead.conjugate().divided(lead.modulus());
     for e in v.iter_mut() {
-        *e = cdiv_real(cmul(*e, phase), norm);
+        *e = e.times(phase).divided(norm);
     }
     if let Some(e) = v.get_mut(big) {
-        e.im = T::zero();
+        *e = e.real_part();
     }
 }
