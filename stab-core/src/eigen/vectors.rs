@@ -3,7 +3,8 @@
 //!
 //! For each eigenvalue lambda of the quasi-triangular T, `(T - lambda I) x = 0`
 //! is solved by back-substitution over the 1x1 and 2x2 diagonal blocks above
-//! it, in complex arithmetic. As in `dtrevc`:
+//! it, in real arithmetic for a real lambda and in complex arithmetic for a
+//! complex pair (one code over [`Entry`]). As in `dtrevc`:
 //! * a pivot smaller than `smin = max(eps |lambda|, smlnum)` is replaced by
 //!   `smin`, so repeated or defective eigenvalues still give finite (nearly
 //!   parallel) vectors instead of dividing by zero;
@@ -13,9 +14,9 @@
 //!
 //! Then `v = P D Q x` (Schur vectors, then balancing), normalised to unit 2-norm
 //! with its largest component real and positive, the normalisation `dgeev`
-//! uses. This part runs in real arithmetic for a real lambda (about half of
-//! the modes), and for a complex one applies the real Q and D to the real and
-//! imaginary parts of x in turn, with the same real kernel.
+//! uses. This part too runs in real arithmetic for a real lambda (about half
+//! of the modes), and for a complex one applies the real Q and D to the real
+//! and imaginary parts of x in turn, with the same real kernel.
 
 use super::access::{at, cadd, column, cscale, get, set, slot, small_number, ulp, Entry};
 use super::balance::Balancing;
@@ -82,12 +83,7 @@ fn put_c<T: Scalar, const N: usize>(
     }
 }
 
-/// Eigenvector of T for the real eigenvalue `t[k][k]`.
-///
-/// Solved in complex arithmetic with zero imaginary parts, which rounds as
-/// real arithmetic would: a real instantiation of [`back_substitute`] runs
-/// about 1 000 instructions per firmware point faster but costs about
-/// 1.4 KB of flash (docs/firmware.md).
+/// Eigenvector of T for the real eigenvalue `t[k][k]`, in real arithmetic.
 fn solve_real<T: Scalar, const N: usize>(
     t: &SMatrix<T, N, N>,
     k: usize,
@@ -95,14 +91,11 @@ fn solve_real<T: Scalar, const N: usize>(
     limits: Limits<T>,
     x: &mut [T; N],
 ) {
-    let mut z = [Complex::from_real(T::zero()); N];
-    set(&mut z, k, Complex::from_real(T::one()));
+    set(x, k, T::one());
     for r in 0..k {
-        set(&mut z, r, Complex::from_real(-at(t, r, k)));
+        set(x, r, -at(t, r, k));
     }
-    let lambda = Complex::from_real(at(t, k, k));
-    back_substitute(t, lambda, k, col_norm, limits, &mut z);
-    *x = z.map(|v| v.re);
+    back_substitute(t, at(t, k, k), k, col_norm, limits, x);
 }
 
 /// Eigenvector of T for `wr + i wi` of the standardised 2x2 block at (k, k+1).
