@@ -242,25 +242,32 @@ mod tests {
         let planet = Planet::earth();
         let options = EigenOptions::default();
         let fidelity = ModelFidelity::Thesis;
-        let mut reused = PointAnalysis::zeroed();
-        for reference in [&first, &second] {
-            analyse_point_into(
-                &vehicle,
-                reference,
-                &aero,
-                &planet,
-                &options,
-                fidelity,
-                &mut reused,
-            )
-            .unwrap();
+        let mut mode_counts = Vec::new();
+        for (earlier, later) in [(&first, &second), (&second, &first)] {
+            let mut reused = PointAnalysis::zeroed();
+            for reference in [earlier, later] {
+                analyse_point_into(
+                    &vehicle,
+                    reference,
+                    &aero,
+                    &planet,
+                    &options,
+                    fidelity,
+                    &mut reused,
+                )
+                .unwrap();
+            }
+            let fresh = analyse_point(&vehicle, later, &aero, &planet, &options).unwrap();
+            assert_eq!(reused.model, fresh.model);
+            assert_eq!(reused.decomposition.values, fresh.decomposition.values);
+            assert_eq!(reused.decomposition.vectors, fresh.decomposition.vectors);
+            assert_eq!(reused.modes, fresh.modes);
+            assert_eq!(reused.static_stability, fresh.static_stability);
+            mode_counts.push(fresh.modes.len());
         }
-        let fresh = analyse_point(&vehicle, &second, &aero, &planet, &options).unwrap();
-        assert_eq!(reused.model, fresh.model);
-        assert_eq!(reused.decomposition.values, fresh.decomposition.values);
-        assert_eq!(reused.decomposition.vectors, fresh.decomposition.vectors);
-        assert_eq!(reused.modes, fresh.modes);
-        assert_eq!(reused.static_stability, fresh.static_stability);
+        // The two conditions have different numbers of modes, so one order
+        // reuses a longer mode list for a shorter one.
+        assert_ne!(mode_counts[0], mode_counts[1], "{mode_counts:?}");
     }
 
     /// With sigma = 0 the model decouples: named longitudinal and lateral

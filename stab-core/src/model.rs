@@ -543,60 +543,64 @@ pub fn linearise_into<T: Scalar>(
     // (L0 + M0 C_L_M qbar S): dL/dV minus the L0/V0 that the 1/V0 factor removes.
     let lift_mach_plus_lift = (mach * aero.lift_mach + aero.lift) * qs;
 
-    let mut a = [[T::zero(); 9]; 9];
+    // Written straight into the column-major storage of `out` (indexed
+    // [column][row]), which is only touched once every check has passed.
+    let a = &mut out.a.data.0;
+    *a = [[T::zero(); 9]; 9];
     a[V][V] = -drag_v_numerator / mv;
-    a[V][GAMMA] = -g0 * cos_g;
-    a[V][R] = two * g0 / r0 * sin_g;
-    a[V][ALPHA] = -aero.drag_alpha * qs / m;
+    a[GAMMA][V] = -g0 * cos_g;
+    a[R][V] = two * g0 / r0 * sin_g;
+    a[ALPHA][V] = -aero.drag_alpha * qs / m;
 
-    a[GAMMA][V] = (-flight_path_rate + two * v0 / r0 * cos_g) / v0 + cos_s / mv2 * lift_v_numerator;
+    a[V][GAMMA] = (-flight_path_rate + two * v0 / r0 * cos_g) / v0 + cos_s / mv2 * lift_v_numerator;
     a[GAMMA][GAMMA] = -(v0 / r0 - g0 / v0) * sin_g;
-    a[GAMMA][R] = (two * g0 / v0 - v0 / r0) * cos_g / r0;
-    a[GAMMA][ALPHA] = cos_s / mv * aero.lift_alpha * qs;
-    a[GAMMA][BETA] = -sin_s / mv * aero.side_beta * qs;
-    a[GAMMA][SIGMA] = -lift_over_mv * sin_s;
+    a[R][GAMMA] = (two * g0 / v0 - v0 / r0) * cos_g / r0;
+    a[ALPHA][GAMMA] = cos_s / mv * aero.lift_alpha * qs;
+    a[BETA][GAMMA] = -sin_s / mv * aero.side_beta * qs;
+    a[SIGMA][GAMMA] = -lift_over_mv * sin_s;
 
-    a[R][V] = sin_g;
-    a[R][GAMMA] = v0 * cos_g;
+    a[V][R] = sin_g;
+    a[GAMMA][R] = v0 * cos_g;
 
-    a[P][BETA] = aero.roll_beta * qs * b_ref / vehicle.mass.ixx;
-    a[Q][V] = mach / (vehicle.mass.iyy * v0) * aero.pitch_mach * qs * c_ref;
-    a[Q][ALPHA] = aero.pitch_alpha * qs * c_ref / vehicle.mass.iyy;
-    a[YAW_RATE][BETA] = aero.yaw_beta * qs * b_ref / vehicle.mass.izz;
+    a[BETA][P] = aero.roll_beta * qs * b_ref / vehicle.mass.ixx;
+    a[V][Q] = mach / (vehicle.mass.iyy * v0) * aero.pitch_mach * qs * c_ref;
+    a[ALPHA][Q] = aero.pitch_alpha * qs * c_ref / vehicle.mass.iyy;
+    a[BETA][YAW_RATE] = aero.yaw_beta * qs * b_ref / vehicle.mass.izz;
 
-    a[ALPHA][V] = -g0 / (v0 * v0) * cos_g * cos_s - lift_mach_plus_lift / mv2;
-    a[ALPHA][GAMMA] = -g0 / v0 * sin_g * cos_s;
-    a[ALPHA][R] = -two * g0 / (r0 * v0) * cos_g * cos_s;
-    a[ALPHA][Q] = T::one();
+    a[V][ALPHA] = -g0 / (v0 * v0) * cos_g * cos_s - lift_mach_plus_lift / mv2;
+    a[GAMMA][ALPHA] = -g0 / v0 * sin_g * cos_s;
+    a[R][ALPHA] = -two * g0 / (r0 * v0) * cos_g * cos_s;
+    a[Q][ALPHA] = T::one();
     a[ALPHA][ALPHA] = -aero.lift_alpha * qs / mv;
-    a[ALPHA][SIGMA] = -g0 / v0 * cos_g * sin_s;
+    a[SIGMA][ALPHA] = -g0 / v0 * cos_g * sin_s;
 
-    a[BETA][V] = g0 / (v0 * v0) * cos_g * sin_s;
-    a[BETA][GAMMA] = g0 / v0 * sin_g * sin_s;
-    a[BETA][R] = two * g0 / (r0 * v0) * cos_g * sin_s;
-    a[BETA][P] = sin_a;
-    a[BETA][YAW_RATE] = -cos_a;
+    a[V][BETA] = g0 / (v0 * v0) * cos_g * sin_s;
+    a[GAMMA][BETA] = g0 / v0 * sin_g * sin_s;
+    a[R][BETA] = two * g0 / (r0 * v0) * cos_g * sin_s;
+    a[P][BETA] = sin_a;
+    a[YAW_RATE][BETA] = -cos_a;
     a[BETA][BETA] = -aero.side_beta * qs / mv;
-    a[BETA][SIGMA] = -g0 / v0 * cos_g * cos_s;
+    a[SIGMA][BETA] = -g0 / v0 * cos_g * cos_s;
 
-    a[SIGMA][V] = tan_g * sin_s / mv2 * lift_mach_plus_lift;
-    a[SIGMA][GAMMA] = lift_over_mv * sin_s;
-    a[SIGMA][P] = -cos_a;
-    a[SIGMA][YAW_RATE] = -sin_a;
-    a[SIGMA][ALPHA] = tan_g * sin_s / mv * aero.lift_alpha * qs;
-    a[SIGMA][BETA] =
+    a[V][SIGMA] = tan_g * sin_s / mv2 * lift_mach_plus_lift;
+    a[GAMMA][SIGMA] = lift_over_mv * sin_s;
+    a[P][SIGMA] = -cos_a;
+    a[YAW_RATE][SIGMA] = -sin_a;
+    a[ALPHA][SIGMA] = tan_g * sin_s / mv * aero.lift_alpha * qs;
+    a[BETA][SIGMA] =
         tan_g * cos_s / mv * aero.side_beta * qs - lift_over_mv + g0 / v0 * cos_g * cos_s;
     a[SIGMA][SIGMA] = tan_g * cos_s * lift_over_mv;
 
-    let mut b = [[T::zero(); 6]; 9];
+    let b = &mut out.b.data.0;
+    *b = [[T::zero(); 9]; 6];
     let (ixx, iyy, izz) = (vehicle.mass.ixx, vehicle.mass.iyy, vehicle.mass.izz);
-    b[P][control::AILERON] = aero.roll_aileron * qs * b_ref / ixx;
-    b[P][control::MOMENT_X] = T::one() / ixx;
-    b[Q][control::ELEVATOR] = aero.pitch_elevator * qs * c_ref / iyy;
-    b[Q][control::MOMENT_Y] = T::one() / iyy;
-    b[YAW_RATE][control::AILERON] = aero.yaw_aileron * qs * b_ref / izz;
-    b[YAW_RATE][control::RUDDER] = aero.yaw_rudder * qs * b_ref / izz;
-    b[YAW_RATE][control::MOMENT_Z] = T::one() / izz;
+    b[control::AILERON][P] = aero.roll_aileron * qs * b_ref / ixx;
+    b[control::MOMENT_X][P] = T::one() / ixx;
+    b[control::ELEVATOR][Q] = aero.pitch_elevator * qs * c_ref / iyy;
+    b[control::MOMENT_Y][Q] = T::one() / iyy;
+    b[control::AILERON][YAW_RATE] = aero.yaw_aileron * qs * b_ref / izz;
+    b[control::RUDDER][YAW_RATE] = aero.yaw_rudder * qs * b_ref / izz;
+    b[control::MOMENT_Z][YAW_RATE] = T::one() / izz;
 
     let c1 = g0 / v0 * cos_g * sin_s;
     let c2 = lift_over_mv * tan_g * sin_s;
@@ -612,20 +616,18 @@ pub fn linearise_into<T: Scalar>(
             q: q0,
             r: r0,
         } = reference_rates;
-        a[P][Q] += (iyy - izz) * r0 / ixx;
-        a[P][YAW_RATE] += (iyy - izz) * q0 / ixx;
-        a[Q][P] += (izz - ixx) * r0 / iyy;
-        a[Q][YAW_RATE] += (izz - ixx) * p0 / iyy;
-        a[YAW_RATE][P] += (ixx - iyy) * q0 / izz;
-        a[YAW_RATE][Q] += (ixx - iyy) * p0 / izz;
-        a[ALPHA][BETA] -= c2;
-        a[BETA][ALPHA] += c2;
-        a[SIGMA][ALPHA] += c1;
-        a[SIGMA][GAMMA] /= cos_g * cos_g;
+        a[Q][P] += (iyy - izz) * r0 / ixx;
+        a[YAW_RATE][P] += (iyy - izz) * q0 / ixx;
+        a[P][Q] += (izz - ixx) * r0 / iyy;
+        a[YAW_RATE][Q] += (izz - ixx) * p0 / iyy;
+        a[P][YAW_RATE] += (ixx - iyy) * q0 / izz;
+        a[Q][YAW_RATE] += (ixx - iyy) * p0 / izz;
+        a[BETA][ALPHA] -= c2;
+        a[ALPHA][BETA] += c2;
+        a[ALPHA][SIGMA] += c1;
+        a[GAMMA][SIGMA] /= cos_g * cos_g;
     }
 
-    out.a = rows_to_matrix(&a);
-    out.b = rows_to_matrix(&b);
     out.reference_rates = reference_rates;
     out.dynamic_pressure = qbar;
     out.mach = mach;
@@ -635,17 +637,6 @@ pub fn linearise_into<T: Scalar>(
     out.drag = drag;
     out.flight_path_rate = flight_path_rate;
     Ok(())
-}
-
-fn rows_to_matrix<T: Scalar, const R: usize, const C: usize>(
-    rows: &[[T; C]; R],
-) -> SMatrix<T, R, C> {
-    SMatrix::from_fn(|i, j| {
-        rows.get(i)
-            .and_then(|row| row.get(j))
-            .copied()
-            .unwrap_or_else(T::zero)
-    })
 }
 
 #[cfg(test)]

@@ -394,7 +394,6 @@ pub fn analyse_modes_into<T: Scalar>(
     velocity: T,
     modes: &mut ModeSet<T>,
 ) {
-    modes.clear();
     let largest = decomposition
         .values
         .iter()
@@ -403,31 +402,32 @@ pub fn analyse_modes_into<T: Scalar>(
     // A root this small relative to the spectrum is rounding noise of the
     // decomposition, whose backward error is a few EPS * |A|.
     let neutral_limit = largest * T::lit(NEUTRAL_RELATIVE).larger(T::lit(64.0) * T::EPS);
-    let blank_entry = ShapeEntry {
-        modulus: T::zero(),
-        phase: T::zero(),
-        dominance: T::zero(),
-    };
-    for &(index, _) in &by_decreasing_frequency(&decomposition.values) {
+    let order = by_decreasing_frequency(&decomposition.values);
+    // Modes left from an earlier call are overwritten field by field rather
+    // than built afresh (their shapes need no zeroing first).
+    modes.truncate(order.len());
+    let mut filled = 0;
+    for (slot, &(index, _)) in order.iter().enumerate() {
         let Some(&lambda) = decomposition.values.get(index) else {
-            continue;
+            break;
+        };
+        if slot == modes.len() && modes.push(blank_mode()).is_err() {
+            break;
+        }
+        let Some(mode) = modes.get_mut(slot) else {
+            break;
         };
         let characteristics = MotionCharacteristics::of(lambda);
         let neutral = characteristics.natural_frequency <= neutral_limit;
-        let pushed = modes.push(Mode {
-            label: ModeLabel::Spiral,
-            characteristics,
-            stable: !neutral && lambda.re < T::zero(),
-            rating: rate(&characteristics, neutral),
-            eigen_index: index,
-            shape: [blank_entry; state::COUNT],
-            coupling_ratio: T::zero(),
-        });
-        let Some(mode) = modes.last_mut().filter(|_| pushed.is_ok()) else {
-            break;
-        };
+        mode.label = ModeLabel::Spiral;
+        mode.characteristics = characteristics;
+        mode.stable = !neutral && lambda.re < T::zero();
+        mode.rating = rate(&characteristics, neutral);
+        mode.eigen_index = index;
         mode.coupling_ratio = fill_shape(decomposition, index, velocity, &mut mode.shape);
+        filled = slot + 1;
     }
+    modes.truncate(filled);
     name_longitudinal(modes);
     name_lateral(modes);
     for mode in modes.iter_mut() {
@@ -440,6 +440,24 @@ pub fn analyse_modes_into<T: Scalar>(
                 ModeLabel::Spiral
             };
         }
+    }
+}
+
+/// A mode with every number zero, to be overwritten.
+fn blank_mode<T: Scalar>() -> Mode<T> {
+    let zero = T::zero();
+    Mode {
+        label: ModeLabel::Spiral,
+        characteristics: MotionCharacteristics::of(czero()),
+        stable: false,
+        rating: HandlingRating::Neutral,
+        eigen_index: 0,
+        shape: [ShapeEntry {
+            modulus: zero,
+            phase: zero,
+            dominance: zero,
+        }; state::COUNT],
+        coupling_ratio: zero,
     }
 }
 

@@ -75,9 +75,10 @@ fn node<T: Scalar>(axis: &Axis<'_>, index: usize) -> Result<T, TableError> {
         .ok_or(TableError::Malformed("stencil index outside its axis"))
 }
 
-/// `1 / (x_{lo+1} - x_lo)`, rejecting cells that collapse in type `T`.
-fn inverse_width<T: Scalar>(axis: &Axis<'_>, lo: usize, id: AxisId) -> Result<T, TableError> {
-    let width = node::<T>(axis, lo + 1)? - node::<T>(axis, lo)?;
+/// `1 / (x_hi - x_lo)` for neighbouring axis values, rejecting cells that
+/// collapse in type `T`.
+fn inverse_width<T: Scalar>(x_lo: T, x_hi: T, id: AxisId) -> Result<T, TableError> {
+    let width = x_hi - x_lo;
     if width > T::zero() {
         Ok(T::one() / width)
     } else {
@@ -85,14 +86,18 @@ fn inverse_width<T: Scalar>(axis: &Axis<'_>, lo: usize, id: AxisId) -> Result<T,
     }
 }
 
+/// Linear stencil of the cell `lo..=lo + 1` whose axis values are `x_lo`
+/// and `x_hi`. (Callers pass the values they already converted: on an f32
+/// target every conversion of a stored f64 axis value is a software call.)
 fn cell_stencil<T: Scalar>(
-    axis: &Axis<'_>,
     lo: usize,
+    x_lo: T,
+    x_hi: T,
     x: T,
     id: AxisId,
 ) -> Result<Stencil<T>, TableError> {
-    let inv = inverse_width::<T>(axis, lo, id)?;
-    let t = (x - node::<T>(axis, lo)?) * inv;
+    let inv = inverse_width(x_lo, x_hi, id)?;
+    let t = (x - x_lo) * inv;
     Ok(Stencil::new(&[(lo, T::one() - t, -inv), (lo + 1, t, inv)]))
 }
 
@@ -103,18 +108,19 @@ fn node_stencil<T: Scalar>(
 ) -> Result<Stencil<T>, TableError> {
     let last = axis.len().saturating_sub(1);
     if at == 0 {
-        let inv = inverse_width::<T>(axis, 0, id)?;
+        let inv = inverse_width(node::<T>(axis, 0)?, node::<T>(axis, 1)?, id)?;
         Ok(Stencil::new(&[(0, T::one(), -inv), (1, T::zero(), inv)]))
     } else if at >= last {
-        let inv = inverse_width::<T>(axis, last - 1, id)?;
+        let inv = inverse_width(node::<T>(axis, last - 1)?, node::<T>(axis, last)?, id)?;
         Ok(Stencil::new(&[
             (last - 1, T::zero(), -inv),
             (last, T::one(), inv),
         ]))
     } else {
         let half = T::lit(0.5);
-        let left = inverse_width::<T>(axis, at - 1, id)? * half;
-        let right = inverse_width::<T>(axis, at, id)? * half;
+        let x_at = node::<T>(axis, at)?;
+        let left = inverse_width(node::<T>(axis, at - 1)?, x_at, id)? * half;
+        let right = inverse_width(x_at, node::<T>(axis, at + 1)?, id)? * half;
         Ok(Stencil::new(&[
             (at - 1, T::zero(), -left),
             (at, T::one(), left - right),
@@ -139,8 +145,10 @@ pub(crate) fn place<T: Scalar>(
         return Err(TableError::AxisTooShort { axis: id, points });
     }
     let last = points - 1;
-    let below = x < node::<T>(axis, 0)?;
-    let above = x > node::<T>(axis, last)?;
+    let first_value = node::<T>(axis, 0)?;
+    let last_value = node::<T>(axis, last)?;
+    let below = x < first_value;
+    let above = x > last_value;
     if below || above {
         *stencil = match policy {
             DomainPolicy::Error => {
@@ -152,31 +160,38 @@ pub(crate) fn place<T: Scalar>(
                 })
             }
             DomainPolicy::ClampAndFlag => node_stencil(axis, if below { 0 } else { last }, id)?,
+            DomainPolicy::ExtrapolateAndFlag if below => {
+                cell_stencil(0, first_value, node::<T>(axis, 1)?, x, id)?
+            }
             DomainPolicy::ExtrapolateAndFlag => {
-                cell_stencil(axis, if below { 0 } else { last - 1 }, x, id)?
+                cell_stencil(last - 1, node::<T>(axis, last - 1)?, last_value, x, id)?
             }
         };
         return Ok(true);
     }
-    if x == node::<T>(axis, last)? {
+    if x == last_value {
         *stencil = node_stencil(axis, last, id)?;
         return Ok(false);
     }
     // Bisection keeping x_lo <= x < x_hi; it halves the bracket each step,
     // so it ends after at most log2(MAX_AXIS_POINTS) iterations.
     let (mut lo, mut hi) = (0, last);
+    let (mut lo_value, mut hi_value) = (first_value, last_value);
     while hi - lo > 1 {
         let mid = lo + (hi - lo) / 2;
-        if node::<T>(axis, mid)? <= x {
+        let mid_value = node::<T>(axis, mid)?;
+        if mid_value <= x {
             lo = mid;
+            lo_value = mid_value;
         } else {
             hi = mid;
+            hi_value = mid_value;
         }
     }
-    *stencil = if x == node::<T>(axis, lo)? {
+    *stencil = if x == lo_value {
         node_stencil(axis, lo, id)?
     } else {
-        cell_stencil(axis, lo, x, id)?
+        cell_stencil(lo, lo_value, hi_value, x, id)?
     };
     Ok(false)
 }
