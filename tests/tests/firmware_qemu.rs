@@ -727,7 +727,7 @@ fn firmware_f64_matches_host() {
 /// instructions per point against 84 000, so this check is ignored. Run it
 /// with `cargo test --release -p integration-tests --test firmware_qemu -- --ignored`.
 #[test]
-#[ignore = "f32 analysis ~95 000 instructions/point vs the 84 000 budget: see docs/firmware.md"]
+#[ignore = "f32 analysis up to 84 680 instructions/point (Mach 1.3) vs the 84 000 budget: see docs/firmware.md"]
 fn firmware_f32_cost_within_budget() {
     let Some((report, _)) = run_and_report(Precision::F32) else {
         return;
