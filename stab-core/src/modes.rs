@@ -387,8 +387,9 @@ pub fn analyse_modes<T: Scalar>(
     modes
 }
 
-/// [`analyse_modes`] writing into `modes` (cleared first), so that each
-/// mode is built in its place instead of being moved there.
+/// [`analyse_modes`] writing into `modes`: each mode is built in its slot
+/// (modes left from an earlier call are overwritten, surplus ones dropped)
+/// instead of being moved there.
 pub fn analyse_modes_into<T: Scalar>(
     decomposition: &EigenDecomposition<T, { state::COUNT }>,
     velocity: T,
@@ -448,7 +449,15 @@ fn blank_mode<T: Scalar>() -> Mode<T> {
     let zero = T::zero();
     Mode {
         label: ModeLabel::Spiral,
-        characteristics: MotionCharacteristics::of(czero()),
+        characteristics: MotionCharacteristics {
+            re: zero,
+            im: zero,
+            period: None,
+            half_amplitude_time: zero,
+            damping_ratio: zero,
+            natural_frequency: zero,
+            time_constant: zero,
+        },
         stable: false,
         rating: HandlingRating::Neutral,
         eigen_index: 0,
