@@ -722,12 +722,12 @@ fn firmware_f64_matches_host() {
 }
 
 /// The per-point cost budget of issue 7 for the f32 build (flash, stack and
-/// heap are checked by [`firmware_f32_matches_host`]). Also prints the cost
-/// per pipeline step. NOT MET (see docs/firmware.md): about 115 000
-/// instructions per point against 84 000, so this check is ignored. Run it
-/// with `cargo test --release -p integration-tests --test firmware_qemu -- --ignored`.
+/// heap are checked by [`firmware_f32_matches_host`]): 0.5 ms at 168 MHz,
+/// taken as 84 000 instructions counted by QEMU `-icount` (a Cortex-M4
+/// retires at most one instruction per cycle, so the true cycle count is
+/// at least this; see docs/firmware.md). Also prints the cost per pipeline
+/// step.
 #[test]
-#[ignore = "f32 analysis up to 84 680 instructions/point (Mach 1.3) vs the 84 000 budget: see docs/firmware.md"]
 fn firmware_f32_cost_within_budget() {
     let Some((report, _)) = run_and_report(Precision::F32) else {
         return;

@@ -198,13 +198,17 @@ fn scale<T: Scalar, const N: usize>(a: &mut SMatrix<T, N, N>, ilo: usize, ihi: u
             set(&mut scale, i, si * f);
             changed = true;
             let g = T::one() / f;
-            let storage = a.as_mut_slice();
-            storage
+            // Through the column arrays: a strided walk over the flat slice
+            // costs several times the multiplications on a Cortex-M4.
+            let columns = &mut a.data.0;
+            for x in columns
                 .iter_mut()
-                .skip(i + ilo * N)
-                .step_by(N)
-                .for_each(|x| *x *= g);
-            if let Some(col) = storage.get_mut(i * N..=i * N + ihi) {
+                .skip(ilo)
+                .filter_map(|col| col.get_mut(i))
+            {
+                *x *= g;
+            }
+            if let Some(col) = columns.get_mut(i).and_then(|col| col.get_mut(..=ihi)) {
                 col.iter_mut().for_each(|x| *x *= f);
             }
         }
@@ -234,9 +238,15 @@ fn norms_and_largest<T: Scalar, const N: usize>(
     ihi: usize,
     sfmin2: T,
 ) -> (T, T, T, T) {
-    // Column i is contiguous; row i is every N-th element from i.
+    // Column i is one of the column arrays; row i takes entry i of each.
     let col = column(a, i).get(..=ihi).unwrap_or(&[]);
-    let row = || a.as_slice().iter().skip(i + ilo * N).step_by(N).copied();
+    let row = || {
+        a.data
+            .0
+            .iter()
+            .skip(ilo)
+            .map(move |col| col.get(i).copied().unwrap_or_else(T::zero))
+    };
     let window = ihi + 1 - ilo;
     if ilo == 0 && window == N {
         let c = plain_norm2(col.iter().copied(), N);
