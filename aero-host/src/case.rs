@@ -239,8 +239,20 @@ pub fn solve_case_file(
         }
     };
     let euler_started = Instant::now();
-    let solution = euler::solve(&mesh, &freestream, &settings, &mut on_iteration)
-        .map_err(|e| format!("euler: {e}"))?;
+    let solution = match euler::solve(&mesh, &freestream, &settings, &mut on_iteration) {
+        Ok(solution) => solution,
+        Err(euler::EulerError::NotConverged {
+            iterations,
+            drop_orders,
+            solution,
+        }) => {
+            return Err(format!(
+                "euler: not converged after {iterations} iterations (residual drop {drop_orders:.2} orders); {}",
+                keep_unconverged(&mesh, &solution, &out)
+            ))
+        }
+        Err(e) => return Err(format!("euler: {e}")),
+    };
     let euler_seconds = euler_started.elapsed().as_secs_f64();
     let io = |e: &dyn std::fmt::Display| e.to_string();
     euler::output::write_history_csv(&solution.history, &out.join("history.csv"))
@@ -328,4 +340,28 @@ pub fn solve_case_file(
         forces,
         directory: out,
     })
+}
+
+/// Writes an unconverged run's history and flow field into `out` for
+/// diagnosis; says what was written.
+fn keep_unconverged(
+    mesh: &crate::mesh::VolumeMesh,
+    solution: &euler::FlowSolution,
+    out: &Path,
+) -> String {
+    let written = [
+        euler::output::write_history_csv(&solution.history, &out.join("history.csv"))
+            .map_err(|e| e.to_string()),
+        euler::output::write_history_png(&solution.history, &out.join("history.png"))
+            .map_err(|e| e.to_string()),
+        euler::output::write_volume_vtu(mesh, solution, &out.join("volume.vtu"))
+            .map_err(|e| e.to_string()),
+    ];
+    match written.into_iter().find_map(Result::err) {
+        None => format!(
+            "its history and last flow field are in {} (history.csv, history.png, volume.vtu)",
+            out.display()
+        ),
+        Some(e) => format!("writing its history and flow field failed: {e}"),
+    }
 }

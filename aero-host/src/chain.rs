@@ -121,10 +121,13 @@ impl ChainRunner {
     /// its coefficients still moving is repeated with twice the iterations
     /// and half the maximum CFL; a run whose coefficients stopped moving
     /// within [`UNCONVERGED_SPREAD_LIMIT`] is accepted and its spread returned.
+    /// The history of each rejected attempt is kept in `work_dir` as
+    /// `history-attempt-N.csv`, so a failed case can be diagnosed.
     fn solve_euler(
         &self,
         mesh: &crate::mesh::VolumeMesh,
         freestream: &Freestream,
+        work_dir: &Path,
         on_iteration: &mut dyn FnMut(&euler::IterationReport),
     ) -> Result<(euler::FlowSolution, Option<f64>), String> {
         let mut settings = self.euler;
@@ -141,8 +144,13 @@ impl ChainRunner {
                     if spread <= UNCONVERGED_SPREAD_LIMIT {
                         return Ok((*solution, Some(spread)));
                     }
+                    let history = work_dir.join(format!("history-attempt-{}.csv", attempt + 1));
+                    let kept = match euler::output::write_history_csv(&solution.history, &history) {
+                        Ok(()) => format!("history in {}", history.display()),
+                        Err(e) => format!("history not written: {e}"),
+                    };
                     last = format!(
-                        "euler: not converged after {iterations} iterations (attempt {}, residual drop {drop_orders:.2} orders, C_L/C_D/C_m spread {spread:.1e} over the last {UNCONVERGED_WINDOW})",
+                        "euler: not converged after {iterations} iterations (attempt {}, residual drop {drop_orders:.2} orders, C_L/C_D/C_m spread {spread:.1e} over the last {UNCONVERGED_WINDOW}; {kept})",
                         attempt + 1
                     );
                     settings.convergence.max_iterations *= 2;
@@ -332,7 +340,7 @@ impl CaseRunner for ChainRunner {
             }
         };
         let (solution, unconverged_spread) =
-            self.solve_euler(&mesh, &freestream, &mut on_iteration)?;
+            self.solve_euler(&mesh, &freestream, work_dir, &mut on_iteration)?;
         let _ = euler::output::write_history_csv(&solution.history, &work_dir.join("history.csv"));
         let pressure = record(&solution.forces.total.coefficients, case.symmetry);
         let parts = solution

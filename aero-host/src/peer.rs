@@ -255,16 +255,24 @@ mod tests {
 
     #[test]
     fn process_cpu_time_grows_with_work() {
+        // Reference: busy work on one thread is CPU time. Spin until 0.1 s of
+        // it is counted, giving up after 30 s of wall time (a loaded machine
+        // slows the spinning down but cannot stop the clock counting it).
         let before = process_cpu_seconds().unwrap();
         let mut x = 0.0f64;
         let start = std::time::Instant::now();
-        while start.elapsed().as_secs_f64() < 0.3 {
-            x = (x + 1.0).sqrt();
+        let mut counted = 0.0;
+        while counted < 0.1 && start.elapsed().as_secs_f64() < 30.0 {
+            for _ in 0..100_000 {
+                x = (x + 1.0).sqrt();
+            }
+            counted = process_cpu_seconds().unwrap() - before;
         }
         assert!(x > 0.0);
-        // Reference: 0.3 s of busy wall time on one thread; at least a third
-        // of it must be CPU time even on a loaded machine.
-        assert!(process_cpu_seconds().unwrap() - before >= 0.1);
+        assert!(
+            counted >= 0.1,
+            "{counted} s of CPU time counted in 30 s of spinning"
+        );
     }
 
     #[test]

@@ -132,3 +132,43 @@ fn first_order_only_run_converges() {
     let solution = run(&small_cone(), &freestream(2.0), &settings);
     assert!(solution.history.reports.iter().all(|r| !r.second_order));
 }
+
+/// The limiter is frozen by iteration count when asked: `n` iterations after
+/// second order comes on, whatever the residual did, and not before.
+/// Reference: the definition of `freeze_limiter_after_iterations`.
+#[test]
+fn limiter_freezes_after_the_requested_second_order_iterations() {
+    let mut settings = EulerSettings {
+        first_order_iterations: 10,
+        first_order_drop_orders: 99.0,
+        freeze_limiter_drop_orders: None,
+        freeze_limiter_after_iterations: Some(7),
+        ..EulerSettings::default()
+    };
+    settings.convergence.max_iterations = 30;
+    let result = euler::solve(&small_cone(), &freestream(2.0), &settings, &mut |_| {});
+    let history = match result {
+        Ok(solution) => solution.history,
+        Err(EulerError::NotConverged { solution, .. }) => solution.history,
+        Err(other) => panic!("unexpected error {other}"),
+    };
+    let event = |text: &str| {
+        history
+            .events
+            .iter()
+            .find(|e| e.contains(text))
+            .cloned()
+            .unwrap_or_default()
+    };
+    assert!(
+        event("second order on").starts_with("iteration 11:"),
+        "{:?}",
+        history.events
+    );
+    assert_eq!(
+        event("limiter frozen"),
+        "iteration 18: limiter frozen (iteration count)",
+        "{:?}",
+        history.events
+    );
+}

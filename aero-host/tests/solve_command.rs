@@ -96,5 +96,21 @@ fn horus_case_writes_consistent_forces() {
         err.contains("wall_temprature") || err.contains("boundary_layer"),
         "{err}"
     );
+
+    // An unconverged run fails, and keeps its history and last flow field
+    // for diagnosis.
+    let path = case_file(&dir, "");
+    let text = std::fs::read_to_string(&path).unwrap();
+    std::fs::write(
+        &path,
+        text.replace("max_iterations = 1000", "max_iterations = 5"),
+    )
+    .unwrap();
+    let err = solve_case_file(&path, true, &mut |_| {}).unwrap_err();
+    assert!(err.contains("not converged after 5 iterations"), "{err}");
+    assert!(err.contains("history.csv"), "{err}");
+    let history = std::fs::read_to_string(dir.join("out").join("history.csv")).unwrap();
+    assert_eq!(history.lines().count(), 6, "header and 5 iterations");
+    assert!(dir.join("out").join("volume.vtu").metadata().unwrap().len() > 0);
     let _ = std::fs::remove_dir_all(&dir);
 }

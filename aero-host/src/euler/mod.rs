@@ -81,6 +81,13 @@ pub struct EulerSettings {
     /// Freeze the limiter once the residual dropped by this many orders
     /// (None: never), which removes limiter ringing from deep convergence.
     pub freeze_limiter_drop_orders: Option<f64>,
+    /// Also freeze the limiter after this many second-order iterations
+    /// (None: never). Limiter chatter can hold a run in a limit cycle short
+    /// of the drop above; freezing removes that source of the cycle.
+    /// (Left out of the serialized settings while unset, so sweep cache
+    /// keys of runs that do not use it stay as they were.)
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub freeze_limiter_after_iterations: Option<usize>,
     /// Pseudo-time scheme.
     pub time: TimeIntegration,
     /// CFL schedule.
@@ -104,6 +111,7 @@ impl Default for EulerSettings {
             first_order_iterations: 100,
             first_order_drop_orders: 2.0,
             freeze_limiter_drop_orders: Some(3.0),
+            freeze_limiter_after_iterations: None,
             time: TimeIntegration::default(),
             cfl: CflSettings::default(),
             max_relative_change: 0.2,
@@ -201,4 +209,32 @@ pub enum EulerError {
     /// Force integration failed.
     #[error("force integration: {0}")]
     Forces(#[from] crate::forces::ForceError),
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Sweep cache keys hash the serialized settings: an option added later
+    /// must not appear there while unset, or every cached case of an earlier
+    /// run would be recomputed. Set, it must appear (and change the key).
+    #[test]
+    fn unset_iteration_freeze_is_not_serialized() {
+        let default = serde_json::to_string(&EulerSettings::default()).unwrap();
+        assert!(
+            !default.contains("freeze_limiter_after_iterations"),
+            "{default}"
+        );
+        let set = EulerSettings {
+            freeze_limiter_after_iterations: Some(200),
+            ..EulerSettings::default()
+        };
+        let text = serde_json::to_string(&set).unwrap();
+        assert!(
+            text.contains("\"freeze_limiter_after_iterations\":200"),
+            "{text}"
+        );
+        let back: EulerSettings = serde_json::from_str(&default).unwrap();
+        assert_eq!(back, EulerSettings::default());
+    }
 }

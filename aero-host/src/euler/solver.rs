@@ -299,6 +299,7 @@ fn run(
     let mut history = ConvergenceHistory::default();
     let mut cfl = settings.cfl.initial;
     let mut second_order = false;
+    let mut second_order_since = 0;
     let mut limiter_frozen = false;
     let mut drop = 0.0;
     for iteration in 1..=settings.convergence.max_iterations {
@@ -308,18 +309,28 @@ fn run(
                 || drop >= settings.first_order_drop_orders)
         {
             second_order = true;
+            second_order_since = iteration;
             history
                 .events
                 .push(format!("iteration {iteration}: second order on"));
         }
         if second_order && !limiter_frozen {
-            if let Some(orders) = settings.freeze_limiter_drop_orders {
-                if drop >= orders {
-                    limiter_frozen = true;
-                    history
-                        .events
-                        .push(format!("iteration {iteration}: limiter frozen"));
-                }
+            let dropped = settings
+                .freeze_limiter_drop_orders
+                .is_some_and(|orders| drop >= orders);
+            let waited = settings
+                .freeze_limiter_after_iterations
+                .is_some_and(|n| iteration - second_order_since >= n);
+            if dropped || waited {
+                limiter_frozen = true;
+                let why = if dropped {
+                    "residual drop"
+                } else {
+                    "iteration count"
+                };
+                history
+                    .events
+                    .push(format!("iteration {iteration}: limiter frozen ({why})"));
             }
         }
         let accuracy = match (second_order, limiter_frozen) {
