@@ -271,6 +271,7 @@ pub fn solve_case_file(
         "mesh": { "nodes": mesh.nodes.len(), "tetrahedra": mesh.tetrahedra.len() },
         "iterations": solution.history.reports.len(),
         "converged_by": format!("{:?}", solution.converged_by),
+        "solver_events": solution.history.events,
         "pressure": pressure_doc,
         "wall_seconds": { "mesh": mesh_seconds, "euler": euler_seconds },
     });

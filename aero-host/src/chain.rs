@@ -118,8 +118,11 @@ impl ChainRunner {
     }
 
     /// Euler solve with one retry: a run that hits the iteration limit with
-    /// its coefficients still moving is repeated with twice the iterations
-    /// and half the maximum CFL; a run whose coefficients stopped moving
+    /// its coefficients still moving is repeated with twice the iterations,
+    /// half the maximum CFL, and nodes hotter than [`RETRY_TEMPERATURE_BOUND`]
+    /// times the stagnation temperature held at first order (the retry is
+    /// for the cases the plan's settings cannot converge, so settings that
+    /// converge keep their cache keys); a run whose coefficients stopped moving
     /// within [`UNCONVERGED_SPREAD_LIMIT`] is accepted and its spread returned.
     /// The history of each rejected attempt is kept in `work_dir` as
     /// `history-attempt-N.csv`, so a failed case can be diagnosed.
@@ -134,7 +137,12 @@ impl ChainRunner {
         let mut last = String::new();
         for attempt in 0..2 {
             match euler::solve(mesh, freestream, &settings, on_iteration) {
-                Ok(solution) => return Ok((solution, None)),
+                Ok(mut solution) => {
+                    if attempt > 0 {
+                        solution.history.events.insert(0, format!("retry: {last}"));
+                    }
+                    return Ok((solution, None));
+                }
                 Err(euler::EulerError::NotConverged {
                     iterations,
                     drop_orders,
@@ -142,7 +150,11 @@ impl ChainRunner {
                 }) => {
                     let spread = coefficient_spread(&solution.history, UNCONVERGED_WINDOW);
                     if spread <= UNCONVERGED_SPREAD_LIMIT {
-                        return Ok((*solution, Some(spread)));
+                        let mut solution = *solution;
+                        if attempt > 0 {
+                            solution.history.events.insert(0, format!("retry: {last}"));
+                        }
+                        return Ok((solution, Some(spread)));
                     }
                     let history = work_dir.join(format!("history-attempt-{}.csv", attempt + 1));
                     let kept = match euler::output::write_history_csv(&solution.history, &history) {
@@ -153,8 +165,7 @@ impl ChainRunner {
                         "euler: not converged after {iterations} iterations (attempt {}, residual drop {drop_orders:.2} orders, C_L/C_D/C_m spread {spread:.1e} over the last {UNCONVERGED_WINDOW}; {kept})",
                         attempt + 1
                     );
-                    settings.convergence.max_iterations *= 2;
-                    settings.cfl.max *= 0.5;
+                    settings = retry_settings(&settings);
                 }
                 Err(e) => return Err(format!("euler: {e}")),
             }
@@ -208,6 +219,27 @@ fn rescale(flow: &SurfaceFlow, pressure: f64, temperature: f64) -> SurfaceFlow {
     out.freestream.velocity = f.velocity.map(|c| c * speed_ratio);
     out
 }
+
+/// The settings of the retry: twice the iterations, half the maximum CFL,
+/// and hot nodes held at first order (a bound the plan set is kept).
+fn retry_settings(first: &EulerSettings) -> EulerSettings {
+    let mut settings = *first;
+    settings.convergence.max_iterations *= 2;
+    settings.cfl.max *= 0.5;
+    settings
+        .first_order_above_stagnation_temperature
+        .get_or_insert(RETRY_TEMPERATURE_BOUND);
+    settings
+}
+
+/// Temperature bound of the retry, as a multiple of the free stream's
+/// stagnation temperature (see
+/// [`EulerSettings::first_order_above_stagnation_temperature`]). Measured on
+/// the medium-mesh Mach 1.95, alpha 5 deg case, whose plan settings end in
+/// a limit cycle and, at half the CFL, in a runaway from a near-vacuum
+/// pocket behind the winglet base (nodes at 10^6 K): with this bound it
+/// converges in 196 iterations.
+pub const RETRY_TEMPERATURE_BOUND: f64 = 1.5;
 
 /// Iterations over which a stalled (iteration-limited) run's coefficients
 /// are judged.
@@ -404,7 +436,37 @@ impl CaseRunner for ChainRunner {
                 wall_seconds: 0.0,
                 friction_nonfinite_triangles: nonfinite_nominal,
                 unconverged_coefficient_spread: unconverged_spread,
+                solver_events: solution.history.events.clone(),
             },
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Reference: the retry policy documented on `solve_euler`.
+    #[test]
+    fn retry_doubles_iterations_halves_cfl_and_holds_hot_nodes() {
+        let first = EulerSettings::default();
+        let retry = retry_settings(&first);
+        assert_eq!(
+            retry.convergence.max_iterations,
+            2 * first.convergence.max_iterations
+        );
+        assert_eq!(retry.cfl.max, 0.5 * first.cfl.max);
+        assert_eq!(
+            retry.first_order_above_stagnation_temperature,
+            Some(RETRY_TEMPERATURE_BOUND)
+        );
+        let planned = EulerSettings {
+            first_order_above_stagnation_temperature: Some(3.0),
+            ..first
+        };
+        assert_eq!(
+            retry_settings(&planned).first_order_above_stagnation_temperature,
+            Some(3.0)
+        );
     }
 }

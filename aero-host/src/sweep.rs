@@ -119,6 +119,10 @@ pub struct CaseStats {
     /// C_L/C_D/C_m spread over its last iterations (see `chain`).
     #[serde(default)]
     pub unconverged_coefficient_spread: Option<f64>,
+    /// The Euler solver's event log: phase switches, CFL back-offs, nodes
+    /// held at first order, and the reason for a retry.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub solver_events: Vec<String>,
 }
 
 /// Everything a case produces.

@@ -88,6 +88,17 @@ pub struct EulerSettings {
     /// keys of runs that do not use it stay as they were.)
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub freeze_limiter_after_iterations: Option<usize>,
+    /// Once a node's static temperature exceeds this multiple of the free
+    /// stream's stagnation temperature, it and its edge neighbours are
+    /// reconstructed at first order for the rest of the run (None: never).
+    /// A steady adiabatic Euler flow keeps its total enthalpy, so no node
+    /// of the converged solution is hotter than the stagnation temperature;
+    /// a node far above it is a numerical near-vacuum pocket (seen in the
+    /// base flow behind sharp trailing edges on medium meshes), which
+    /// second-order reconstruction can feed until the run diverges.
+    /// (Unset: not serialized, as above.)
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub first_order_above_stagnation_temperature: Option<f64>,
     /// Pseudo-time scheme.
     pub time: TimeIntegration,
     /// CFL schedule.
@@ -112,6 +123,7 @@ impl Default for EulerSettings {
             first_order_drop_orders: 2.0,
             freeze_limiter_drop_orders: Some(3.0),
             freeze_limiter_after_iterations: None,
+            first_order_above_stagnation_temperature: None,
             time: TimeIntegration::default(),
             cfl: CflSettings::default(),
             max_relative_change: 0.2,
@@ -221,10 +233,12 @@ mod tests {
     #[test]
     fn unset_iteration_freeze_is_not_serialized() {
         let default = serde_json::to_string(&EulerSettings::default()).unwrap();
-        assert!(
-            !default.contains("freeze_limiter_after_iterations"),
-            "{default}"
-        );
+        for option in [
+            "freeze_limiter_after_iterations",
+            "first_order_above_stagnation_temperature",
+        ] {
+            assert!(!default.contains(option), "{default}");
+        }
         let set = EulerSettings {
             freeze_limiter_after_iterations: Some(200),
             ..EulerSettings::default()

@@ -48,12 +48,12 @@ pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<(), OutputError> {
 /// Convergence history as CSV.
 pub fn history_csv(history: &ConvergenceHistory) -> String {
     let mut s = String::from(
-        "iteration,cfl,res_rho,res_mom_x,res_mom_y,res_mom_z,res_energy,drop_orders,cl,cd,cs,cm,second_order,elapsed_s\n",
+        "iteration,cfl,res_rho,res_mom_x,res_mom_y,res_mom_z,res_energy,drop_orders,cl,cd,cs,cm,second_order,elapsed_s,worst_node\n",
     );
     for r in &history.reports {
         let c = &r.coefficients;
         s.push_str(&format!(
-            "{},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.4},{:.8e},{:.8e},{:.8e},{:.8e},{},{:.3}\n",
+            "{},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.4},{:.8e},{:.8e},{:.8e},{:.8e},{},{:.3},{}\n",
             r.iteration,
             r.cfl,
             r.residual_rms[0],
@@ -67,7 +67,8 @@ pub fn history_csv(history: &ConvergenceHistory) -> String {
             c.c_s,
             c.c_m,
             u8::from(r.second_order),
-            r.elapsed_seconds
+            r.elapsed_seconds,
+            r.worst_node
         ));
     }
     s

@@ -31,6 +31,8 @@ pub struct Discretisation<'a> {
     least_squares: LeastSquares,
     gradient: Vec<Gradient>,
     limiter_value: Vec<[f64; 5]>,
+    /// Nodes held at first order (see [`Discretisation::hold_first_order`]).
+    first_order_nodes: Vec<u32>,
     edge_flux: Vec<[f64; 5]>,
     /// Spectral radius times area per edge, from the node states.
     pub edge_spectral: Vec<f64>,
@@ -71,10 +73,31 @@ impl<'a> Discretisation<'a> {
             least_squares: LeastSquares::new(dual),
             gradient: vec![[[0.0; 3]; 5]; n],
             limiter_value: vec![[1.0; 5]; n],
+            first_order_nodes: Vec::new(),
             edge_flux: vec![[0.0; 5]; dual.edges.len()],
             edge_spectral: vec![0.0; dual.edges.len()],
             boundary_flux: vec![[0.0; 5]; dual.boundary.len()],
             boundary_spectral: vec![0.0; dual.boundary.len()],
+        }
+    }
+
+    /// Reconstructs `nodes` at first order from now on (a zero limiter),
+    /// in second-order and frozen-limiter evaluations alike.
+    pub fn hold_first_order(&mut self, nodes: &[u32]) {
+        self.first_order_nodes.extend_from_slice(nodes);
+        self.zero_held_limiters();
+    }
+
+    /// Nodes held at first order so far.
+    pub fn first_order_nodes(&self) -> &[u32] {
+        &self.first_order_nodes
+    }
+
+    fn zero_held_limiters(&mut self) {
+        for &node in &self.first_order_nodes {
+            if let Some(phi) = self.limiter_value.get_mut(node as usize) {
+                *phi = [0.0; 5];
+            }
         }
     }
 
@@ -100,6 +123,7 @@ impl<'a> Discretisation<'a> {
                     &mut self.limiter_value,
                 );
             }
+            self.zero_held_limiters();
         }
         let gas = self.gas;
         let scheme = self.scheme;
@@ -222,5 +246,52 @@ mod tests {
             let worst = res.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
             assert!(worst < 1e-13, "{scheme:?}: {worst}");
         }
+    }
+
+    /// A held node keeps a zero limiter through fresh second-order
+    /// evaluations (which recompute every limiter), and only it.
+    /// Reference: the definition of `hold_first_order`.
+    #[test]
+    fn held_nodes_stay_first_order() {
+        let mesh = ConeSector {
+            half_angle: 10f64.to_radians(),
+            outer_angle: 35f64.to_radians(),
+            length: 1.0,
+            n_radial: 6,
+            n_polar: 4,
+            n_azimuth: 4,
+        }
+        .mesh()
+        .unwrap();
+        let dual = DualMesh::new(&mesh).unwrap();
+        let free = [1.0, 1.2, 0.3, -0.2, 1.0 / 1.4];
+        let mut disc = Discretisation::new(
+            &dual,
+            Gas { gamma: 1.4 },
+            FluxScheme::AusmPlusUp,
+            Limiter::default(),
+            free,
+            1.2,
+        );
+        // A smooth non-uniform field, so the limiters are not all trivially 1.
+        let prim: Vec<Primitive> = dual
+            .nodes
+            .iter()
+            .map(|x| [1.0 + 0.1 * x[0], 1.2, 0.3, -0.2, (1.0 + 0.05 * x[2]) / 1.4])
+            .collect();
+        let mut res = vec![[0.0; 5]; prim.len()];
+        let mut spec = vec![0.0; prim.len()];
+        disc.hold_first_order(&[3, 7]);
+        disc.evaluate(&prim, Accuracy::SecondOrder, &mut res, &mut spec);
+        assert_eq!(disc.limiter_value[3], [0.0; 5]);
+        assert_eq!(disc.limiter_value[7], [0.0; 5]);
+        let others_limited = disc
+            .limiter_value
+            .iter()
+            .enumerate()
+            .filter(|&(i, _)| i != 3 && i != 7)
+            .any(|(_, phi)| phi.iter().any(|&v| v > 0.0));
+        assert!(others_limited);
+        assert_eq!(disc.first_order_nodes(), &[3, 7]);
     }
 }

@@ -147,6 +147,15 @@ fn validate(freestream: &Freestream, settings: &EulerSettings) -> Result<(), Eul
         });
     }
     positive("max_relative_change", settings.max_relative_change)?;
+    if let Some(ratio) = settings.first_order_above_stagnation_temperature {
+        if !(ratio > 1.0 && ratio.is_finite()) {
+            return Err(EulerError::InvalidSetting {
+                field: "first_order_above_stagnation_temperature",
+                value: ratio,
+                reason: "must be > 1 (a multiple of the stagnation temperature)",
+            });
+        }
+    }
     if let Some(dissipation_factor) = settings.time.dissipation_factor() {
         if !(dissipation_factor >= 1.0 && dissipation_factor.is_finite()) {
             return Err(EulerError::InvalidSetting {
@@ -252,6 +261,77 @@ fn primitives(gas: &Gas, cons: &[Conserved], prim: &mut [Primitive]) {
 }
 
 /// First node whose state is not physical, with a description.
+/// `p / rho` at the free stream's stagnation state (proportional to the
+/// stagnation temperature, in the solver's non-dimensional units).
+fn stagnation_temperature_measure(gas: &Gas, free: &Primitive) -> f64 {
+    gas.total_enthalpy(free) * (gas.gamma - 1.0) / gas.gamma
+}
+
+/// Holds every node with `p / rho > bound`, and its edge neighbours, at
+/// first order; logs the new ones.
+fn hold_hot_nodes(
+    disc: &mut Discretisation<'_>,
+    dual: &DualMesh,
+    prim: &[Primitive],
+    bound: f64,
+    iteration: usize,
+    history: &mut ConvergenceHistory,
+) {
+    let hot = |w: &Primitive| w[4] / w[0] > bound;
+    if !prim.par_iter().any(hot) {
+        return;
+    }
+    let mut held = vec![false; prim.len()];
+    for &node in disc.first_order_nodes() {
+        held[node as usize] = true;
+    }
+    let mut new = Vec::new();
+    let mut hottest = (0usize, 0.0f64);
+    for (i, w) in prim.iter().enumerate() {
+        if hot(w) {
+            let ratio = w[4] / w[0] / bound;
+            if ratio > hottest.1 {
+                hottest = (i, ratio);
+            }
+            if !held[i] {
+                held[i] = true;
+                new.push(i as u32);
+            }
+        }
+    }
+    let seeds = new.len();
+    if seeds == 0 {
+        return;
+    }
+    let seeded: Vec<bool> = {
+        let mut s = vec![false; prim.len()];
+        for &node in &new {
+            s[node as usize] = true;
+        }
+        s
+    };
+    for &[a, b] in &dual.edges {
+        let (a, b) = (a as usize, b as usize);
+        for (from, to) in [(a, b), (b, a)] {
+            if seeded[from] && !held[to] {
+                held[to] = true;
+                new.push(to as u32);
+            }
+        }
+    }
+    let x = dual.nodes[hottest.0];
+    history.events.push(format!(
+        "iteration {iteration}: {seeds} nodes above the temperature bound held at first order with {} neighbours (hottest node {} at ({:.3}, {:.3}, {:.3}) m, {:.1} x the bound)",
+        new.len() - seeds,
+        hottest.0,
+        x[0],
+        x[1],
+        x[2],
+        hottest.1
+    ));
+    disc.hold_first_order(&new);
+}
+
 fn find_unphysical(prim: &[Primitive]) -> Option<String> {
     let bad = prim.par_iter().position_first(|w| !Gas::is_physical(w))?;
     let w = prim[bad];
@@ -437,6 +517,10 @@ fn run(
             primitives(&gas, &cons, &mut prim);
             continue;
         }
+        if let Some(ratio) = settings.first_order_above_stagnation_temperature {
+            let bound = ratio * stagnation_temperature_measure(&gas, &free);
+            hold_hot_nodes(&mut disc, &dual, &prim, bound, iteration, &mut history);
+        }
         cfl = (cfl * settings.cfl.growth).min(settings.cfl.max);
     }
     let reason = super::ConvergenceReason::ResidualDrop;
@@ -570,4 +654,71 @@ pub(crate) fn extract_surface(
         surface.triangle_part.push(part);
     }
     surface
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::flux::FluxScheme;
+    use super::super::gradient::Limiter;
+    use super::*;
+    use crate::mesh::structured::ConeSector;
+
+    /// Exactly the node above the bound and its edge neighbours are held,
+    /// once. Reference: the definition of `first_order_above_stagnation_temperature`.
+    #[test]
+    fn hot_node_and_its_neighbours_are_held_once() {
+        let mesh = ConeSector {
+            half_angle: 10f64.to_radians(),
+            outer_angle: 35f64.to_radians(),
+            length: 1.0,
+            n_radial: 6,
+            n_polar: 4,
+            n_azimuth: 4,
+        }
+        .mesh()
+        .unwrap();
+        let dual = DualMesh::new(&mesh).unwrap();
+        let gas = Gas { gamma: 1.4 };
+        let free = [1.0, 2.0, 0.0, 0.0, 1.0 / 1.4];
+        let mut disc = Discretisation::new(
+            &dual,
+            gas,
+            FluxScheme::AusmPlusUp,
+            Limiter::default(),
+            free,
+            2.0,
+        );
+        let bound = 1.5 * stagnation_temperature_measure(&gas, &free);
+        // Stagnation p/rho of M2 air: (1 + 0.2 * 4) p/rho = 1.8 / 1.4.
+        assert!((bound / 1.5 - 1.8 / 1.4).abs() < 1e-12);
+        let mut prim = vec![free; dual.node_count()];
+        let hot = 10;
+        prim[hot][0] = 1e-3;
+        let mut history = ConvergenceHistory::default();
+        hold_hot_nodes(&mut disc, &dual, &prim, bound, 5, &mut history);
+        let mut expected: Vec<u32> = dual
+            .edges
+            .iter()
+            .filter_map(|&[a, b]| match (a as usize == hot, b as usize == hot) {
+                (true, _) => Some(b),
+                (_, true) => Some(a),
+                _ => None,
+            })
+            .chain([hot as u32])
+            .collect();
+        expected.sort_unstable();
+        expected.dedup();
+        let mut held = disc.first_order_nodes().to_vec();
+        held.sort_unstable();
+        assert_eq!(held, expected);
+        assert_eq!(history.events.len(), 1);
+        assert!(
+            history.events[0].starts_with("iteration 5: 1 nodes above"),
+            "{:?}",
+            history.events
+        );
+        hold_hot_nodes(&mut disc, &dual, &prim, bound, 6, &mut history);
+        assert_eq!(disc.first_order_nodes().len(), expected.len());
+        assert_eq!(history.events.len(), 1);
+    }
 }
