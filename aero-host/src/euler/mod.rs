@@ -223,6 +223,21 @@ pub enum EulerError {
     Forces(#[from] crate::forces::ForceError),
 }
 
+/// A 10 deg cone quarter sector of 6 x 4 x 4 nodes, for unit tests.
+#[cfg(test)]
+fn small_cone_sector() -> crate::mesh::VolumeMesh {
+    crate::mesh::structured::ConeSector {
+        half_angle: 10f64.to_radians(),
+        outer_angle: 35f64.to_radians(),
+        length: 1.0,
+        n_radial: 6,
+        n_polar: 4,
+        n_azimuth: 4,
+    }
+    .mesh()
+    .unwrap()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

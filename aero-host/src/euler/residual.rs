@@ -204,23 +204,13 @@ impl<'a> Discretisation<'a> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::mesh::structured::ConeSector;
     use crate::mesh::BoundaryKind;
 
     // Reference: a uniform flow is an exact steady solution when every
     // boundary is a far field (free-stream preservation; round-off).
     #[test]
     fn free_stream_is_preserved() {
-        let mut mesh = ConeSector {
-            half_angle: 10f64.to_radians(),
-            outer_angle: 35f64.to_radians(),
-            length: 1.0,
-            n_radial: 6,
-            n_polar: 4,
-            n_azimuth: 4,
-        }
-        .mesh()
-        .unwrap();
+        let mut mesh = super::super::small_cone_sector();
         for p in &mut mesh.patches {
             p.kind = BoundaryKind::FarField;
         }
@@ -253,16 +243,7 @@ mod tests {
     /// Reference: the definition of `hold_first_order`.
     #[test]
     fn held_nodes_stay_first_order() {
-        let mesh = ConeSector {
-            half_angle: 10f64.to_radians(),
-            outer_angle: 35f64.to_radians(),
-            length: 1.0,
-            n_radial: 6,
-            n_polar: 4,
-            n_azimuth: 4,
-        }
-        .mesh()
-        .unwrap();
+        let mesh = super::super::small_cone_sector();
         let dual = DualMesh::new(&mesh).unwrap();
         let free = [1.0, 1.2, 0.3, -0.2, 1.0 / 1.4];
         let mut disc = Discretisation::new(

@@ -661,22 +661,12 @@ mod tests {
     use super::super::flux::FluxScheme;
     use super::super::gradient::Limiter;
     use super::*;
-    use crate::mesh::structured::ConeSector;
 
     /// Exactly the node above the bound and its edge neighbours are held,
     /// once. Reference: the definition of `first_order_above_stagnation_temperature`.
     #[test]
     fn hot_node_and_its_neighbours_are_held_once() {
-        let mesh = ConeSector {
-            half_angle: 10f64.to_radians(),
-            outer_angle: 35f64.to_radians(),
-            length: 1.0,
-            n_radial: 6,
-            n_polar: 4,
-            n_azimuth: 4,
-        }
-        .mesh()
-        .unwrap();
+        let mesh = super::super::small_cone_sector();
         let dual = DualMesh::new(&mesh).unwrap();
         let gas = Gas { gamma: 1.4 };
         let free = [1.0, 2.0, 0.0, 0.0, 1.0 / 1.4];
