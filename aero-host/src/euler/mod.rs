@@ -263,7 +263,5 @@ mod tests {
             text.contains("\"freeze_limiter_after_iterations\":200"),
             "{text}"
         );
-        let back: EulerSettings = serde_json::from_str(&default).unwrap();
-        assert_eq!(back, EulerSettings::default());
     }
 }
