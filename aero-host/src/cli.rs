@@ -386,11 +386,12 @@ pub fn run_sweep_command(args: &SweepArgs) -> Result<String, CliError> {
         crate::pipeline::run_job(&plan, &text, &options).map_err(|m| analysis(&name, m))?;
     let mut out = crate::report::trajectory_text(&report.trajectory);
     out.push_str(&format!(
-        "\nplan {name}: {} cases computed, {} reused, {} failed in {:.0} s\ntable: {}\nreport: {}\n",
+        "\nplan {name}: {} cases computed, {} reused, {} failed in {:.0} s (case time {:.0} s summed over every case, reused ones included)\ntable: {}\nreport: {}\n",
         report.counts.computed,
         report.counts.reused,
         report.counts.failed,
         report.seconds,
+        report.case_seconds,
         report.table_path.display(),
         args.out.join("report").display()
     ));

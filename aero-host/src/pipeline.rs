@@ -45,6 +45,11 @@ pub struct JobReport {
     pub trajectory: TrajectoryReport,
     /// Wall time, s.
     pub seconds: f64,
+    /// Sum of the cases' own wall times, s, including cases reused from
+    /// earlier (possibly interrupted) runs: the cost of the whole plan when
+    /// it was computed in several sittings. With `jobs` cases at a time the
+    /// run takes about this divided by `jobs`.
+    pub case_seconds: f64,
 }
 
 /// Runs the whole job.
@@ -94,6 +99,11 @@ pub fn run_job(plan: &Plan, plan_text: &str, options: &JobOptions) -> Result<Job
     let table_path = tables_dir.join(format!("{}.stab", plan.name));
     write_atomic(&table_path, &bytes).map_err(|e| format!("{}: {e}", table_path.display()))?;
     let seconds = started.elapsed().as_secs_f64();
+    let case_seconds: f64 = outcomes
+        .iter()
+        .filter_map(|o| o.result.as_ref())
+        .map(|r| r.stats.wall_seconds)
+        .sum();
     let case_stats: Vec<_> = outcomes
         .iter()
         .map(|o| json!({ "case": o.case.label(), "status": format!("{:?}", o.status), "stats": o.result.as_ref().map(|r| &r.stats) }))
@@ -110,6 +120,7 @@ pub fn run_job(plan: &Plan, plan_text: &str, options: &JobOptions) -> Result<Job
         "clean_nodes_total": grids.clean.valid.len(),
         "failures": failures,
         "wall_time_s": seconds,
+        "case_time_s": case_seconds,
     });
     write_json(
         &tables_dir.join(format!("{}.provenance.json", plan.name)),
@@ -185,6 +196,7 @@ pub fn run_job(plan: &Plan, plan_text: &str, options: &JobOptions) -> Result<Job
         derivatives,
         trajectory,
         seconds,
+        case_seconds,
     })
 }
 

@@ -94,6 +94,24 @@ fn killed_sweep_resumes_and_table_round_trips() {
         "failures: {:?}",
         report.failures
     );
+    // The plan's case time covers the cases of both sittings. Reference:
+    // its definition, the sum of the stored cases' own wall times.
+    let stored_case_seconds: f64 = std::fs::read_dir(out.join("cache").join("cases"))
+        .unwrap()
+        .filter_map(Result::ok)
+        .filter(|e| e.file_name().to_string_lossy().ends_with(".json"))
+        .map(|e| {
+            let entry: serde_json::Value =
+                serde_json::from_str(&std::fs::read_to_string(e.path()).unwrap()).unwrap();
+            entry["result"]["stats"]["wall_seconds"].as_f64().unwrap()
+        })
+        .sum();
+    assert!(report.case_seconds > 0.0);
+    assert!(
+        (report.case_seconds - stored_case_seconds).abs() <= 1e-9 * stored_case_seconds,
+        "{} vs {stored_case_seconds}",
+        report.case_seconds
+    );
 
     // 3. The table reproduces the case results at the nodes (f32 storage).
     let bytes = std::fs::read(&report.table_path).unwrap();
