@@ -259,6 +259,10 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     crate::vtu::write_atomically(path, bytes)
 }
 
+fn failed_log_path(cache_dir: &Path, label: &str) -> PathBuf {
+    cache_dir.join("failed").join(format!("{label}.log"))
+}
+
 fn entry_path(cache_dir: &Path, key: &str) -> PathBuf {
     cache_dir.join("cases").join(format!("{key}.json"))
 }
@@ -394,7 +398,11 @@ fn run_one(
                         .map_err(|e| e.to_string())
                 });
             match stored {
-                Ok(()) => outcome(CaseStatus::Computed, Some(entry.result)),
+                Ok(()) => {
+                    // A failure log from an earlier attempt no longer applies.
+                    let _ = std::fs::remove_file(failed_log_path(&options.cache_dir, &label));
+                    outcome(CaseStatus::Computed, Some(entry.result))
+                }
                 Err(e) => outcome(
                     CaseStatus::Failed(format!("result not stored: {e}")),
                     Some(entry.result),
@@ -402,10 +410,7 @@ fn run_one(
             }
         }
         Err(message) => {
-            let log = options
-                .cache_dir
-                .join("failed")
-                .join(format!("{label}.log"));
+            let log = failed_log_path(&options.cache_dir, &label);
             let _ = write_atomic(&log, format!("{label}\nkey {key}\n{message}\n").as_bytes());
             outcome(CaseStatus::Failed(message), None)
         }
@@ -551,6 +556,21 @@ mod tests {
             .iter()
             .filter(|o| matches!(o.status, CaseStatus::Failed(_)))
             .all(|o| o.result.is_none()));
+        // Rerun with the failure gone: the failed cases are computed and
+        // their stale logs removed.
+        let fixed = CountingRunner {
+            computed: Mutex::new(Vec::new()),
+            cancel_after: None,
+            fail_label_containing: None,
+        };
+        let (_, counts) = run_sweep(
+            &cases,
+            &fixed,
+            &options(cache.clone(), 2, Arc::new(AtomicBool::new(false))),
+        )
+        .unwrap();
+        assert_eq!((counts.computed, counts.failed), (rudders, 0));
+        assert_eq!(std::fs::read_dir(cache.join("failed")).unwrap().count(), 0);
         let _ = std::fs::remove_dir_all(&cache);
     }
 
