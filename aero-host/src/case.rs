@@ -255,15 +255,10 @@ pub fn solve_case_file(
     };
     let euler_seconds = euler_started.elapsed().as_secs_f64();
     let io = |e: &dyn std::fmt::Display| e.to_string();
-    euler::output::write_history_csv(&solution.history, &out.join("history.csv"))
-        .map_err(|e| io(&e))?;
-    euler::output::write_history_png(&solution.history, &out.join("history.png"))
-        .map_err(|e| io(&e))?;
+    write_history_and_volume(&mesh, &solution, &out)?;
     euler::output::write_surface_csv(solution.surface_flow(), &out.join("surface.csv"))
         .map_err(|e| io(&e))?;
     euler::output::write_surface_vtu(solution.surface_flow(), &out.join("surface.vtu"))
-        .map_err(|e| io(&e))?;
-    euler::output::write_volume_vtu(&mesh, &solution, &out.join("volume.vtu"))
         .map_err(|e| io(&e))?;
     let pressure_doc = json!({ "total": solution.forces.total.coefficients, "parts": solution.forces.parts.iter().map(|p| json!({"part": p.name, "coefficients": p.coefficients})).collect::<Vec<_>>() });
     let mut forces = json!({
@@ -343,6 +338,20 @@ pub fn solve_case_file(
     })
 }
 
+/// `history.csv`, `history.png` and `volume.vtu` of `solution` in `out`.
+fn write_history_and_volume(
+    mesh: &crate::mesh::VolumeMesh,
+    solution: &euler::FlowSolution,
+    out: &Path,
+) -> Result<(), String> {
+    euler::output::write_history_csv(&solution.history, &out.join("history.csv"))
+        .map_err(|e| e.to_string())?;
+    euler::output::write_history_png(&solution.history, &out.join("history.png"))
+        .map_err(|e| e.to_string())?;
+    euler::output::write_volume_vtu(mesh, solution, &out.join("volume.vtu"))
+        .map_err(|e| e.to_string())
+}
+
 /// Writes an unconverged run's history and flow field into `out` for
 /// diagnosis; says what was written.
 fn keep_unconverged(
@@ -350,19 +359,11 @@ fn keep_unconverged(
     solution: &euler::FlowSolution,
     out: &Path,
 ) -> String {
-    let written = [
-        euler::output::write_history_csv(&solution.history, &out.join("history.csv"))
-            .map_err(|e| e.to_string()),
-        euler::output::write_history_png(&solution.history, &out.join("history.png"))
-            .map_err(|e| e.to_string()),
-        euler::output::write_volume_vtu(mesh, solution, &out.join("volume.vtu"))
-            .map_err(|e| e.to_string()),
-    ];
-    match written.into_iter().find_map(Result::err) {
-        None => format!(
+    match write_history_and_volume(mesh, solution, out) {
+        Ok(()) => format!(
             "its history and last flow field are in {} (history.csv, history.png, volume.vtu)",
             out.display()
         ),
-        Some(e) => format!("writing its history and flow field failed: {e}"),
+        Err(e) => format!("writing its history and flow field failed: {e}"),
     }
 }

@@ -136,39 +136,35 @@ impl ChainRunner {
         let mut settings = self.euler;
         let mut last = String::new();
         for attempt in 0..2 {
-            match euler::solve(mesh, freestream, &settings, on_iteration) {
-                Ok(mut solution) => {
-                    if attempt > 0 {
-                        solution.history.events.insert(0, format!("retry: {last}"));
-                    }
-                    return Ok((solution, None));
-                }
-                Err(euler::EulerError::NotConverged {
-                    iterations,
-                    drop_orders,
-                    solution,
-                }) => {
-                    let spread = coefficient_spread(&solution.history, UNCONVERGED_WINDOW);
-                    if spread <= UNCONVERGED_SPREAD_LIMIT {
-                        let mut solution = *solution;
-                        if attempt > 0 {
-                            solution.history.events.insert(0, format!("retry: {last}"));
+            let (mut solution, spread) =
+                match euler::solve(mesh, freestream, &settings, on_iteration) {
+                    Ok(solution) => (solution, None),
+                    Err(euler::EulerError::NotConverged {
+                        iterations,
+                        drop_orders,
+                        solution,
+                    }) => {
+                        let spread = coefficient_spread(&solution.history, UNCONVERGED_WINDOW);
+                        // Compared this way round so that a NaN spread is rejected.
+                        if spread <= UNCONVERGED_SPREAD_LIMIT {
+                            (*solution, Some(spread))
+                        } else {
+                            last = rejected_attempt(
+                                &solution.history,
+                                work_dir,
+                                attempt + 1,
+                                (iterations, drop_orders, spread),
+                            );
+                            settings = retry_settings(&settings);
+                            continue;
                         }
-                        return Ok((solution, Some(spread)));
                     }
-                    let history = work_dir.join(format!("history-attempt-{}.csv", attempt + 1));
-                    let kept = match euler::output::write_history_csv(&solution.history, &history) {
-                        Ok(()) => format!("history in {}", history.display()),
-                        Err(e) => format!("history not written: {e}"),
-                    };
-                    last = format!(
-                        "euler: not converged after {iterations} iterations (attempt {}, residual drop {drop_orders:.2} orders, C_L/C_D/C_m spread {spread:.1e} over the last {UNCONVERGED_WINDOW}; {kept})",
-                        attempt + 1
-                    );
-                    settings = retry_settings(&settings);
-                }
-                Err(e) => return Err(format!("euler: {e}")),
+                    Err(e) => return Err(format!("euler: {e}")),
+                };
+            if attempt > 0 {
+                solution.history.events.insert(0, format!("retry: {last}"));
             }
+            return Ok((solution, spread));
         }
         Err(last)
     }
@@ -218,6 +214,24 @@ fn rescale(flow: &SurfaceFlow, pressure: f64, temperature: f64) -> SurfaceFlow {
     out.freestream.density = f.density * density_ratio;
     out.freestream.velocity = f.velocity.map(|c| c * speed_ratio);
     out
+}
+
+/// Keeps the history of rejected attempt number `attempt` in `work_dir` and
+/// says why it was rejected (`figures`: iterations, residual drop, spread).
+fn rejected_attempt(
+    history: &euler::ConvergenceHistory,
+    work_dir: &Path,
+    attempt: usize,
+    (iterations, drop_orders, spread): (usize, f64, f64),
+) -> String {
+    let path = work_dir.join(format!("history-attempt-{attempt}.csv"));
+    let kept = match euler::output::write_history_csv(history, &path) {
+        Ok(()) => format!("history in {}", path.display()),
+        Err(e) => format!("history not written: {e}"),
+    };
+    format!(
+        "euler: not converged after {iterations} iterations (attempt {attempt}, residual drop {drop_orders:.2} orders, C_L/C_D/C_m spread {spread:.1e} over the last {UNCONVERGED_WINDOW}; {kept})"
+    )
 }
 
 /// The settings of the retry: twice the iterations, half the maximum CFL,

@@ -431,6 +431,19 @@ mod tests {
         fail_label_containing: Option<&'static str>,
     }
 
+    impl CountingRunner {
+        fn new(
+            cancel_after: Option<(usize, Arc<AtomicBool>)>,
+            fail_label_containing: Option<&'static str>,
+        ) -> Self {
+            Self {
+                computed: Mutex::new(Vec::new()),
+                cancel_after,
+                fail_label_containing,
+            }
+        }
+    }
+
     impl CaseRunner for CountingRunner {
         fn key_material(&self, case: &CaseSpec) -> String {
             serde_json::to_string(case).unwrap_or_default()
@@ -497,22 +510,14 @@ mod tests {
         let cases = Plan::builtin_horus().unwrap().cases();
         let cache = temp_cache("resume");
         let cancel = Arc::new(AtomicBool::new(false));
-        let first = CountingRunner {
-            computed: Mutex::new(Vec::new()),
-            cancel_after: Some((10, cancel.clone())),
-            fail_label_containing: None,
-        };
+        let first = CountingRunner::new(Some((10, cancel.clone())), None);
         let (_, counts) = run_sweep(&cases, &first, &options(cache.clone(), 1, cancel)).unwrap();
         assert_eq!(counts.computed, 10);
         assert_eq!(counts.cancelled, cases.len() - 10);
         // A half-written temporary file, as a kill during a write would leave, is ignored.
         std::fs::write(cache.join("cases").join(".junk.json.tmp-1"), b"{\"trunc").unwrap();
 
-        let second = CountingRunner {
-            computed: Mutex::new(Vec::new()),
-            cancel_after: None,
-            fail_label_containing: None,
-        };
+        let second = CountingRunner::new(None, None);
         let (outcomes, counts) = run_sweep(
             &cases,
             &second,
@@ -534,11 +539,7 @@ mod tests {
     fn failed_case_is_logged_and_others_finish() {
         let cases = Plan::builtin_horus().unwrap().cases();
         let cache = temp_cache("fail");
-        let runner = CountingRunner {
-            computed: Mutex::new(Vec::new()),
-            cancel_after: None,
-            fail_label_containing: Some("rudder"),
-        };
+        let runner = CountingRunner::new(None, Some("rudder"));
         let (outcomes, counts) = run_sweep(
             &cases,
             &runner,
@@ -558,11 +559,7 @@ mod tests {
             .all(|o| o.result.is_none()));
         // Rerun with the failure gone: the failed cases are computed and
         // their stale logs removed.
-        let fixed = CountingRunner {
-            computed: Mutex::new(Vec::new()),
-            cancel_after: None,
-            fail_label_containing: None,
-        };
+        let fixed = CountingRunner::new(None, None);
         let (_, counts) = run_sweep(
             &cases,
             &fixed,
@@ -577,11 +574,7 @@ mod tests {
     #[test]
     fn changed_settings_change_the_key() {
         let case = &Plan::builtin_horus().unwrap().cases()[0];
-        let runner = CountingRunner {
-            computed: Mutex::new(Vec::new()),
-            cancel_after: None,
-            fail_label_containing: None,
-        };
+        let runner = CountingRunner::new(None, None);
         let mut other = case.clone();
         other.alpha_deg += 1e-6;
         assert_ne!(cache_key(&runner, case), cache_key(&runner, &other));

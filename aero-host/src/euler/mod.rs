@@ -246,7 +246,7 @@ mod tests {
     /// must not appear there while unset, or every cached case of an earlier
     /// run would be recomputed. Set, it must appear (and change the key).
     #[test]
-    fn unset_iteration_freeze_is_not_serialized() {
+    fn unset_optional_settings_are_not_serialized() {
         let default = serde_json::to_string(&EulerSettings::default()).unwrap();
         for option in [
             "freeze_limiter_after_iterations",

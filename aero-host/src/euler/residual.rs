@@ -31,8 +31,8 @@ pub struct Discretisation<'a> {
     least_squares: LeastSquares,
     gradient: Vec<Gradient>,
     limiter_value: Vec<[f64; 5]>,
-    /// Nodes held at first order (see [`Discretisation::hold_first_order`]).
-    first_order_nodes: Vec<u32>,
+    /// Per node: held at first order (see [`Discretisation::hold_first_order`]).
+    held_first_order: Vec<bool>,
     edge_flux: Vec<[f64; 5]>,
     /// Spectral radius times area per edge, from the node states.
     pub edge_spectral: Vec<f64>,
@@ -73,7 +73,7 @@ impl<'a> Discretisation<'a> {
             least_squares: LeastSquares::new(dual),
             gradient: vec![[[0.0; 3]; 5]; n],
             limiter_value: vec![[1.0; 5]; n],
-            first_order_nodes: Vec::new(),
+            held_first_order: vec![false; n],
             edge_flux: vec![[0.0; 5]; dual.edges.len()],
             edge_spectral: vec![0.0; dual.edges.len()],
             boundary_flux: vec![[0.0; 5]; dual.boundary.len()],
@@ -84,20 +84,34 @@ impl<'a> Discretisation<'a> {
     /// Reconstructs `nodes` at first order from now on (a zero limiter),
     /// in second-order and frozen-limiter evaluations alike.
     pub fn hold_first_order(&mut self, nodes: &[u32]) {
-        self.first_order_nodes.extend_from_slice(nodes);
+        for &node in nodes {
+            if let Some(held) = self.held_first_order.get_mut(node as usize) {
+                *held = true;
+            }
+        }
         self.zero_held_limiters();
     }
 
-    /// Nodes held at first order so far.
-    pub fn first_order_nodes(&self) -> &[u32] {
-        &self.first_order_nodes
+    /// True if `node` is held at first order.
+    pub fn is_held_first_order(&self, node: usize) -> bool {
+        self.held_first_order.get(node).copied().unwrap_or(false)
+    }
+
+    /// The nodes held at first order so far, in increasing order.
+    pub fn first_order_nodes(&self) -> Vec<u32> {
+        (0..self.held_first_order.len() as u32)
+            .filter(|&i| self.held_first_order[i as usize])
+            .collect()
     }
 
     fn zero_held_limiters(&mut self) {
-        for &node in &self.first_order_nodes {
-            if let Some(phi) = self.limiter_value.get_mut(node as usize) {
-                *phi = [0.0; 5];
-            }
+        for (phi, _) in self
+            .limiter_value
+            .iter_mut()
+            .zip(&self.held_first_order)
+            .filter(|(_, &held)| held)
+        {
+            *phi = [0.0; 5];
         }
     }
 
@@ -273,6 +287,6 @@ mod tests {
             .filter(|&(i, _)| i != 3 && i != 7)
             .any(|(_, phi)| phi.iter().any(|&v| v > 0.0));
         assert!(others_limited);
-        assert_eq!(disc.first_order_nodes(), &[3, 7]);
+        assert_eq!(disc.first_order_nodes(), [3, 7]);
     }
 }

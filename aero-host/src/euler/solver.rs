@@ -260,7 +260,6 @@ fn primitives(gas: &Gas, cons: &[Conserved], prim: &mut [Primitive]) {
         .for_each(|(w, u)| *w = gas.primitive(u));
 }
 
-/// First node whose state is not physical, with a description.
 /// `p / rho` at the free stream's stagnation state (proportional to the
 /// stagnation temperature, in the solver's non-dimensional units).
 fn stagnation_temperature_measure(gas: &Gas, free: &Primitive) -> f64 {
@@ -278,60 +277,52 @@ fn hold_hot_nodes(
     history: &mut ConvergenceHistory,
 ) {
     let hot = |w: &Primitive| w[4] / w[0] > bound;
-    if !prim.par_iter().any(hot) {
+    let seeds: Vec<u32> = prim
+        .par_iter()
+        .enumerate()
+        .filter(|&(i, w)| hot(w) && !disc.is_held_first_order(i))
+        .map(|(i, _)| i as u32)
+        .collect();
+    if seeds.is_empty() {
         return;
     }
-    let mut held = vec![false; prim.len()];
-    for &node in disc.first_order_nodes() {
-        held[node as usize] = true;
+    let mut is_seed = vec![false; prim.len()];
+    for &node in &seeds {
+        is_seed[node as usize] = true;
     }
-    let mut new = Vec::new();
-    let mut hottest = (0usize, 0.0f64);
-    for (i, w) in prim.iter().enumerate() {
-        if hot(w) {
-            let ratio = w[4] / w[0] / bound;
-            if ratio > hottest.1 {
-                hottest = (i, ratio);
-            }
-            if !held[i] {
-                held[i] = true;
-                new.push(i as u32);
-            }
-        }
-    }
-    let seeds = new.len();
-    if seeds == 0 {
-        return;
-    }
-    let seeded: Vec<bool> = {
-        let mut s = vec![false; prim.len()];
-        for &node in &new {
-            s[node as usize] = true;
-        }
-        s
-    };
-    for &[a, b] in &dual.edges {
-        let (a, b) = (a as usize, b as usize);
-        for (from, to) in [(a, b), (b, a)] {
-            if seeded[from] && !held[to] {
-                held[to] = true;
-                new.push(to as u32);
-            }
-        }
-    }
-    let x = dual.nodes[hottest.0];
+    let mut neighbours: Vec<u32> = dual
+        .edges
+        .iter()
+        .flat_map(|&[a, b]| [(a, b), (b, a)])
+        .filter(|&(from, to)| {
+            is_seed[from as usize]
+                && !is_seed[to as usize]
+                && !disc.is_held_first_order(to as usize)
+        })
+        .map(|(_, to)| to)
+        .collect();
+    neighbours.sort_unstable();
+    neighbours.dedup();
+    let (hottest, ratio) = prim
+        .iter()
+        .enumerate()
+        .filter(|(_, w)| hot(w))
+        .map(|(i, w)| (i, w[4] / w[0] / bound))
+        .fold((0, 0.0), |best, c| if c.1 > best.1 { c } else { best });
+    let x = dual.nodes[hottest];
     history.events.push(format!(
-        "iteration {iteration}: {seeds} nodes above the temperature bound held at first order with {} neighbours (hottest node {} at ({:.3}, {:.3}, {:.3}) m, {:.1} x the bound)",
-        new.len() - seeds,
-        hottest.0,
+        "iteration {iteration}: {} nodes above the temperature bound held at first order with {} neighbours (hottest node {hottest} at ({:.3}, {:.3}, {:.3}) m, {ratio:.1} x the bound)",
+        seeds.len(),
+        neighbours.len(),
         x[0],
         x[1],
         x[2],
-        hottest.1
     ));
-    disc.hold_first_order(&new);
+    disc.hold_first_order(&seeds);
+    disc.hold_first_order(&neighbours);
 }
 
+/// First node whose state is not physical, with a description.
 fn find_unphysical(prim: &[Primitive]) -> Option<String> {
     let bad = prim.par_iter().position_first(|w| !Gas::is_physical(w))?;
     let w = prim[bad];
@@ -698,9 +689,7 @@ mod tests {
             .collect();
         expected.sort_unstable();
         expected.dedup();
-        let mut held = disc.first_order_nodes().to_vec();
-        held.sort_unstable();
-        assert_eq!(held, expected);
+        assert_eq!(disc.first_order_nodes(), expected);
         assert_eq!(history.events.len(), 1);
         assert!(
             history.events[0].starts_with("iteration 5: 1 nodes above"),
