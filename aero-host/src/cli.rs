@@ -130,6 +130,11 @@ pub struct SweepArgs {
     /// Override the plan's mesh level (coarse, medium, fine).
     #[arg(long)]
     pub level: Option<String>,
+    /// Also reuse finished cases from this read-only case cache (a directory
+    /// holding cases/<key>.json, such as a committed partial production
+    /// run); repeatable.
+    #[arg(long = "seed-cache")]
+    pub seed_caches: Vec<PathBuf>,
     /// No progress bars.
     #[arg(long)]
     pub quiet: bool,
@@ -380,6 +385,7 @@ pub fn run_sweep_command(args: &SweepArgs) -> Result<String, CliError> {
     let options = crate::pipeline::JobOptions {
         out_dir: args.out.clone(),
         jobs: args.jobs,
+        seed_caches: args.seed_caches.clone(),
         show_progress: !args.quiet,
     };
     let report =

@@ -26,6 +26,9 @@ pub struct JobOptions {
     pub out_dir: PathBuf,
     /// Cases in parallel.
     pub jobs: usize,
+    /// Read-only case caches to reuse results from (see
+    /// [`SweepOptions::seed_caches`]).
+    pub seed_caches: Vec<PathBuf>,
     /// Show progress bars.
     pub show_progress: bool,
 }
@@ -60,6 +63,7 @@ pub fn run_job(plan: &Plan, plan_text: &str, options: &JobOptions) -> Result<Job
     let sweep_options = SweepOptions {
         jobs: options.jobs,
         cache_dir: options.out_dir.join("cache"),
+        seed_caches: options.seed_caches.clone(),
         show_progress: options.show_progress,
         cancel: Arc::new(AtomicBool::new(false)),
     };

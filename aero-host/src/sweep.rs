@@ -197,6 +197,10 @@ pub struct SweepOptions {
     pub jobs: usize,
     /// Cache directory.
     pub cache_dir: PathBuf,
+    /// Read-only caches consulted after `cache_dir` (for example a
+    /// committed partial production run); a valid entry found there is
+    /// copied into `cache_dir` and counts as reused.
+    pub seed_caches: Vec<PathBuf>,
     /// Draw progress bars (on stderr).
     pub show_progress: bool,
     /// Set to stop starting new cases (running ones finish).
@@ -267,13 +271,27 @@ fn entry_path(cache_dir: &Path, key: &str) -> PathBuf {
     cache_dir.join("cases").join(format!("{key}.json"))
 }
 
-/// A valid cache entry for `key`, or `None` (missing, unreadable, or for
-/// different key material).
-fn load_entry(cache_dir: &Path, key: &str, key_material: &str) -> Option<CaseResult> {
+/// A valid cache entry for `key` with its file text, or `None` (missing,
+/// unreadable, or for different key material).
+fn load_entry(cache_dir: &Path, key: &str, key_material: &str) -> Option<(CaseResult, String)> {
     let text = std::fs::read_to_string(entry_path(cache_dir, key)).ok()?;
     let entry: CacheEntry = serde_json::from_str(&text).ok()?;
     (entry.format == CACHE_FORMAT && entry.key_material == key_material && entry.result.is_finite())
-        .then_some(entry.result)
+        .then_some((entry.result, text))
+}
+
+/// A valid entry from the sweep's own cache, else from the first seed cache
+/// that has one (copied into the own cache, so the output directory stays
+/// complete on its own; a failed copy only costs a recomputation next time).
+fn reusable_entry(options: &SweepOptions, key: &str, key_material: &str) -> Option<CaseResult> {
+    if let Some((result, _)) = load_entry(&options.cache_dir, key, key_material) {
+        return Some(result);
+    }
+    options.seed_caches.iter().find_map(|seed| {
+        let (result, text) = load_entry(seed, key, key_material)?;
+        let _ = write_atomic(&entry_path(&options.cache_dir, key), text.as_bytes());
+        Some(result)
+    })
 }
 
 fn progress_style() -> ProgressStyle {
@@ -354,7 +372,7 @@ fn run_one(
         status,
         result,
     };
-    if let Some(result) = load_entry(&options.cache_dir, &key, &key_material) {
+    if let Some(result) = reusable_entry(options, &key, &key_material) {
         return outcome(CaseStatus::Reused, Some(result));
     }
     if options.cancel.load(Ordering::SeqCst) {
@@ -500,6 +518,7 @@ mod tests {
         SweepOptions {
             jobs,
             cache_dir,
+            seed_caches: Vec::new(),
             show_progress: false,
             cancel,
         }
@@ -568,6 +587,45 @@ mod tests {
         .unwrap();
         assert_eq!((counts.computed, counts.failed), (rudders, 0));
         assert_eq!(std::fs::read_dir(cache.join("failed")).unwrap().count(), 0);
+        let _ = std::fs::remove_dir_all(&cache);
+    }
+
+    /// Reference: the contract of `SweepOptions::seed_caches`.
+    #[test]
+    fn seed_cache_entries_are_reused_and_copied() {
+        let cases = Plan::builtin_horus().unwrap().cases();
+        let seed = temp_cache("seed");
+        let cancel = Arc::new(AtomicBool::new(false));
+        let first = CountingRunner::new(Some((7, cancel.clone())), None);
+        run_sweep(&cases, &first, &options(seed.clone(), 1, cancel)).unwrap();
+        // An entry whose key material no longer matches is not reused.
+        let stale = std::fs::read_dir(seed.join("cases"))
+            .unwrap()
+            .next()
+            .unwrap()
+            .unwrap()
+            .path();
+        let text = std::fs::read_to_string(&stale).unwrap();
+        std::fs::write(
+            &stale,
+            text.replacen("\"key_material\": \"", "\"key_material\": \"old ", 1),
+        )
+        .unwrap();
+
+        let cache = temp_cache("seeded");
+        let mut seeded = options(cache.clone(), 2, Arc::new(AtomicBool::new(false)));
+        seeded.seed_caches = vec![temp_cache("seed-missing"), seed.clone()];
+        let second = CountingRunner::new(None, None);
+        let (outcomes, counts) = run_sweep(&cases, &second, &seeded).unwrap();
+        assert_eq!(counts.reused, 6);
+        assert_eq!(counts.computed, cases.len() - 6);
+        assert!(outcomes.iter().all(|o| o.result.is_some()));
+        // The copies make the new cache complete without the seed.
+        seeded.seed_caches.clear();
+        let third = CountingRunner::new(None, None);
+        let (_, counts) = run_sweep(&cases, &third, &seeded).unwrap();
+        assert_eq!((counts.reused, counts.computed), (cases.len(), 0));
+        let _ = std::fs::remove_dir_all(&seed);
         let _ = std::fs::remove_dir_all(&cache);
     }
 

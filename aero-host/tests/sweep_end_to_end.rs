@@ -77,6 +77,7 @@ fn killed_sweep_resumes_and_table_round_trips() {
         &JobOptions {
             out_dir: out.clone(),
             jobs: 2,
+            seed_caches: Vec::new(),
             show_progress: false,
         },
     )
