@@ -12,6 +12,7 @@
 // indices than with zipped iterators.
 #![allow(clippy::needless_range_loop)]
 
+use super::checks::tet_volume;
 use super::types::{BoundaryFace, BoundaryKind, BoundaryPatch, VolumeMesh};
 use std::collections::HashMap;
 use std::f64::consts::FRAC_PI_2;
@@ -73,27 +74,6 @@ pub struct BlockSpec<'a> {
     pub side_patches: [Option<u32>; 6],
     /// Boundary patches.
     pub patches: Vec<BoundaryPatch>,
-}
-
-fn tet_volume(p: [[f64; 3]; 4]) -> f64 {
-    let a = sub(p[1], p[0]);
-    let b = sub(p[2], p[0]);
-    let c = sub(p[3], p[0]);
-    dot(a, cross(b, c)) / 6.0
-}
-
-fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
 }
 
 /// Builds the tetrahedral mesh of a structured block.
@@ -672,6 +652,7 @@ impl SphereFarField {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::geometry::surface::{cross, dot, sub};
 
     fn total_volume(mesh: &VolumeMesh) -> f64 {
         mesh.tetrahedra
