@@ -22,68 +22,10 @@ use std::time::Instant;
 /// Bumped when the cache entry layout changes, invalidating old entries.
 pub const CACHE_FORMAT: u32 = 1;
 
-/// Aerodynamic coefficients: forces in the aerodynamic frame, moments about
-/// the plan's moment reference point (C_m with c_ref, C_l and C_n with b_ref).
-#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Default)]
-pub struct CoefficientRecord {
-    /// C_D.
-    pub drag: f64,
-    /// C_L.
-    pub lift: f64,
-    /// C_S.
-    pub side: f64,
-    /// C_l.
-    pub roll: f64,
-    /// C_m.
-    pub pitch: f64,
-    /// C_n.
-    pub yaw: f64,
-}
-
-impl CoefficientRecord {
-    /// As `[drag, lift, side, roll, pitch, yaw]`.
-    pub fn to_array(&self) -> [f64; 6] {
-        [
-            self.drag, self.lift, self.side, self.roll, self.pitch, self.yaw,
-        ]
-    }
-
-    /// From `[drag, lift, side, roll, pitch, yaw]`.
-    pub fn from_array(v: [f64; 6]) -> Self {
-        let [drag, lift, side, roll, pitch, yaw] = v;
-        Self {
-            drag,
-            lift,
-            side,
-            roll,
-            pitch,
-            yaw,
-        }
-    }
-
-    /// Element-wise `self + other`.
-    pub fn plus(&self, other: &Self) -> Self {
-        let (a, b) = (self.to_array(), other.to_array());
-        Self::from_array(std::array::from_fn(|k| a[k] + b[k]))
-    }
-
-    /// Element-wise `self - other`.
-    pub fn minus(&self, other: &Self) -> Self {
-        let (a, b) = (self.to_array(), other.to_array());
-        Self::from_array(std::array::from_fn(|k| a[k] - b[k]))
-    }
-
-    /// The mirror image in the symmetry plane (beta, left/right swapped):
-    /// C_D, C_L, C_m keep their sign, C_S, C_l, C_n change it.
-    pub fn mirrored(&self) -> Self {
-        Self {
-            side: -self.side,
-            roll: -self.roll,
-            yaw: -self.yaw,
-            ..*self
-        }
-    }
-}
+/// Aerodynamic coefficients of one case: forces in the aerodynamic frame,
+/// moments about the plan's moment reference point (C_m with c_ref, C_l and
+/// C_n with b_ref); stab-core's coefficient set, so tables take it unchanged.
+pub type CoefficientRecord = stab_core::table::CoefficientSet<f64>;
 
 /// The result of one case at one altitude.
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]

@@ -141,7 +141,7 @@ pub const SURFACE_COUNT: usize = 4;
 
 /// The six aerodynamic coefficients: forces in the aerodynamic frame,
 /// moments about the moment reference point.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct CoefficientSet<T> {
     /// Drag coefficient C_D.
@@ -177,6 +177,43 @@ impl<T: Copy> CoefficientSet<T> {
         [
             self.drag, self.lift, self.side, self.roll, self.pitch, self.yaw,
         ]
+    }
+}
+
+impl<T> CoefficientSet<T>
+where
+    T: Copy + core::ops::Add<Output = T> + core::ops::Sub<Output = T> + core::ops::Neg<Output = T>,
+{
+    /// Element-wise `self + other`.
+    pub fn plus(&self, other: &Self) -> Self {
+        self.zip_with(other, |a, b| a + b)
+    }
+
+    /// Element-wise `self - other`.
+    pub fn minus(&self, other: &Self) -> Self {
+        self.zip_with(other, |a, b| a - b)
+    }
+
+    /// The mirror image in the symmetry plane (sideslip and left/right
+    /// swapped): C_D, C_L and C_m keep their sign, C_S, C_l and C_n change it.
+    pub fn mirrored(&self) -> Self {
+        Self {
+            side: -self.side,
+            roll: -self.roll,
+            yaw: -self.yaw,
+            ..*self
+        }
+    }
+
+    fn zip_with(&self, other: &Self, op: impl Fn(T, T) -> T) -> Self {
+        Self {
+            drag: op(self.drag, other.drag),
+            lift: op(self.lift, other.lift),
+            side: op(self.side, other.side),
+            roll: op(self.roll, other.roll),
+            pitch: op(self.pitch, other.pitch),
+            yaw: op(self.yaw, other.yaw),
+        }
     }
 }
 

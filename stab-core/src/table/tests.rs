@@ -1000,3 +1000,16 @@ fn far_extrapolation_overflow_is_an_error_not_infinity() {
     );
     assert_eq!(result, Err(TableError::NonFiniteResult));
 }
+
+/// Reference: mirror symmetry of a vehicle symmetric about its x-z plane
+/// (side force, rolling and yawing moment are odd in sideslip; drag, lift
+/// and pitching moment even), and element-wise arithmetic.
+#[test]
+fn coefficient_set_arithmetic_and_mirror_image() {
+    let a = CoefficientSet::from_array([0.1, 0.2, 0.3, 0.4, 0.5, 0.6]);
+    let b = CoefficientSet::from_array([1.0, 2.0, 3.0, 4.0, 5.0, 6.0]);
+    assert_eq!(a.plus(&b).to_array(), [1.1, 2.2, 3.3, 4.4, 5.5, 6.6]);
+    assert_eq!(b.minus(&b).to_array(), [0.0; 6]);
+    assert_eq!(a.mirrored().to_array(), [0.1, 0.2, -0.3, -0.4, 0.5, -0.6]);
+    assert_eq!(a.mirrored().mirrored(), a);
+}
