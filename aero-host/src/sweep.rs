@@ -466,13 +466,21 @@ mod tests {
         }
     }
 
+    /// The built-in plan's cases, swept into `cache` one at a time until
+    /// `finished` of them are done and the rest cancelled.
+    fn partly_swept(cache: &Path, finished: usize) -> (Vec<CaseSpec>, CountingRunner, SweepCounts) {
+        let cases = Plan::builtin_horus().unwrap().cases();
+        let cancel = Arc::new(AtomicBool::new(false));
+        let runner = CountingRunner::new(Some((finished, cancel.clone())), None);
+        let options = options(cache.to_path_buf(), 1, cancel);
+        let (_, counts) = run_sweep(&cases, &runner, &options).unwrap();
+        (cases, runner, counts)
+    }
+
     #[test]
     fn interrupted_sweep_resumes_with_only_unfinished_cases() {
-        let cases = Plan::builtin_horus().unwrap().cases();
         let cache = temp_cache("resume");
-        let cancel = Arc::new(AtomicBool::new(false));
-        let first = CountingRunner::new(Some((10, cancel.clone())), None);
-        let (_, counts) = run_sweep(&cases, &first, &options(cache.clone(), 1, cancel)).unwrap();
+        let (cases, first, counts) = partly_swept(&cache, 10);
         assert_eq!(counts.computed, 10);
         assert_eq!(counts.cancelled, cases.len() - 10);
         // A half-written temporary file, as a kill during a write would leave, is ignored.
@@ -535,11 +543,8 @@ mod tests {
     /// Reference: the contract of `SweepOptions::seed_caches`.
     #[test]
     fn seed_cache_entries_are_reused_and_copied() {
-        let cases = Plan::builtin_horus().unwrap().cases();
         let seed = temp_cache("seed");
-        let cancel = Arc::new(AtomicBool::new(false));
-        let first = CountingRunner::new(Some((7, cancel.clone())), None);
-        run_sweep(&cases, &first, &options(seed.clone(), 1, cancel)).unwrap();
+        let (cases, _, _) = partly_swept(&seed, 7);
         // An entry whose key material no longer matches is not reused.
         let stale = std::fs::read_dir(seed.join("cases"))
             .unwrap()
