@@ -24,7 +24,6 @@ use crate::sweep::{CaseOutcome, CaseResult, CoefficientRecord};
 use serde::Serialize;
 use stab_core::coefficients::transfer_set;
 use stab_core::model::AeroDerivatives;
-use stab_core::table::CoefficientSet;
 use std::collections::HashMap;
 
 /// Lookup key of a case result: purpose, condition, Mach, alpha, beta and
@@ -171,11 +170,11 @@ pub struct MomentTransfer {
 impl MomentTransfer {
     /// Moments of `record` about `to`.
     pub fn apply(&self, record: &CoefficientRecord, alpha: f64, beta: f64) -> CoefficientRecord {
-        let mut set = CoefficientSet::from_array(record.to_array());
+        let mut set = *record;
         transfer_set(
             &mut set, alpha, beta, self.from, self.to, self.b_ref, self.c_ref,
         );
-        CoefficientRecord::from_array(set.to_array())
+        set
     }
 }
 

@@ -403,8 +403,7 @@ pub fn assemble_grids(plan: &Plan, index: &ResultIndex) -> TableGrids {
     let elevon_right = elevon_left.as_ref().map(|left| {
         let mut right = left.clone();
         for v in right.values.iter_mut() {
-            let r = CoefficientRecord::from_array(v.to_array().map(f64::from)).mirrored();
-            *v = CoefficientSet::from_array(r.to_array().map(|x| x as f32));
+            *v = v.mirrored();
         }
         right
     });

@@ -1003,7 +1003,9 @@ fn far_extrapolation_overflow_is_an_error_not_infinity() {
 
 /// Reference: mirror symmetry of a vehicle symmetric about its x-z plane
 /// (side force, rolling and yawing moment are odd in sideslip; drag, lift
-/// and pitching moment even), and element-wise arithmetic.
+/// and pitching moment even), and element-wise arithmetic. Tolerance: exact
+/// (each sum is the correctly rounded f64 of the written literal; negation
+/// is exact).
 #[test]
 fn coefficient_set_arithmetic_and_mirror_image() {
     let a = CoefficientSet::from_array([0.1, 0.2, 0.3, 0.4, 0.5, 0.6]);
