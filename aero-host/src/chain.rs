@@ -18,6 +18,7 @@ use crate::geometry::{Deflections, GeometrySpec, Symmetry as GeometrySymmetry};
 use crate::mesh::gmsh::Domain;
 use crate::mesh::job::generate_volume_mesh_in;
 use crate::plan::{CaseSpec, Plan, Symmetry};
+use crate::production::verdict::{ConvergenceVerdict, Criterion};
 use crate::surface::{GasModel, SurfaceFlow};
 use crate::sweep::{AltitudeResult, CaseResult, CaseRunner, CaseStats, CoefficientRecord};
 use serde::de::DeserializeOwned;
@@ -117,56 +118,77 @@ impl ChainRunner {
         })
     }
 
-    /// Euler solve with one retry: a run that hits the iteration limit with
-    /// its coefficients still moving is repeated with twice the iterations,
-    /// half the maximum CFL, and nodes hotter than [`RETRY_TEMPERATURE_BOUND`]
-    /// times the stagnation temperature held at first order (the retry is
-    /// for the cases the plan's settings cannot converge, so settings that
-    /// converge keep their cache keys); a run whose coefficients stopped moving
-    /// within [`UNCONVERGED_SPREAD_LIMIT`] is accepted and its spread returned.
-    /// The history of each rejected attempt is kept in `work_dir` as
-    /// `history-attempt-N.csv`, so a failed case can be diagnosed.
+    /// Euler solve under the retry policy ([`attempt_settings`]): the plan's
+    /// settings first, then up to [`ATTEMPTS`] - 1 stronger ones for a run
+    /// that ends at its iteration limit without meeting a criterion. The
+    /// history of each rejected attempt is kept in `work_dir` as
+    /// `history-attempt-N.csv`, so a case can be diagnosed. When the last
+    /// attempt also fails to converge, its solution is returned with a
+    /// not-converged verdict: the case is stored (a resumed sweep does not
+    /// redo it) but never enters a table as a valid node.
     fn solve_euler(
         &self,
         mesh: &crate::mesh::VolumeMesh,
         freestream: &Freestream,
         work_dir: &Path,
         on_iteration: &mut dyn FnMut(&euler::IterationReport),
-    ) -> Result<(euler::FlowSolution, Option<f64>), String> {
-        let mut settings = self.euler;
-        let mut last = String::new();
-        for attempt in 0..2 {
-            let (mut solution, spread) =
+    ) -> Result<(euler::FlowSolution, ConvergenceVerdict), String> {
+        let mut rejected: Vec<String> = Vec::new();
+        for attempt in 1..=ATTEMPTS {
+            let settings = attempt_settings(&self.euler, attempt);
+            let (mut solution, criterion) =
                 match euler::solve(mesh, freestream, &settings, on_iteration) {
-                    Ok(solution) => (solution, None),
+                    Ok(solution) => {
+                        let criterion = match solution.converged_by {
+                            euler::ConvergenceReason::ResidualDrop => Criterion::ResidualDrop,
+                            euler::ConvergenceReason::CoefficientsStable => {
+                                Criterion::CoefficientsStable
+                            }
+                        };
+                        (solution, criterion)
+                    }
                     Err(euler::EulerError::NotConverged {
                         iterations,
                         drop_orders,
                         solution,
                     }) => {
-                        let spread = coefficient_spread(&solution.history, UNCONVERGED_WINDOW);
-                        // Compared this way round so that a NaN spread is rejected.
-                        if spread <= UNCONVERGED_SPREAD_LIMIT {
-                            (*solution, Some(spread))
-                        } else {
-                            last = rejected_attempt(
-                                &solution.history,
-                                work_dir,
-                                attempt + 1,
-                                (iterations, drop_orders, spread),
-                            );
-                            settings = retry_settings(&settings);
+                        let spread = coefficient_spread(
+                            &solution.history,
+                            self.euler.convergence.coefficient_window,
+                        );
+                        rejected.push(rejected_attempt(
+                            &solution.history,
+                            work_dir,
+                            attempt,
+                            (iterations, drop_orders, spread),
+                        ));
+                        if attempt < ATTEMPTS {
                             continue;
                         }
+                        (*solution, Criterion::NotMet)
                     }
                     Err(e) => return Err(format!("euler: {e}")),
                 };
-            if attempt > 0 {
-                solution.history.events.insert(0, format!("retry: {last}"));
+            for (k, note) in rejected.iter().enumerate() {
+                solution.history.events.insert(k, format!("retry: {note}"));
             }
-            return Ok((solution, spread));
+            let verdict = ConvergenceVerdict {
+                criterion,
+                residual_drop_orders: solution
+                    .history
+                    .reports
+                    .last()
+                    .map_or(0.0, |r| r.residual_drop_orders),
+                coefficient_spread: coefficient_spread(
+                    &solution.history,
+                    self.euler.convergence.coefficient_window,
+                ),
+                attempts: attempt,
+                held_nodes: solution.history.held_first_order_nodes,
+            };
+            return Ok((solution, verdict));
         }
-        Err(last)
+        Err("euler: retry policy ran no attempt".to_string())
     }
 
     fn deflections(case: &CaseSpec) -> Deflections {
@@ -230,19 +252,36 @@ fn rejected_attempt(
         Err(e) => format!("history not written: {e}"),
     };
     format!(
-        "euler: not converged after {iterations} iterations (attempt {attempt}, residual drop {drop_orders:.2} orders, C_L/C_D/C_m spread {spread:.1e} over the last {UNCONVERGED_WINDOW}; {kept})"
+        "euler: not converged after {iterations} iterations (attempt {attempt}, residual drop {drop_orders:.2} orders, C_L/C_D/C_m spread {spread:.1e} over the coefficient window; {kept})"
     )
 }
 
-/// The settings of the retry: twice the iterations, half the maximum CFL,
-/// and hot nodes held at first order (a bound the plan set is kept).
-fn retry_settings(first: &EulerSettings) -> EulerSettings {
-    let mut settings = *first;
-    settings.convergence.max_iterations *= 2;
-    settings.cfl.max *= 0.5;
-    settings
-        .first_order_above_stagnation_temperature
-        .get_or_insert(RETRY_TEMPERATURE_BOUND);
+/// Attempts of the retry policy ([`attempt_settings`]).
+pub const ATTEMPTS: usize = 3;
+
+/// The settings of attempt `attempt` (from 1) of the retry policy:
+/// 1. the plan's settings;
+/// 2. twice the iterations, half the maximum CFL, and nodes hotter than
+///    [`RETRY_TEMPERATURE_BOUND`] times the stagnation temperature held at
+///    first order (a bound the plan set is kept);
+/// 3. as 2, with the limiter frozen after the plan's iteration limit, which
+///    removes limiter chatter, the usual cause of a residual limit cycle.
+///
+/// Settings that converge at attempt 1 keep their cache keys.
+pub fn attempt_settings(plan: &EulerSettings, attempt: usize) -> EulerSettings {
+    let mut settings = *plan;
+    if attempt >= 2 {
+        settings.convergence.max_iterations *= 2;
+        settings.cfl.max *= 0.5;
+        settings
+            .first_order_above_stagnation_temperature
+            .get_or_insert(RETRY_TEMPERATURE_BOUND);
+    }
+    if attempt >= 3 {
+        settings
+            .freeze_limiter_after_iterations
+            .get_or_insert(plan.convergence.max_iterations);
+    }
     settings
 }
 
@@ -254,16 +293,6 @@ fn retry_settings(first: &EulerSettings) -> EulerSettings {
 /// pocket behind the winglet base (nodes at 10^6 K): with this bound it
 /// converges in 196 iterations.
 pub const RETRY_TEMPERATURE_BOUND: f64 = 1.5;
-
-/// Iterations over which a stalled (iteration-limited) run's coefficients
-/// are judged.
-pub const UNCONVERGED_WINDOW: usize = 200;
-/// A run that hit the iteration limit is still used when C_L, C_D and C_m
-/// stayed within this spread over the last [`UNCONVERGED_WINDOW`]
-/// iterations (ten times the plan's stabilisation tolerance: residual
-/// limit cycles on sliver cells at the nose); the spread is recorded in the
-/// case's statistics and the provenance.
-pub const UNCONVERGED_SPREAD_LIMIT: f64 = 1e-3;
 
 /// Largest max-min spread of C_L, C_D, C_m over the last `window` iterations.
 fn coefficient_spread(history: &euler::ConvergenceHistory, window: usize) -> f64 {
@@ -385,7 +414,7 @@ impl CaseRunner for ChainRunner {
                 );
             }
         };
-        let (solution, unconverged_spread) =
+        let (solution, verdict) =
             self.solve_euler(&mesh, &freestream, work_dir, &mut on_iteration)?;
         let _ = euler::output::write_history_csv(&solution.history, &work_dir.join("history.csv"));
         let pressure = record(&solution.forces.total.coefficients, case.symmetry);
@@ -449,7 +478,8 @@ impl CaseRunner for ChainRunner {
                     .unwrap_or(0.0),
                 wall_seconds: 0.0,
                 friction_nonfinite_triangles: nonfinite_nominal,
-                unconverged_coefficient_spread: unconverged_spread,
+                unconverged_coefficient_spread: None,
+                convergence: Some(verdict),
                 solver_events: solution.history.events.clone(),
             },
         })
@@ -460,26 +490,37 @@ impl CaseRunner for ChainRunner {
 mod tests {
     use super::*;
 
-    /// Reference: the retry policy documented on `solve_euler`.
+    /// Reference: the retry policy documented on `attempt_settings`.
     #[test]
-    fn retry_doubles_iterations_halves_cfl_and_holds_hot_nodes() {
-        let first = EulerSettings::default();
-        let retry = retry_settings(&first);
+    fn attempts_strengthen_step_by_step() {
+        let plan = EulerSettings::default();
+        assert_eq!(attempt_settings(&plan, 1), plan);
+        let retry = attempt_settings(&plan, 2);
         assert_eq!(
             retry.convergence.max_iterations,
-            2 * first.convergence.max_iterations
+            2 * plan.convergence.max_iterations
         );
-        assert_eq!(retry.cfl.max, 0.5 * first.cfl.max);
+        assert_eq!(retry.cfl.max, 0.5 * plan.cfl.max);
         assert_eq!(
             retry.first_order_above_stagnation_temperature,
             Some(RETRY_TEMPERATURE_BOUND)
         );
+        assert_eq!(retry.freeze_limiter_after_iterations, None);
+        let last = attempt_settings(&plan, 3);
+        assert_eq!(
+            last.freeze_limiter_after_iterations,
+            Some(plan.convergence.max_iterations)
+        );
+        assert_eq!(
+            last.convergence.max_iterations,
+            retry.convergence.max_iterations
+        );
         let planned = EulerSettings {
             first_order_above_stagnation_temperature: Some(3.0),
-            ..first
+            ..plan
         };
         assert_eq!(
-            retry_settings(&planned).first_order_above_stagnation_temperature,
+            attempt_settings(&planned, 2).first_order_above_stagnation_temperature,
             Some(3.0)
         );
     }

@@ -7,7 +7,7 @@ use stab_core::analysis::analyse_point;
 use stab_core::earth::Planet;
 use stab_core::eigen::EigenOptions;
 use stab_core::table::DomainPolicy;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// Stability toolkit for winged re-entry vehicles.
 #[derive(Debug, Parser)]
@@ -34,6 +34,23 @@ pub enum Command {
     Sweep(SweepArgs),
     /// Monte Carlo sensitivity of the modes along a TAEM trajectory (thesis 7.4).
     Montecarlo(MonteCarloArgs),
+    /// Check a coefficient table: how each node was made, invalid nodes and
+    /// why, physical sanity checks (exit 1 on an unexplained failure).
+    CheckTable(CheckTableArgs),
+}
+
+/// `aero-host check-table`.
+#[derive(Debug, Args)]
+pub struct CheckTableArgs {
+    /// stab-core coefficient table.
+    pub table: PathBuf,
+    /// The table's provenance JSON (default: `<table stem>.provenance.json`
+    /// beside it, if present), which says how each node was made.
+    #[arg(long)]
+    pub provenance: Option<PathBuf>,
+    /// Print the report as JSON instead of Markdown.
+    #[arg(long)]
+    pub json: bool,
 }
 
 /// `aero-host montecarlo`.
@@ -224,6 +241,77 @@ pub enum CliError {
         /// What failed.
         message: String,
     },
+    /// The command ran and has output to show, but its result is not good
+    /// (exit status 1).
+    #[error("{message}")]
+    Rejected {
+        /// What the command printed.
+        output: String,
+        /// Why the result is rejected.
+        message: String,
+    },
+}
+
+/// Runs `check-table`.
+pub fn run_check_table(args: &CheckTableArgs) -> Result<String, CliError> {
+    let name = args.table.display().to_string();
+    let io = |path: &Path| {
+        let path = path.display().to_string();
+        move |source| PointError::Io { path, source }
+    };
+    let bytes = std::fs::read(&args.table).map_err(io(&args.table))?;
+    let analysis = |message: String| CliError::Analysis {
+        path: name.clone(),
+        message,
+    };
+    let table = stab_core::table::Table::parse(&bytes).map_err(|e| analysis(e.to_string()))?;
+    let owned =
+        crate::montecarlo::OwnedTable::from_table(&table).map_err(|e| analysis(e.to_string()))?;
+    let provenance_path = match &args.provenance {
+        Some(path) => Some(path.clone()),
+        None => {
+            let sibling = args.table.with_extension("provenance.json");
+            sibling.exists().then_some(sibling)
+        }
+    };
+    let origins = match &provenance_path {
+        Some(path) => Some(read_node_origins(path)?),
+        None => None,
+    };
+    let report = crate::production::quality::check_table(&owned, origins.as_ref());
+    let output = if args.json {
+        serde_json::to_string_pretty(&report).map_err(|e| analysis(e.to_string()))?
+    } else {
+        crate::production::quality::to_markdown(&report, &name)
+    };
+    match report.unexplained() {
+        0 => Ok(output),
+        n => Err(CliError::Rejected {
+            output,
+            message: format!("{name}: {n} unexplained table-quality failure(s)"),
+        }),
+    }
+}
+
+/// The `nodes` of a provenance file; a provenance without them (tables made
+/// before node origins were recorded) gives an empty map.
+fn read_node_origins(path: &Path) -> Result<crate::production::quality::NodeOrigins, CliError> {
+    let name = path.display().to_string();
+    let text = std::fs::read_to_string(path).map_err(|source| PointError::Io {
+        path: name.clone(),
+        source,
+    })?;
+    let value: serde_json::Value = serde_json::from_str(&text).map_err(|e| CliError::Analysis {
+        path: name.clone(),
+        message: e.to_string(),
+    })?;
+    match value.get("nodes") {
+        None => Ok(Default::default()),
+        Some(nodes) => serde_json::from_value(nodes.clone()).map_err(|e| CliError::Analysis {
+            path: name,
+            message: format!("nodes: {e}"),
+        }),
+    }
 }
 
 /// Runs `modes` and returns the text to print.
@@ -404,6 +492,18 @@ pub fn run_sweep_command(args: &SweepArgs) -> Result<String, CliError> {
     for (label, message) in &report.failures {
         out.push_str(&format!("FAILED {label}: {message}\n"));
     }
+    for (label, verdict) in &report.unconverged {
+        out.push_str(&format!(
+            "NOT CONVERGED {label}: {verdict} (its table nodes are invalid)\n"
+        ));
+    }
+    out.push_str(&format!(
+        "table quality: {} of {} nodes valid, {} check failure(s), {} unexplained (report/table-quality.md)\n",
+        report.quality.nodes_valid,
+        report.quality.nodes_total,
+        report.quality.failures.len(),
+        report.quality.unexplained()
+    ));
     Ok(out)
 }
 
@@ -532,5 +632,6 @@ pub fn run(cli: &Cli) -> Result<String, CliError> {
         Command::Mesh(args) => run_mesh_command(args),
         Command::Solve(args) => run_solve_command(args),
         Command::Montecarlo(args) => run_monte_carlo_command(args),
+        Command::CheckTable(args) => run_check_table(args),
     }
 }

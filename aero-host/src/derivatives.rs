@@ -20,10 +20,11 @@
 //! requested centre of mass before differencing.
 
 use crate::plan::{CasePurpose, Plan};
-use crate::sweep::{CaseOutcome, CaseResult, CoefficientRecord};
-use serde::Serialize;
+use crate::sweep::{CaseOutcome, CaseResult, CaseStatus, CoefficientRecord};
+use serde::{Deserialize, Serialize};
 use stab_core::coefficients::transfer_set;
 use stab_core::model::AeroDerivatives;
+use std::cell::RefCell;
 use std::collections::HashMap;
 
 /// Lookup key of a case result: purpose, condition, Mach, alpha, beta and
@@ -61,34 +62,102 @@ impl ResultKey {
 }
 
 /// The finished results of a sweep, indexed for differencing.
+///
+/// Only converged results are usable: a case that failed, was not run, or
+/// whose verdict is not converged has its reason recorded instead, and every
+/// look-up of it returns `None`. Look-ups are traced (see
+/// [`ResultIndex::take_trace`]) so that table assembly can say which cases
+/// each node was made from, and why a node is invalid.
 #[derive(Debug, Default)]
 pub struct ResultIndex {
     results: HashMap<ResultKey, CaseResult>,
+    labels: HashMap<ResultKey, String>,
+    unusable: HashMap<ResultKey, String>,
+    trace: RefCell<Vec<ResultKey>>,
+}
+
+/// The cases behind one table node, from [`ResultIndex::take_trace`].
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct NodeTrace {
+    /// Labels of the cases whose results were used.
+    pub cases: Vec<String>,
+    /// Why a case needed for the node has no usable result (empty: all
+    /// needed cases were usable).
+    pub problems: Vec<String>,
 }
 
 impl ResultIndex {
-    /// Indexes every outcome that has a result.
+    /// Indexes every outcome; results with a not-converged verdict are kept
+    /// out, with their reason.
     pub fn from_outcomes(outcomes: &[CaseOutcome]) -> Self {
-        let mut results = HashMap::new();
+        let mut index = Self::default();
         for o in outcomes {
-            if let Some(result) = &o.result {
-                let part = o
-                    .case
-                    .deflections_deg
-                    .iter()
-                    .next()
-                    .map(|(p, d)| (p.as_str(), *d));
-                let key = ResultKey::new(
-                    o.case.purpose,
-                    o.case.condition,
-                    o.case.alpha_deg,
-                    o.case.beta_deg,
-                    part,
-                );
-                results.insert(key, result.clone());
+            let part = o
+                .case
+                .deflections_deg
+                .iter()
+                .next()
+                .map(|(p, d)| (p.as_str(), *d));
+            let key = ResultKey::new(
+                o.case.purpose,
+                o.case.condition,
+                o.case.alpha_deg,
+                o.case.beta_deg,
+                part,
+            );
+            let label = o.case.label();
+            let unusable = match (&o.result, &o.status) {
+                (Some(result), _) => {
+                    let verdict = result.stats.verdict();
+                    if verdict.converged() {
+                        index.results.insert(key.clone(), result.clone());
+                        None
+                    } else {
+                        Some(format!("case {label}: {}", verdict.summary()))
+                    }
+                }
+                (None, CaseStatus::Failed(message)) => {
+                    Some(format!("case {label} failed: {message}"))
+                }
+                (None, _) => Some(format!("case {label} not computed")),
+            };
+            if let Some(reason) = unusable {
+                index.unusable.insert(key.clone(), reason);
+            }
+            index.labels.insert(key, label);
+        }
+        index
+    }
+
+    /// The cases looked up since the last call (or since indexing), and the
+    /// problems of those without a usable result; clears the trace.
+    pub fn take_trace(&self) -> NodeTrace {
+        let keys = std::mem::take(&mut *self.trace.borrow_mut());
+        let mut trace = NodeTrace::default();
+        for key in keys {
+            if self.results.contains_key(&key) {
+                if let Some(label) = self.labels.get(&key) {
+                    if !trace.cases.contains(label) {
+                        trace.cases.push(label.clone());
+                    }
+                }
+            } else {
+                let problem = self
+                    .unusable
+                    .get(&key)
+                    .cloned()
+                    .unwrap_or_else(|| format!("no case of the plan for {key:?}"));
+                if !trace.problems.contains(&problem) {
+                    trace.problems.push(problem);
+                }
             }
         }
-        Self { results }
+        trace
+    }
+
+    /// Whether the plan has a case for `key` (usable or not).
+    fn has_case(&self, key: &ResultKey) -> bool {
+        self.labels.contains_key(key)
     }
 
     /// The total coefficients of a case at altitude index `altitude`, moments
@@ -133,10 +202,15 @@ impl ResultIndex {
             )
         };
         let full_model = purpose.symmetry(0.0) == crate::plan::Symmetry::Full;
-        full_model
-            .then(|| clean(CasePurpose::CleanFull))
-            .flatten()
-            .or_else(|| clean(CasePurpose::Clean))
+        let full_clean = ResultKey::new(CasePurpose::CleanFull, condition, alpha_deg, 0.0, None);
+        // A plan with a full-model clean case never falls back to the half
+        // model, even when that case is unusable: the increment would mix
+        // two meshes.
+        if full_model && self.has_case(&full_clean) {
+            clean(CasePurpose::CleanFull)
+        } else {
+            clean(CasePurpose::Clean)
+        }
     }
 
     fn record(
@@ -146,6 +220,7 @@ impl ResultIndex {
         transfer: &MomentTransfer,
         pick: impl Fn(&crate::sweep::AltitudeResult) -> CoefficientRecord,
     ) -> Option<CoefficientRecord> {
+        self.trace.borrow_mut().push(key.clone());
         let result = self.results.get(key)?;
         let at = result.altitudes.get(altitude)?;
         let alpha = key.alpha_micro_deg as f64 * 1e-6;

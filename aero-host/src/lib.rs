@@ -26,6 +26,7 @@ pub mod pipeline;
 pub mod plan;
 pub mod plots;
 pub mod point;
+pub mod production;
 pub mod report;
 pub mod surface;
 pub mod sweep;

@@ -8,6 +8,11 @@ fn main() -> ExitCode {
             println!("{text}");
             ExitCode::SUCCESS
         }
+        Err(aero_host::cli::CliError::Rejected { output, message }) => {
+            println!("{output}");
+            eprintln!("error: {message}");
+            ExitCode::from(1)
+        }
         Err(error) => {
             eprintln!("error: {error}");
             ExitCode::from(2)

@@ -208,6 +208,7 @@ fn owned_grid(table: &Table<'_>, grid: GridId) -> Result<OwnedGrid, TableError> 
         values: nodes.iter().map(|n| n.values.unwrap_or(zero)).collect(),
         valid: nodes.iter().map(|n| n.values.is_some()).collect(),
         sigma: has_sigma.then(|| nodes.iter().map(|n| n.sigma.unwrap_or(zero)).collect()),
+        origins: Vec::new(),
     })
 }
 

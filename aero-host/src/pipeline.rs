@@ -3,8 +3,10 @@
 
 use crate::chain::{ChainRunner, CHAIN_VERSION};
 use crate::derivatives::{all_derivatives, ConditionDerivatives, ResultIndex};
+use crate::montecarlo::OwnedTable;
 use crate::plan::Plan;
-use crate::sweep::{run_sweep, write_atomic, CaseStatus, SweepCounts, SweepOptions};
+use crate::production::quality::{check_table, grid_name, to_markdown, NodeOrigins, QualityReport};
+use crate::sweep::{run_sweep, write_atomic, CaseRunner, CaseStatus, SweepCounts, SweepOptions};
 use crate::tables::{assemble_grids, encode_table, utc_date_today};
 use crate::trajectory::{
     analyse_trajectory, parse_trajectory, TrajectoryReport, TrajectorySettings, BUILTIN_TAEM,
@@ -13,7 +15,7 @@ use serde_json::json;
 use sha2::{Digest, Sha256};
 use stab_core::coefficients::MomentReference;
 use stab_core::model::{MassProperties, ReferenceGeometry, Vehicle};
-use stab_core::table::Table;
+use stab_core::table::{GridId, Table};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::AtomicBool;
 use std::sync::Arc;
@@ -40,6 +42,11 @@ pub struct JobReport {
     pub counts: SweepCounts,
     /// Failed cases: label and message.
     pub failures: Vec<(String, String)>,
+    /// Cases whose flow solution did not converge under the retry policy:
+    /// label and verdict (their table nodes are invalid).
+    pub unconverged: Vec<(String, String)>,
+    /// Quality of the written table.
+    pub quality: QualityReport,
     /// Written table.
     pub table_path: PathBuf,
     /// Derivatives per condition, altitude and centre of mass.
@@ -55,10 +62,21 @@ pub struct JobReport {
     pub case_seconds: f64,
 }
 
-/// Runs the whole job.
+/// Runs the whole job with the thesis's flow chain.
 pub fn run_job(plan: &Plan, plan_text: &str, options: &JobOptions) -> Result<JobReport, String> {
-    let started = Instant::now();
     let runner = ChainRunner::from_plan(plan)?;
+    run_job_with(plan, plan_text, options, &runner)
+}
+
+/// Runs the whole job with `runner` computing the cases (the chain, or a
+/// stand-in for tests of everything downstream of the flow solvers).
+pub fn run_job_with(
+    plan: &Plan,
+    plan_text: &str,
+    options: &JobOptions,
+    runner: &dyn CaseRunner,
+) -> Result<JobReport, String> {
+    let started = Instant::now();
     let cases = plan.cases();
     let sweep_options = SweepOptions {
         jobs: options.jobs,
@@ -68,7 +86,7 @@ pub fn run_job(plan: &Plan, plan_text: &str, options: &JobOptions) -> Result<Job
         cancel: Arc::new(AtomicBool::new(false)),
     };
     let (outcomes, counts) =
-        run_sweep(&cases, &runner, &sweep_options).map_err(|e| e.to_string())?;
+        run_sweep(&cases, runner, &sweep_options).map_err(|e| e.to_string())?;
     let failures: Vec<(String, String)> = outcomes
         .iter()
         .filter_map(|o| match &o.status {
@@ -76,19 +94,22 @@ pub fn run_job(plan: &Plan, plan_text: &str, options: &JobOptions) -> Result<Job
             _ => None,
         })
         .collect();
+    let unconverged = unconverged_cases(&outcomes);
     let index = ResultIndex::from_outcomes(&outcomes);
     let derivatives = all_derivatives(plan, &index);
     let grids = assemble_grids(plan, &index);
+    let origins = node_origins(&grids);
 
     let mut hasher = Sha256::new();
     hasher.update(plan_text.as_bytes());
     hasher.update(CHAIN_VERSION.as_bytes());
     let input_hash: [u8; 32] = hasher.finalize().into();
     let note = format!(
-        "plan {}; {} cases, {} failed",
+        "plan {}; {} cases, {} failed, {} not converged (their nodes invalid)",
         plan.name,
         cases.len(),
-        failures.len()
+        failures.len(),
+        unconverged.len()
     );
     let bytes = encode_table(
         plan,
@@ -110,19 +131,40 @@ pub fn run_job(plan: &Plan, plan_text: &str, options: &JobOptions) -> Result<Job
         .sum();
     let case_stats: Vec<_> = outcomes
         .iter()
-        .map(|o| json!({ "case": o.case.label(), "status": format!("{:?}", o.status), "stats": o.result.as_ref().map(|r| &r.stats) }))
+        .map(|o| {
+            json!({
+                "case": o.case.label(),
+                "status": format!("{:?}", o.status),
+                "convergence": o.result.as_ref().map(|r| r.stats.verdict().summary()),
+                "stats": o.result.as_ref().map(|r| &r.stats),
+            })
+        })
         .collect();
+    let table = Table::parse(&bytes).map_err(|e| format!("written table does not parse: {e}"))?;
+    let quality = check_table(
+        &OwnedTable::from_table(&table).map_err(|e| format!("written table: {e}"))?,
+        Some(&origins),
+    );
     let provenance = json!({
         "generator": CHAIN_VERSION,
         "input_hash_sha256": input_hash.iter().map(|b| format!("{b:02x}")).collect::<String>(),
         "created": utc_date_today(),
         "plan": plan_text,
         "mesh_level": plan.mesh.level,
-        "solver_settings": runner_settings(&runner),
+        "solver_settings": runner_settings(runner),
         "cases": case_stats,
         "clean_nodes_valid": grids.clean.valid_nodes(),
         "clean_nodes_total": grids.clean.valid.len(),
         "failures": failures,
+        "not_converged": unconverged,
+        "gmsh": crate::mesh::gmsh::gmsh_version(),
+        "quality": {
+            "nodes_valid": quality.nodes_valid,
+            "nodes_total": quality.nodes_total,
+            "check_failures": quality.failures.len(),
+            "unexplained": quality.unexplained(),
+        },
+        "nodes": origins,
         "wall_time_s": seconds,
         "case_time_s": case_seconds,
     });
@@ -135,7 +177,6 @@ pub fn run_job(plan: &Plan, plan_text: &str, options: &JobOptions) -> Result<Job
         &serde_json::to_value(&derivatives).unwrap_or_default(),
     )?;
 
-    let table = Table::parse(&bytes).map_err(|e| format!("written table does not parse: {e}"))?;
     let mut settings = TrajectorySettings::horus();
     settings.vehicle = Vehicle {
         mass: MassProperties {
@@ -158,7 +199,7 @@ pub fn run_job(plan: &Plan, plan_text: &str, options: &JobOptions) -> Result<Job
     let export_provenance = crate::exports::ExportProvenance {
         plan: json!(plan_text),
         mesh_statistics: json!({ "level": plan.mesh.level, "cases": provenance["cases"].clone() }),
-        solver_settings: runner_settings(&runner),
+        solver_settings: runner_settings(runner),
         code_version: CHAIN_VERSION.to_string(),
         run_time_s: seconds,
     };
@@ -182,6 +223,7 @@ pub fn run_job(plan: &Plan, plan_text: &str, options: &JobOptions) -> Result<Job
     } else {
         None
     };
+    write_quality_report(&report_dir, &quality, &plan.name)?;
     write_report(
         &report_dir,
         &ReportInputs {
@@ -196,12 +238,53 @@ pub fn run_job(plan: &Plan, plan_text: &str, options: &JobOptions) -> Result<Job
     Ok(JobReport {
         counts,
         failures,
+        unconverged,
+        quality,
         table_path,
         derivatives,
         trajectory,
         seconds,
         case_seconds,
     })
+}
+
+/// Cases with a result whose verdict is not converged: label and verdict.
+fn unconverged_cases(outcomes: &[crate::sweep::CaseOutcome]) -> Vec<(String, String)> {
+    outcomes
+        .iter()
+        .filter_map(|o| {
+            let verdict = o.result.as_ref()?.stats.verdict();
+            (!verdict.converged()).then(|| (o.case.label(), verdict.summary()))
+        })
+        .collect()
+}
+
+/// The origins of every node, by grid name (the provenance's `nodes`, which
+/// `check-table` reads).
+pub fn node_origins(grids: &crate::tables::TableGrids) -> NodeOrigins {
+    let surfaces = stab_core::table::ControlSurface::ALL
+        .iter()
+        .zip(&grids.surfaces)
+        .filter_map(|(s, g)| Some((GridId::Surface(*s), g.as_ref()?)));
+    std::iter::once((GridId::Clean, &grids.clean))
+        .chain(surfaces)
+        .map(|(id, grid)| (grid_name(id), grid.origins.clone()))
+        .collect()
+}
+
+/// Writes `table-quality.md` and `table-quality.json` into `dir`.
+pub fn write_quality_report(
+    dir: &Path,
+    quality: &QualityReport,
+    title: &str,
+) -> Result<(), String> {
+    let md = dir.join("table-quality.md");
+    write_atomic(&md, to_markdown(quality, title).as_bytes())
+        .map_err(|e| format!("{}: {e}", md.display()))?;
+    write_json(
+        &dir.join("table-quality.json"),
+        &serde_json::to_value(quality).unwrap_or_default(),
+    )
 }
 
 /// What the report is made of.
@@ -411,12 +494,8 @@ fn plan_monte_carlo(
     Ok(text)
 }
 
-fn runner_settings(runner: &ChainRunner) -> serde_json::Value {
-    serde_json::from_str(&crate::sweep::CaseRunner::key_material(
-        runner,
-        &Plan::placeholder_case(),
-    ))
-    .unwrap_or_default()
+fn runner_settings(runner: &dyn CaseRunner) -> serde_json::Value {
+    serde_json::from_str(&runner.key_material(&Plan::placeholder_case())).unwrap_or_default()
 }
 
 fn write_json(path: &Path, value: &serde_json::Value) -> Result<(), String> {

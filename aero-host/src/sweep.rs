@@ -10,6 +10,7 @@
 //! to `<cache>/failed/<label>.log` and does not stop the others.
 
 use crate::plan::CaseSpec;
+use crate::production::verdict::{ConvergenceVerdict, Criterion};
 use indicatif::{MultiProgress, ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -57,14 +58,43 @@ pub struct CaseStats {
     /// was left out of the friction integral (at the nominal altitude).
     #[serde(default)]
     pub friction_nonfinite_triangles: usize,
-    /// For a run that hit the Euler iteration limit but was accepted: the
-    /// C_L/C_D/C_m spread over its last iterations (see `chain`).
-    #[serde(default)]
+    /// Entries written before verdicts existed: for a run that hit the
+    /// Euler iteration limit but was accepted, the C_L/C_D/C_m spread over
+    /// its last iterations. Such a run did not meet its criterion, so
+    /// [`CaseStats::verdict`] counts it as not converged.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
     pub unconverged_coefficient_spread: Option<f64>,
+    /// How the flow solution converged (absent in entries that predate
+    /// verdicts; see [`CaseStats::verdict`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub convergence: Option<ConvergenceVerdict>,
     /// The Euler solver's event log: phase switches, CFL back-offs, nodes
     /// held at first order, and the reason for a retry.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub solver_events: Vec<String>,
+}
+
+impl CaseStats {
+    /// The case's convergence verdict; for entries that predate verdicts it
+    /// is derived from what they recorded (a run accepted at the iteration
+    /// limit on its coefficient spread did not meet its criterion).
+    pub fn verdict(&self) -> ConvergenceVerdict {
+        self.convergence.clone().unwrap_or_else(|| {
+            let (criterion, spread) = match self.unconverged_coefficient_spread {
+                Some(spread) => (Criterion::NotMet, spread),
+                None => (Criterion::Unrecorded, f64::NAN),
+            };
+            ConvergenceVerdict {
+                criterion,
+                residual_drop_orders: self.residual_drop,
+                coefficient_spread: spread,
+                attempts: 1 + usize::from(
+                    self.solver_events.iter().any(|e| e.starts_with("retry:")),
+                ),
+                held_nodes: 0,
+            }
+        })
+    }
 }
 
 /// Everything a case produces.

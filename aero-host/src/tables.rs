@@ -162,7 +162,7 @@ fn elevon_range(table: &Table<'_>) -> Option<(f64, f64)> {
 }
 
 use crate::derivatives::MomentTransfer;
-use crate::derivatives::{ResultIndex, ResultKey};
+use crate::derivatives::{NodeTrace, ResultIndex, ResultKey};
 use crate::plan::{CasePurpose, Plan};
 use crate::sweep::CoefficientRecord;
 use stab_core::table::{
@@ -195,6 +195,8 @@ pub struct GridData {
     pub valid: Vec<bool>,
     /// Sigma per node, if any.
     pub sigma: Option<Vec<CoefficientSet<f32>>>,
+    /// How each node was made (empty for decoded tables).
+    pub origins: Vec<NodeTrace>,
 }
 
 impl GridData {
@@ -207,11 +209,22 @@ impl GridData {
             values: vec![CoefficientSet::default(); n],
             valid: vec![false; n],
             sigma: None,
+            origins: vec![NodeTrace::default(); n],
         }
     }
 
-    fn set(&mut self, i: usize, j: usize, k: usize, record: Option<CoefficientRecord>) {
+    /// Sets node (i, j, k) from `record` (invalid when `None`), with the
+    /// cases it was made from.
+    fn set(
+        &mut self,
+        (i, j, k): (usize, usize, usize),
+        record: Option<CoefficientRecord>,
+        origin: NodeTrace,
+    ) {
         let index = (i * self.alpha.len() + j) * self.third.len() + k;
+        if let Some(slot) = self.origins.get_mut(index) {
+            *slot = origin;
+        }
         if let (Some(r), Some(value), Some(valid)) = (
             record,
             self.values.get_mut(index),
@@ -313,14 +326,15 @@ pub fn assemble_grids(plan: &Plan, index: &ResultIndex) -> TableGrids {
         Some(sideslip.minus(&base_at(CasePurpose::Sideslip, condition, alpha)?))
     };
     let mut clean = GridData::new(machs.iter().map(|m| m.1).collect(), &alphas, &betas);
+    index.take_trace();
     for (i, &(condition, _, purpose)) in machs.iter().enumerate() {
         for (j, &alpha) in alphas.iter().enumerate() {
-            let at_zero = index.total(
-                &ResultKey::new(purpose, condition, alpha, 0.0, None),
-                0,
-                &none,
-            );
             for (k, &beta) in betas.iter().enumerate() {
+                let at_zero = index.total(
+                    &ResultKey::new(purpose, condition, alpha, 0.0, None),
+                    0,
+                    &none,
+                );
                 // At the Mach step the sideslip change of the nominal Mach is
                 // used: the model has no lateral Mach derivatives.
                 let record = if beta == 0.0 {
@@ -331,10 +345,9 @@ pub fn assemble_grids(plan: &Plan, index: &ResultIndex) -> TableGrids {
                         .map(|(zero, change)| zero.plus(&change))
                 };
                 clean.set(
-                    i,
-                    j,
-                    k,
+                    (i, j, k),
                     record.map(|r| if beta < 0.0 { r.mirrored() } else { r }),
+                    index.take_trace(),
                 );
             }
         }
@@ -350,10 +363,11 @@ pub fn assemble_grids(plan: &Plan, index: &ResultIndex) -> TableGrids {
             return None;
         }
         let mut grid = GridData::new(condition_machs.clone(), &alphas, axis);
+        index.take_trace();
         for (i, &(condition, _)) in nominal_machs.iter().enumerate() {
             for (j, &alpha) in alphas.iter().enumerate() {
-                let base = base_at(purpose, condition, alpha);
                 for (k, &d) in axis.iter().enumerate() {
+                    let base = base_at(purpose, condition, alpha);
                     let record = if d == 0.0 {
                         base.map(|_| CoefficientRecord::default())
                     } else {
@@ -375,7 +389,7 @@ pub fn assemble_grids(plan: &Plan, index: &ResultIndex) -> TableGrids {
                             }
                         })
                     };
-                    grid.set(i, j, k, record);
+                    grid.set((i, j, k), record, index.take_trace());
                 }
             }
         }

@@ -79,6 +79,9 @@ pub struct ConvergenceHistory {
     pub reports: Vec<IterationReport>,
     /// Notable events (order switch, CFL back-off), with iteration numbers.
     pub events: Vec<String>,
+    /// Nodes held at first order by the hot-node hold, neighbours included.
+    #[serde(default)]
+    pub held_first_order_nodes: usize,
 }
 
 /// Tracks the residual maximum and the coefficient window.

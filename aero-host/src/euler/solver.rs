@@ -318,6 +318,7 @@ fn hold_hot_nodes(
         x[1],
         x[2],
     ));
+    history.held_first_order_nodes += seeds.len() + neighbours.len();
     disc.hold_first_order(&seeds);
     disc.hold_first_order(&neighbours);
 }

@@ -109,6 +109,19 @@ pub fn gmsh_available() -> bool {
         .unwrap_or(false)
 }
 
+/// gmsh's own version line (`gmsh --version`), for provenance: meshes, and so
+/// every result, depend on it.
+pub fn gmsh_version() -> Option<String> {
+    let output = Command::new(gmsh_program())
+        .arg("--version")
+        .output()
+        .ok()?;
+    let text = String::from_utf8_lossy(&output.stdout).to_string()
+        + &String::from_utf8_lossy(&output.stderr);
+    let line = text.lines().map(str::trim).find(|l| !l.is_empty())?;
+    output.status.success().then(|| line.to_string())
+}
+
 /// Axis-aligned outer box and the kind of each of its six faces
 /// (-x, +x, -y, +y, -z, +z).
 struct OuterBox {
