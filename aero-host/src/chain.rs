@@ -27,7 +27,9 @@ use stab_core::atmosphere::us76;
 use std::path::Path;
 
 /// Code version entering every cache key.
-pub const CHAIN_VERSION: &str = concat!("aero-host ", env!("CARGO_PKG_VERSION"), " chain 1");
+/// Chain 2: no result accepted at the iteration limit on its coefficient
+/// spread; three-attempt retry policy ([`attempt_settings`]).
+pub const CHAIN_VERSION: &str = concat!("aero-host ", env!("CARGO_PKG_VERSION"), " chain 2");
 
 /// Overlays `overrides` on the serialised `defaults` and deserialises;
 /// unknown keys are errors naming `section.key`.
@@ -372,6 +374,14 @@ impl CaseRunner for ChainRunner {
             "case": case,
         });
         settings.to_string()
+    }
+
+    /// A stored result that did not converge is recomputed unless the
+    /// whole retry policy ran on it (entries from before the policy had
+    /// [`ATTEMPTS`] attempts).
+    fn reusable(&self, result: &CaseResult) -> bool {
+        let verdict = result.stats.verdict();
+        verdict.converged() || verdict.attempts >= ATTEMPTS
     }
 
     fn run(

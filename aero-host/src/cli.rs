@@ -152,6 +152,11 @@ pub struct SweepArgs {
     /// run); repeatable.
     #[arg(long = "seed-cache")]
     pub seed_caches: Vec<PathBuf>,
+    /// Also reuse seed-cache cases that an earlier code version made from
+    /// otherwise identical inputs (reassembles a committed production run
+    /// under today's table rules; the provenance names the version).
+    #[arg(long, requires = "seed_caches")]
+    pub reuse_older_code: bool,
     /// No progress bars.
     #[arg(long)]
     pub quiet: bool,
@@ -474,6 +479,7 @@ pub fn run_sweep_command(args: &SweepArgs) -> Result<String, CliError> {
         out_dir: args.out.clone(),
         jobs: args.jobs,
         seed_caches: args.seed_caches.clone(),
+        reuse_older_code: args.reuse_older_code,
         show_progress: !args.quiet,
     };
     let report =

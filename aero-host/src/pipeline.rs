@@ -31,6 +31,9 @@ pub struct JobOptions {
     /// Read-only case caches to reuse results from (see
     /// [`SweepOptions::seed_caches`]).
     pub seed_caches: Vec<PathBuf>,
+    /// Reuse seed-cache cases made by another code version (see
+    /// [`SweepOptions::reuse_older_code`]).
+    pub reuse_older_code: bool,
     /// Show progress bars.
     pub show_progress: bool,
 }
@@ -82,6 +85,7 @@ pub fn run_job_with(
         jobs: options.jobs,
         cache_dir: options.out_dir.join("cache"),
         seed_caches: options.seed_caches.clone(),
+        reuse_older_code: options.reuse_older_code,
         show_progress: options.show_progress,
         cancel: Arc::new(AtomicBool::new(false)),
     };
@@ -104,12 +108,14 @@ pub fn run_job_with(
     hasher.update(plan_text.as_bytes());
     hasher.update(CHAIN_VERSION.as_bytes());
     let input_hash: [u8; 32] = hasher.finalize().into();
+    let older_code = older_code_cases(&outcomes);
     let note = format!(
-        "plan {}; {} cases, {} failed, {} not converged (their nodes invalid)",
+        "plan {}; {} cases, {} failed, {} not converged (their nodes invalid), {} made by an older code version",
         plan.name,
         cases.len(),
         failures.len(),
-        unconverged.len()
+        unconverged.len(),
+        older_code.len()
     );
     let bytes = encode_table(
         plan,
@@ -157,6 +163,7 @@ pub fn run_job_with(
         "clean_nodes_total": grids.clean.valid.len(),
         "failures": failures,
         "not_converged": unconverged,
+        "made_by_older_code": older_code,
         "gmsh": crate::mesh::gmsh::gmsh_version(),
         "quality": {
             "nodes_valid": quality.nodes_valid,
@@ -246,6 +253,18 @@ pub fn run_job_with(
         seconds,
         case_seconds,
     })
+}
+
+/// Cases reused from a seed cache made by another code version: label and
+/// that version.
+fn older_code_cases(outcomes: &[crate::sweep::CaseOutcome]) -> Vec<(String, String)> {
+    outcomes
+        .iter()
+        .filter_map(|o| match &o.status {
+            CaseStatus::ReusedOlderCode(version) => Some((o.case.label(), version.clone())),
+            _ => None,
+        })
+        .collect()
 }
 
 /// Cases with a result whose verdict is not converged: label and verdict.

@@ -126,6 +126,12 @@ pub trait CaseRunner: Sync {
     /// Everything that determines the result (settings, geometry hash, code
     /// version, the case itself), as text; hashed into the cache key.
     fn key_material(&self, case: &CaseSpec) -> String;
+    /// Whether a cached result of the same key may be reused; a runner
+    /// whose retry policy grew since the result was stored says no to a
+    /// result that did not converge under the old one (default: yes).
+    fn reusable(&self, _result: &CaseResult) -> bool {
+        true
+    }
     /// Computes one case. `work_dir` is private to the case; `progress`
     /// takes a completed fraction and a short status.
     fn run(
@@ -141,6 +147,10 @@ pub trait CaseRunner: Sync {
 pub enum CaseStatus {
     /// Found in the cache.
     Reused,
+    /// Found in a seed cache, made by another code version (named) from
+    /// otherwise identical key material; see
+    /// [`SweepOptions::reuse_older_code`].
+    ReusedOlderCode(String),
     /// Computed now.
     Computed,
     /// Failed with this message (log in the cache's `failed/`).
@@ -173,6 +183,15 @@ pub struct SweepOptions {
     /// committed partial production run); a valid entry found there is
     /// copied into `cache_dir` and counts as reused.
     pub seed_caches: Vec<PathBuf>,
+    /// Also reuse seed-cache entries whose key material differs from the
+    /// current one only in the code version (`version` of a JSON key
+    /// material): a committed production run made by an earlier chain,
+    /// reassembled under today's table rules without hours of recomputation.
+    /// Such outcomes are [`CaseStatus::ReusedOlderCode`], so the provenance
+    /// says which code made them; they are not copied into `cache_dir`, and
+    /// they are taken as they are (a not-converged one stays so, and its
+    /// table nodes invalid, rather than being recomputed).
+    pub reuse_older_code: bool,
     /// Draw progress bars (on stderr).
     pub show_progress: bool,
     /// Set to stop starting new cases (running ones finish).
@@ -266,6 +285,45 @@ fn reusable_entry(options: &SweepOptions, key: &str, key_material: &str) -> Opti
     })
 }
 
+/// Key material without its code version, and the version, for a JSON key
+/// material with a string `version`.
+fn split_version(key_material: &str) -> Option<(String, String)> {
+    let mut value: serde_json::Value = serde_json::from_str(key_material).ok()?;
+    let version = value.as_object_mut()?.remove("version")?;
+    Some((value.to_string(), version.as_str()?.to_string()))
+}
+
+/// Seed-cache entries by key material without the code version, with the
+/// version that made them.
+type OlderCodeIndex = std::collections::HashMap<String, (CaseResult, String)>;
+
+fn older_code_index(options: &SweepOptions) -> OlderCodeIndex {
+    let mut index = OlderCodeIndex::new();
+    if !options.reuse_older_code {
+        return index;
+    }
+    for seed in &options.seed_caches {
+        let Ok(dir) = std::fs::read_dir(seed.join("cases")) else {
+            continue;
+        };
+        for file in dir.filter_map(Result::ok) {
+            let Ok(text) = std::fs::read_to_string(file.path()) else {
+                continue;
+            };
+            let Ok(entry) = serde_json::from_str::<CacheEntry>(&text) else {
+                continue;
+            };
+            if entry.format != CACHE_FORMAT || !entry.result.is_finite() {
+                continue;
+            }
+            if let Some((material, version)) = split_version(&entry.key_material) {
+                index.entry(material).or_insert((entry.result, version));
+            }
+        }
+    }
+    index
+}
+
 fn progress_style() -> ProgressStyle {
     ProgressStyle::with_template("{prefix:>4} {spinner} {wide_msg} [{elapsed_precise}]")
         .unwrap_or_else(|_| ProgressStyle::default_spinner())
@@ -303,11 +361,12 @@ pub fn run_sweep(
         .num_threads(options.jobs.max(1))
         .build()
         .map_err(|e| SweepError::Pool(e.to_string()))?;
+    let older_code = older_code_index(options);
     let outcomes: Vec<CaseOutcome> = pool.install(|| {
         cases
             .par_iter()
             .map(|case| {
-                let outcome = run_one(case, runner, options, &multi);
+                let outcome = run_one(case, runner, options, &older_code, &multi);
                 if matches!(outcome.status, CaseStatus::Failed(_)) {
                     failures.fetch_add(1, Ordering::Relaxed);
                 }
@@ -321,7 +380,7 @@ pub fn run_sweep(
     let mut counts = SweepCounts::default();
     for o in &outcomes {
         match o.status {
-            CaseStatus::Reused => counts.reused += 1,
+            CaseStatus::Reused | CaseStatus::ReusedOlderCode(_) => counts.reused += 1,
             CaseStatus::Computed => counts.computed += 1,
             CaseStatus::Failed(_) => counts.failed += 1,
             CaseStatus::Cancelled => counts.cancelled += 1,
@@ -334,6 +393,7 @@ fn run_one(
     case: &CaseSpec,
     runner: &dyn CaseRunner,
     options: &SweepOptions,
+    older_code: &OlderCodeIndex,
     multi: &MultiProgress,
 ) -> CaseOutcome {
     let key_material = runner.key_material(case);
@@ -344,8 +404,21 @@ fn run_one(
         status,
         result,
     };
-    if let Some(result) = reusable_entry(options, &key, &key_material) {
+    if let Some(result) =
+        reusable_entry(options, &key, &key_material).filter(|r| runner.reusable(r))
+    {
         return outcome(CaseStatus::Reused, Some(result));
+    }
+    let older = split_version(&key_material).and_then(|(material, version)| {
+        older_code
+            .get(&material)
+            .filter(|(_, made_by)| *made_by != version)
+    });
+    if let Some((result, made_by)) = older {
+        return outcome(
+            CaseStatus::ReusedOlderCode(made_by.clone()),
+            Some(result.clone()),
+        );
     }
     if options.cancel.load(Ordering::SeqCst) {
         return outcome(CaseStatus::Cancelled, None);
@@ -491,6 +564,7 @@ mod tests {
             jobs,
             cache_dir,
             seed_caches: Vec::new(),
+            reuse_older_code: false,
             show_progress: false,
             cancel,
         }
@@ -604,6 +678,53 @@ mod tests {
         assert_eq!((counts.reused, counts.computed), (cases.len(), 0));
         let _ = std::fs::remove_dir_all(&seed);
         let _ = std::fs::remove_dir_all(&cache);
+    }
+
+    /// A runner whose JSON key material carries a code version, as the chain's does.
+    struct Versioned(&'static str, CountingRunner);
+
+    impl CaseRunner for Versioned {
+        fn key_material(&self, case: &CaseSpec) -> String {
+            serde_json::json!({ "version": self.0, "case": case }).to_string()
+        }
+        fn run(
+            &self,
+            case: &CaseSpec,
+            dir: &Path,
+            progress: &(dyn Fn(f64, &str) + Sync),
+        ) -> Result<CaseResult, String> {
+            self.1.run(case, dir, progress)
+        }
+    }
+
+    #[test]
+    fn older_code_entries_are_reused_only_when_asked_and_named() {
+        let cases: Vec<CaseSpec> = Plan::builtin_horus().unwrap().cases()[..3].to_vec();
+        let seed = temp_cache("older-seed");
+        let never = Arc::new(AtomicBool::new(false));
+        let old = Versioned("chain 1", CountingRunner::new(None, None));
+        run_sweep(&cases, &old, &options(seed.clone(), 1, never.clone())).unwrap();
+
+        let cache = temp_cache("older-new");
+        let mut seeded = options(cache.clone(), 1, never);
+        seeded.seed_caches = vec![seed.clone()];
+        let new = Versioned("chain 2", CountingRunner::new(None, None));
+        let (_, counts) = run_sweep(&cases, &new, &seeded).unwrap();
+        assert_eq!((counts.reused, counts.computed), (0, 3), "keys differ");
+
+        let cache = temp_cache("older-reuse");
+        seeded.cache_dir = cache.clone();
+        seeded.reuse_older_code = true;
+        let newer = Versioned("chain 2", CountingRunner::new(None, None));
+        let (outcomes, counts) = run_sweep(&cases, &newer, &seeded).unwrap();
+        assert_eq!((counts.reused, counts.computed), (3, 0));
+        assert!(outcomes
+            .iter()
+            .all(|o| o.status == CaseStatus::ReusedOlderCode("chain 1".to_string())));
+        assert!(newer.1.computed.lock().unwrap().is_empty());
+        for dir in [seed, cache] {
+            let _ = std::fs::remove_dir_all(dir);
+        }
     }
 
     #[test]

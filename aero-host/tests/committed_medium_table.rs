@@ -37,6 +37,7 @@ fn committed_medium_table_is_reassembled_from_its_cases() {
             out_dir: out.clone(),
             jobs: 1,
             seed_caches: vec![tables_dir().join("horus-2b-thesis-medium-cases")],
+            reuse_older_code: true,
             show_progress: false,
         },
     )

@@ -78,6 +78,7 @@ fn killed_sweep_resumes_and_table_round_trips() {
             out_dir: out.clone(),
             jobs: 2,
             seed_caches: Vec::new(),
+            reuse_older_code: false,
             show_progress: false,
         },
     )

@@ -135,6 +135,7 @@ fn a_non_converged_case_ends_invalid_reported_and_flagged() {
         out_dir: out.clone(),
         jobs: 1,
         seed_caches: Vec::new(),
+        reuse_older_code: false,
         show_progress: false,
     };
     let report = run_job_with(&plan, &text, &options, &runner).expect("job runs");
