@@ -376,6 +376,11 @@ impl CaseRunner for ChainRunner {
         settings.to_string()
     }
 
+    /// gmsh must run (installed first when the machine allows).
+    fn ready(&self) -> Result<(), String> {
+        crate::interfaces::system_needs::ensure_gmsh().map_err(|e| e.to_string())
+    }
+
     /// A stored result that did not converge is recomputed unless the
     /// whole retry policy ran on it (entries from before the policy had
     /// [`ATTEMPTS`] attempts).

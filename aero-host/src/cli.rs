@@ -441,6 +441,7 @@ pub fn run_mesh_command(args: &MeshArgs) -> Result<String, CliError> {
         supersonic,
     )
     .map_err(|e| fail(e.to_string()))?;
+    crate::interfaces::system_needs::ensure_gmsh().map_err(|e| fail(e.to_string()))?;
     let report = run_mesh_job(&request, &args.out).map_err(|e| fail(e.to_string()))?;
     serde_json::to_string_pretty(&report).map_err(|e| fail(e.to_string()))
 }

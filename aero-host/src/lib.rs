@@ -19,6 +19,7 @@ pub mod exact;
 pub mod exports;
 pub mod forces;
 pub mod geometry;
+pub mod interfaces;
 pub mod mesh;
 pub mod montecarlo;
 pub mod peer;

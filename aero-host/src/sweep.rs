@@ -132,6 +132,11 @@ pub trait CaseRunner: Sync {
     fn reusable(&self, _result: &CaseResult) -> bool {
         true
     }
+    /// Whether the runner can compute on this machine (its programs are
+    /// there); asked once, before the first case that needs computing.
+    fn ready(&self) -> Result<(), String> {
+        Ok(())
+    }
     /// Computes one case. `work_dir` is private to the case; `progress`
     /// takes a completed fraction and a short status.
     fn run(
@@ -225,6 +230,10 @@ pub enum SweepError {
     /// Thread pool could not start.
     #[error("thread pool: {0}")]
     Pool(String),
+    /// Cases need computing but the runner cannot run on this machine
+    /// (a missing program); nothing was started.
+    #[error("{0}")]
+    NotReady(String),
 }
 
 #[derive(Serialize, Deserialize)]
@@ -324,6 +333,78 @@ fn older_code_index(options: &SweepOptions) -> OlderCodeIndex {
     index
 }
 
+/// Plain progress lines on stderr when it is not a terminal (a log file, a
+/// batch job), where progress bars draw nothing: case n of N, elapsed and
+/// estimated remaining time, at most every [`PLAIN_PROGRESS_INTERVAL_S`]
+/// seconds and always for the last case.
+struct PlainProgress {
+    enabled: bool,
+    total: usize,
+    started: Instant,
+    done: AtomicUsize,
+    last_line: std::sync::Mutex<Option<Instant>>,
+}
+
+/// Shortest time between two plain progress lines, s.
+pub const PLAIN_PROGRESS_INTERVAL_S: f64 = 30.0;
+
+impl PlainProgress {
+    fn new(show_progress: bool, total: usize) -> Self {
+        use std::io::IsTerminal;
+        Self {
+            enabled: show_progress && !std::io::stderr().is_terminal(),
+            total,
+            started: Instant::now(),
+            done: AtomicUsize::new(0),
+            last_line: std::sync::Mutex::new(None),
+        }
+    }
+
+    fn case_done(&self, failed: usize) {
+        let done = self.done.fetch_add(1, Ordering::Relaxed) + 1;
+        if !self.enabled {
+            return;
+        }
+        let Ok(mut last) = self.last_line.lock() else {
+            return;
+        };
+        let due = last.is_none_or(|t| t.elapsed().as_secs_f64() >= PLAIN_PROGRESS_INTERVAL_S);
+        if !due && done < self.total {
+            return;
+        }
+        *last = Some(Instant::now());
+        eprintln!(
+            "{}",
+            plain_progress_line(
+                done,
+                self.total,
+                failed,
+                self.started.elapsed().as_secs_f64()
+            )
+        );
+    }
+}
+
+/// `sweep: case 12 of 81 done (0 failed), elapsed 0:03:10, about 0:18:12 remaining`.
+fn plain_progress_line(done: usize, total: usize, failed: usize, elapsed_s: f64) -> String {
+    let clock = |s: f64| {
+        let s = s.max(0.0).round() as u64;
+        format!("{}:{:02}:{:02}", s / 3600, s / 60 % 60, s % 60)
+    };
+    let remaining = if done == 0 {
+        "unknown".to_string()
+    } else {
+        format!(
+            "about {}",
+            clock(elapsed_s / done as f64 * (total - done.min(total)) as f64)
+        )
+    };
+    format!(
+        "sweep: case {done} of {total} done ({failed} failed), elapsed {}, {remaining} remaining",
+        clock(elapsed_s)
+    )
+}
+
 fn progress_style() -> ProgressStyle {
     ProgressStyle::with_template("{prefix:>4} {spinner} {wide_msg} [{elapsed_precise}]")
         .unwrap_or_else(|_| ProgressStyle::default_spinner())
@@ -362,16 +443,31 @@ pub fn run_sweep(
         .build()
         .map_err(|e| SweepError::Pool(e.to_string()))?;
     let older_code = older_code_index(options);
+    let stored: Vec<Option<CaseOutcome>> = pool.install(|| {
+        cases
+            .par_iter()
+            .map(|case| stored_outcome(case, runner, options, &older_code))
+            .collect()
+    });
+    let pending = stored.iter().filter(|s| s.is_none()).count();
+    if pending > 0 {
+        runner.ready().map_err(SweepError::NotReady)?;
+    }
+    let lines = PlainProgress::new(options.show_progress, cases.len());
     let outcomes: Vec<CaseOutcome> = pool.install(|| {
         cases
             .par_iter()
-            .map(|case| {
-                let outcome = run_one(case, runner, options, &older_code, &multi);
-                if matches!(outcome.status, CaseStatus::Failed(_)) {
-                    failures.fetch_add(1, Ordering::Relaxed);
-                }
-                overall.set_message(format!("{} failed", failures.load(Ordering::Relaxed)));
+            .zip(stored)
+            .map(|(case, stored)| {
+                let outcome = stored.unwrap_or_else(|| compute_one(case, runner, options, &multi));
+                let failed = if matches!(outcome.status, CaseStatus::Failed(_)) {
+                    failures.fetch_add(1, Ordering::Relaxed) + 1
+                } else {
+                    failures.load(Ordering::Relaxed)
+                };
+                overall.set_message(format!("{failed} failed"));
                 overall.inc(1);
+                lines.case_done(failed);
                 outcome
             })
             .collect()
@@ -389,11 +485,43 @@ pub fn run_sweep(
     Ok((outcomes, counts))
 }
 
-fn run_one(
+/// A case's stored result: from the cache or a seed cache, or made by an
+/// older code version when the sweep may reuse those.
+fn stored_outcome(
     case: &CaseSpec,
     runner: &dyn CaseRunner,
     options: &SweepOptions,
     older_code: &OlderCodeIndex,
+) -> Option<CaseOutcome> {
+    let key_material = runner.key_material(case);
+    let key = cache_key(runner, case);
+    let outcome = |status, result| CaseOutcome {
+        case: case.clone(),
+        key: key.clone(),
+        status,
+        result: Some(result),
+    };
+    if let Some(result) =
+        reusable_entry(options, &key, &key_material).filter(|r| runner.reusable(r))
+    {
+        return Some(outcome(CaseStatus::Reused, result));
+    }
+    let (material, version) = split_version(&key_material)?;
+    let (result, made_by) = older_code
+        .get(&material)
+        .filter(|(_, made_by)| *made_by != version)?;
+    Some(outcome(
+        CaseStatus::ReusedOlderCode(made_by.clone()),
+        result.clone(),
+    ))
+}
+
+/// Computes a case that has no stored result, unless the sweep was
+/// cancelled, and stores it.
+fn compute_one(
+    case: &CaseSpec,
+    runner: &dyn CaseRunner,
+    options: &SweepOptions,
     multi: &MultiProgress,
 ) -> CaseOutcome {
     let key_material = runner.key_material(case);
@@ -404,22 +532,6 @@ fn run_one(
         status,
         result,
     };
-    if let Some(result) =
-        reusable_entry(options, &key, &key_material).filter(|r| runner.reusable(r))
-    {
-        return outcome(CaseStatus::Reused, Some(result));
-    }
-    let older = split_version(&key_material).and_then(|(material, version)| {
-        older_code
-            .get(&material)
-            .filter(|(_, made_by)| *made_by != version)
-    });
-    if let Some((result, made_by)) = older {
-        return outcome(
-            CaseStatus::ReusedOlderCode(made_by.clone()),
-            Some(result.clone()),
-        );
-    }
     if options.cancel.load(Ordering::SeqCst) {
         return outcome(CaseStatus::Cancelled, None);
     }
@@ -725,6 +837,16 @@ mod tests {
         for dir in [seed, cache] {
             let _ = std::fs::remove_dir_all(dir);
         }
+    }
+
+    /// Reference: elapsed / done x (total - done) for the estimate.
+    #[test]
+    fn plain_progress_line_counts_and_estimates() {
+        assert_eq!(
+            plain_progress_line(12, 81, 1, 192.0),
+            "sweep: case 12 of 81 done (1 failed), elapsed 0:03:12, about 0:18:24 remaining"
+        );
+        assert!(plain_progress_line(0, 81, 0, 5.0).ends_with("unknown remaining"));
     }
 
     #[test]
