@@ -279,11 +279,15 @@ pub fn run_check_table(args: &CheckTableArgs) -> Result<String, CliError> {
             sibling.exists().then_some(sibling)
         }
     };
-    let origins = match &provenance_path {
-        Some(path) => Some(read_node_origins(path)?),
-        None => None,
+    let (origins, explanations) = match &provenance_path {
+        Some(path) => {
+            let (origins, explanations) = read_provenance_notes(path)?;
+            (Some(origins), explanations)
+        }
+        None => (None, Default::default()),
     };
-    let report = crate::production::quality::check_table(&owned, origins.as_ref());
+    let mut report = crate::production::quality::check_table(&owned, origins.as_ref());
+    report.explain(&explanations);
     let output = if args.json {
         serde_json::to_string_pretty(&report).map_err(|e| analysis(e.to_string()))?
     } else {
@@ -298,9 +302,15 @@ pub fn run_check_table(args: &CheckTableArgs) -> Result<String, CliError> {
     }
 }
 
-/// The `nodes` of a provenance file; a provenance without them (tables made
-/// before node origins were recorded) gives an empty map.
-fn read_node_origins(path: &Path) -> Result<crate::production::quality::NodeOrigins, CliError> {
+/// Node origins and quality explanations of a provenance file.
+type ProvenanceNotes = (
+    crate::production::quality::NodeOrigins,
+    std::collections::BTreeMap<String, String>,
+);
+
+/// The `nodes` (empty for tables made before node origins were recorded)
+/// and `quality_explanations` (check name to reason) of a provenance file.
+fn read_provenance_notes(path: &Path) -> Result<ProvenanceNotes, CliError> {
     let name = path.display().to_string();
     let text = std::fs::read_to_string(path).map_err(|source| PointError::Io {
         path: name.clone(),
@@ -310,13 +320,20 @@ fn read_node_origins(path: &Path) -> Result<crate::production::quality::NodeOrig
         path: name.clone(),
         message: e.to_string(),
     })?;
-    match value.get("nodes") {
-        None => Ok(Default::default()),
-        Some(nodes) => serde_json::from_value(nodes.clone()).map_err(|e| CliError::Analysis {
-            path: name,
-            message: format!("nodes: {e}"),
-        }),
-    }
+    let field = |key: &str| value.get(key).cloned();
+    let parse_error = |key: &str, e: serde_json::Error| CliError::Analysis {
+        path: name.clone(),
+        message: format!("{key}: {e}"),
+    };
+    let origins = match field("nodes") {
+        Some(v) => serde_json::from_value(v).map_err(|e| parse_error("nodes", e))?,
+        None => Default::default(),
+    };
+    let explanations = match field("quality_explanations") {
+        Some(v) => serde_json::from_value(v).map_err(|e| parse_error("quality_explanations", e))?,
+        None => Default::default(),
+    };
+    Ok((origins, explanations))
 }
 
 /// Runs `modes` and returns the text to print.

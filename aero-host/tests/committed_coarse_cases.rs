@@ -25,7 +25,9 @@ fn cases_dir() -> PathBuf {
 fn gmsh_available() -> bool {
     let found = aero_host::mesh::gmsh::gmsh_available();
     if !found && std::env::var("STAB_ALLOW_MISSING_GMSH").as_deref() != Ok("1") {
-        panic!("gmsh is not installed (apt-get install gmsh); set STAB_ALLOW_MISSING_GMSH=1 to skip");
+        panic!(
+            "gmsh is not installed (apt-get install gmsh); set STAB_ALLOW_MISSING_GMSH=1 to skip"
+        );
     }
     found
 }
@@ -57,8 +59,14 @@ fn recompute(label: &str) {
     std::fs::create_dir_all(&work).unwrap();
     let fresh = runner.run(&case, &work, &|_, _| {}).unwrap();
     let _ = std::fs::remove_dir_all(&work);
-    assert_eq!(fresh.stats.iterations, stored.stats.iterations, "{label} iterations");
-    assert_eq!(fresh.stats.convergence, stored.stats.convergence, "{label} verdict");
+    assert_eq!(
+        fresh.stats.iterations, stored.stats.iterations,
+        "{label} iterations"
+    );
+    assert_eq!(
+        fresh.stats.convergence, stored.stats.convergence,
+        "{label} verdict"
+    );
     assert_eq!(fresh.altitudes.len(), stored.altitudes.len());
     for (f, s) in fresh.altitudes.iter().zip(&stored.altitudes) {
         for (name, a, b) in [

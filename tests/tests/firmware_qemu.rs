@@ -51,6 +51,9 @@ fn provenance_json() -> String {
                  multilinear interpolation reproduces them exactly. It exists so firmware-sim has a table \
                  to embed until the HORUS-2B sweep writes the real one into tables/.",
         "bytes": synthetic_table().len(),
+        "quality_explanations": {
+            "drag_positive": "synthetic linear fixture, not vehicle data: C_D is linear in alpha and Mach and negative at alpha 0 at Mach 2 and 2.5 by construction"
+        },
     });
     format!(
         "{}\n",

@@ -77,6 +77,9 @@ pub struct CheckFailure {
     pub detail: String,
     /// The cases the node was made from (empty without provenance).
     pub cases: Vec<String>,
+    /// Why the failure is expected, from the provenance's
+    /// `quality_explanations` (None: unexplained).
+    pub explanation: Option<String>,
 }
 
 /// An invalid node and why.
@@ -104,9 +107,27 @@ pub struct QualityReport {
 }
 
 impl QualityReport {
-    /// Failures plus invalid nodes without a recorded reason.
+    /// Failures without an explanation plus invalid nodes without a
+    /// recorded reason.
     pub fn unexplained(&self) -> usize {
-        self.failures.len() + self.invalid.iter().filter(|n| n.reasons.is_empty()).count()
+        self.failures
+            .iter()
+            .filter(|f| f.explanation.is_none())
+            .count()
+            + self.invalid.iter().filter(|n| n.reasons.is_empty()).count()
+    }
+
+    /// Attaches the provenance's explanations (check name in snake case, as
+    /// in the JSON report, to the reason the check is expected to fail).
+    pub fn explain(&mut self, explanations: &BTreeMap<String, String>) {
+        for failure in &mut self.failures {
+            let name = serde_json::to_value(failure.check)
+                .ok()
+                .and_then(|v| v.as_str().map(str::to_string));
+            if let Some(reason) = name.and_then(|n| explanations.get(&n)) {
+                failure.explanation = Some(reason.clone());
+            }
+        }
     }
 }
 
@@ -162,6 +183,7 @@ impl GridView<'_> {
                 .origin(i, j, k)
                 .map(|o| o.cases.clone())
                 .unwrap_or_default(),
+            explanation: None,
         }
     }
 
@@ -395,18 +417,19 @@ pub fn to_markdown(report: &QualityReport, title: &str) -> String {
         out.push('\n');
     }
     if !report.failures.is_empty() {
-        let _ = writeln!(out, "## Check failures\n\n| check | grid | Mach | alpha, deg | beta/deflection, deg | found | cases |\n|---|---|---|---|---|---|---|");
+        let _ = writeln!(out, "## Check failures\n\n| check | grid | Mach | alpha, deg | beta/deflection, deg | found | cases | explained by |\n|---|---|---|---|---|---|---|---|");
         for f in &report.failures {
             let _ = writeln!(
                 out,
-                "| {:?} | {} | {:.3} | {:.2} | {:+.2} | {} | {} |",
+                "| {:?} | {} | {:.3} | {:.2} | {:+.2} | {} | {} | {} |",
                 f.check,
                 f.node.grid,
                 f.node.mach,
                 f.node.alpha_deg,
                 f.node.third_deg,
                 f.detail,
-                f.cases.join(", ")
+                f.cases.join(", "),
+                f.explanation.as_deref().unwrap_or("**unexplained**")
             );
         }
     }
@@ -525,6 +548,22 @@ mod tests {
             (Check::IncrementSign, "body flap")
         );
         assert!((f.node.third_deg - 10.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn an_explained_check_is_not_counted() {
+        let mut values = sane();
+        values[1][0] = -0.01;
+        let mut report = check_table(&table(grid(values, &[-2.0, 0.0, 2.0])), None);
+        assert_eq!(report.unexplained(), 1);
+        let mut explanations = BTreeMap::new();
+        explanations.insert("lift_monotonic".to_string(), "not this one".to_string());
+        report.explain(&explanations);
+        assert_eq!(report.unexplained(), 1);
+        explanations.insert("drag_positive".to_string(), "fixture".to_string());
+        report.explain(&explanations);
+        assert_eq!(report.unexplained(), 0);
+        assert_eq!(report.failures[0].explanation.as_deref(), Some("fixture"));
     }
 
     #[test]
