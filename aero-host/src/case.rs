@@ -3,7 +3,9 @@
 //! ```toml
 //! [geometry]       # geometry = "builtin:horus-2b" or a geometry TOML (HORUS
 //!                  # parameters or a verification body), deflect = "body_flap=-20",
-//!                  # full = false (half model), level = "coarse"
+//!                  # full = false (half model), level = "coarse";
+//!                  # or geometry = "builtin:cone-sector" with half_angle_deg
+//!                  # (and optionally outer_angle_deg): see below
 //! [freestream]     # mach, alpha_deg, beta_deg = 0, and altitude (US76) or
 //!                  # pressure (Pa) + temperature (K)
 //! [reference]      # optional s_ref, b_ref, c_ref, moment_point = [x, y, z]
@@ -16,14 +18,33 @@
 //! part), `surface.csv`, `surface.vtu`, `volume.vtu`, `boundary_layer.csv` and
 //! `boundary_layer.vtu` (wall fields of the boundary layer),
 //! `history.csv` and `history.png` into the output directory.
+//!
+//! `forces.json` carries the convergence verdict (`convergence`: criterion
+//! met or not and which, residual drop, coefficient spread over the
+//! monitor's window) and the flow-field bounds check (`physical_bounds`:
+//! nodes above 1.02 times the free-stream stagnation temperature or below
+//! 1e-3 of the free-stream density, wall and volume separately, with the
+//! worst nodes). An unconverged run writes every output all the same and
+//! then fails (non-zero exit of `aero-host solve`).
+//!
+//! `geometry = "builtin:cone-sector"`: the structured quarter sector of a
+//! sharp cone (1 m, tip at the origin, axis along +x) between the cone and
+//! an outer inflow cone (`outer_angle_deg`, default the exact Taylor-Maccoll
+//! shock angle plus 6 deg), closed by a spherical supersonic outflow; the
+//! planes y = 0 and z = 0 are symmetry planes, so only zero incidence is
+//! accepted, and `full`/`deflect` are rejected. `level` picks the grid
+//! (radial x polar x azimuthal nodes): coarse 21 x 17 x 11, medium
+//! 31 x 21 x 12, fine 41 x 26 x 14. The default reference is the full
+//! cone's base area and length about the tip; loads are the quarter's.
 
 use crate::boundary_layer::{friction_loads, solve_boundary_layer, BoundaryLayerSettings};
 use crate::chain::overlay_settings;
-use crate::euler::{self, EulerSettings, Freestream};
+use crate::euler::{self, ConvergenceVerdict, EulerSettings, Freestream};
 use crate::forces::{coefficients, part_share, ForceReference};
 use crate::geometry::{Deflections, GeometrySpec, Symmetry};
 use crate::mesh::gmsh::Domain;
 use crate::mesh::job::{generate_volume_mesh_in, MeshLevel};
+use crate::mesh::structured::ConeSector;
 use crate::surface::GasModel;
 use crate::sweep::write_atomic;
 use serde::Deserialize;
@@ -37,7 +58,8 @@ use std::time::Instant;
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct CaseGeometry {
-    /// `builtin:horus-2b` or a geometry TOML path (relative to the case file).
+    /// `builtin:horus-2b`, `builtin:cone-sector` or a geometry TOML path
+    /// (relative to the case file).
     pub geometry: String,
     /// Deflections, degrees (`body_flap=-20,elevon_left=5`).
     #[serde(default)]
@@ -48,7 +70,154 @@ pub struct CaseGeometry {
     /// Mesh level.
     #[serde(default)]
     pub level: MeshLevel,
+    /// Cone half-angle, deg (`builtin:cone-sector` only).
+    pub half_angle_deg: Option<f64>,
+    /// Outer (inflow) cone half-angle, deg (`builtin:cone-sector` only;
+    /// default: the exact conical shock angle plus 6 deg).
+    pub outer_angle_deg: Option<f64>,
 }
+
+/// The body of a case: a geometry for gmsh, or the structured cone sector.
+enum CaseBody {
+    Geometry(GeometrySpec),
+    ConeSector(ConeSector),
+}
+
+/// Structured sector grids (radial x polar x azimuthal nodes) per level:
+/// coarse is the grid of the CI cone tests (docs/euler.md), fine the
+/// grid of the fine cone run, medium between them.
+fn cone_sector_nodes(level: MeshLevel) -> (usize, usize, usize) {
+    match level {
+        MeshLevel::Coarse => (21, 17, 11),
+        MeshLevel::Medium => (31, 21, 12),
+        MeshLevel::Fine => (41, 26, 14),
+    }
+}
+
+/// Default outer (inflow) cone of the sector: this far outside the exact
+/// conical shock, so the shock stays inside the domain.
+const CONE_SECTOR_SHOCK_CLEARANCE_DEG: f64 = 6.0;
+
+impl CaseBody {
+    fn from_case(case: &CaseFile, base: &Path) -> Result<Self, String> {
+        let g = &case.geometry;
+        if g.geometry != CONE_SECTOR {
+            for (field, set) in [
+                ("half_angle_deg", g.half_angle_deg.is_some()),
+                ("outer_angle_deg", g.outer_angle_deg.is_some()),
+            ] {
+                if set {
+                    return Err(format!(
+                        "geometry.{field}: only for geometry = \"{CONE_SECTOR}\""
+                    ));
+                }
+            }
+            let symmetry = if g.full {
+                Symmetry::Full
+            } else {
+                Symmetry::Half
+            };
+            return if g.geometry == "builtin:horus-2b" {
+                Ok(CaseBody::Geometry(GeometrySpec::default_horus(symmetry)))
+            } else {
+                GeometrySpec::from_file(&base.join(&g.geometry), symmetry)
+                    .map(CaseBody::Geometry)
+                    .map_err(|e| format!("geometry.geometry: {e}"))
+            };
+        }
+        let reject = |field: &str, why: &str| Err(format!("geometry.{field}: {why}"));
+        if g.full {
+            return reject("full", "the cone sector is always a quarter model");
+        }
+        if !g.deflect.is_empty() {
+            return reject("deflect", "the cone sector has no control surfaces");
+        }
+        let f = &case.freestream;
+        if f.alpha_deg != 0.0 || f.beta_deg != 0.0 {
+            return Err(
+                "freestream.alpha_deg, beta_deg: the cone sector (symmetry planes y = 0 and z = 0) needs zero incidence"
+                    .into(),
+            );
+        }
+        let Some(half_angle_deg) = g.half_angle_deg else {
+            return reject("half_angle_deg", "required for the cone sector");
+        };
+        let half_angle = half_angle_deg.to_radians();
+        let outer_angle = match g.outer_angle_deg {
+            Some(deg) => deg.to_radians(),
+            None => {
+                let exact = crate::exact::taylor_maccoll(f.mach, half_angle, GasModel::default().gamma)
+                    .map_err(|e| {
+                        format!("geometry.half_angle_deg: no attached conical shock to size the sector ({e}); give outer_angle_deg")
+                    })?;
+                exact.shock_angle + CONE_SECTOR_SHOCK_CLEARANCE_DEG.to_radians()
+            }
+        };
+        let (n_radial, n_polar, n_azimuth) = cone_sector_nodes(g.level);
+        let sector = ConeSector {
+            half_angle,
+            outer_angle,
+            length: 1.0,
+            n_radial,
+            n_polar,
+            n_azimuth,
+        };
+        // Validate now, so a bad angle is reported as a case-file error.
+        sector
+            .mesh()
+            .map_err(|e| format!("geometry (cone sector): {e}"))?;
+        Ok(CaseBody::ConeSector(sector))
+    }
+
+    /// Default reference: the geometry's; the sector's is the full cone's
+    /// base area and length (the loads are those of the quarter).
+    fn reference(&self) -> ForceReference {
+        match self {
+            CaseBody::Geometry(spec) => {
+                let r = spec.reference();
+                ForceReference {
+                    area: r.area,
+                    pitch_length: r.length,
+                    lateral_length: r.span,
+                    moment_point: [r.moment_x, 0.0, r.moment_z],
+                }
+            }
+            CaseBody::ConeSector(c) => {
+                let radius = c.length * c.half_angle.tan();
+                ForceReference {
+                    area: std::f64::consts::PI * radius * radius,
+                    pitch_length: c.length,
+                    lateral_length: 2.0 * radius,
+                    moment_point: [0.0; 3],
+                }
+            }
+        }
+    }
+
+    fn mesh(
+        &self,
+        deflections: &Deflections,
+        level: MeshLevel,
+        domain: Domain,
+    ) -> Result<crate::mesh::VolumeMesh, String> {
+        match self {
+            CaseBody::Geometry(spec) => generate_volume_mesh_in(spec, deflections, level, domain)
+                .map_err(|e| format!("mesh: {e}")),
+            CaseBody::ConeSector(c) => c.mesh().map_err(|e| format!("mesh: {e}")),
+        }
+    }
+
+    fn symmetry_label(&self) -> &'static str {
+        match self {
+            CaseBody::Geometry(spec) if spec.symmetry == Symmetry::Full => "full",
+            CaseBody::Geometry(_) => "half (loads of the y >= 0 half)",
+            CaseBody::ConeSector(_) => "quarter sector (loads of the y >= 0, z >= 0 quarter)",
+        }
+    }
+}
+
+/// `geometry` value of the structured cone sector.
+const CONE_SECTOR: &str = "builtin:cone-sector";
 
 /// `[freestream]`.
 #[derive(Debug, Clone, Deserialize)]
@@ -157,17 +326,7 @@ pub fn solve_case_file(
     let text = std::fs::read_to_string(path).map_err(|e| format!("{name}: {e}"))?;
     let case: CaseFile = toml::from_str(&text).map_err(|e| format!("{name}: {e}"))?;
     let base = path.parent().unwrap_or(Path::new("."));
-    let symmetry = if case.geometry.full {
-        Symmetry::Full
-    } else {
-        Symmetry::Half
-    };
-    let spec = if case.geometry.geometry == "builtin:horus-2b" {
-        GeometrySpec::default_horus(symmetry)
-    } else {
-        GeometrySpec::from_file(&base.join(&case.geometry.geometry), symmetry)
-            .map_err(|e| format!("{name}: geometry.geometry: {e}"))?
-    };
+    let body = CaseBody::from_case(&case, base).map_err(|e| format!("{name}: {e}"))?;
     let deflections = Deflections::parse_deg(&case.geometry.deflect)
         .map_err(|e| format!("{name}: geometry.deflect: {e}"))?;
     let f = &case.freestream;
@@ -190,15 +349,7 @@ pub fn solve_case_file(
             lateral_length: r.b_ref,
             moment_point: r.moment_point,
         },
-        None => {
-            let r = spec.reference();
-            ForceReference {
-                area: r.area,
-                pitch_length: r.length,
-                lateral_length: r.span,
-                moment_point: [r.moment_x, 0.0, r.moment_z],
-            }
-        }
+        None => body.reference(),
     };
     let mut settings = overlay_settings(&EulerSettings::default(), &case.solver, "solver")
         .map_err(|e| format!("{name}: {e}"))?;
@@ -219,8 +370,7 @@ pub fn solve_case_file(
     } else {
         Domain::Subsonic
     };
-    let mesh = generate_volume_mesh_in(&spec, &deflections, case.geometry.level, domain)
-        .map_err(|e| format!("mesh: {e}"))?;
+    let mesh = body.mesh(&deflections, case.geometry.level, domain)?;
     let mesh_seconds = mesh_started.elapsed().as_secs_f64();
     let freestream = Freestream {
         mach: f.mach,
@@ -239,20 +389,21 @@ pub fn solve_case_file(
         }
     };
     let euler_started = Instant::now();
-    let solution = match euler::solve(&mesh, &freestream, &settings, &mut on_iteration) {
-        Ok(solution) => solution,
-        Err(euler::EulerError::NotConverged {
-            iterations,
-            drop_orders,
-            solution,
-        }) => {
-            return Err(format!(
-                "euler: not converged after {iterations} iterations (residual drop {drop_orders:.2} orders); {}",
-                keep_unconverged(&mesh, &solution, &out)
-            ))
-        }
-        Err(e) => return Err(format!("euler: {e}")),
-    };
+    let (solution, not_converged) =
+        match euler::solve(&mesh, &freestream, &settings, &mut on_iteration) {
+            Ok(solution) => (solution, None),
+            Err(euler::EulerError::NotConverged {
+                iterations,
+                drop_orders,
+                solution,
+            }) => (
+                *solution,
+                Some(format!(
+                    "euler: not converged after {iterations} iterations (residual drop {drop_orders:.2} orders)"
+                )),
+            ),
+            Err(e) => return Err(format!("euler: {e}")),
+        };
     let euler_seconds = euler_started.elapsed().as_secs_f64();
     let io = |e: &dyn std::fmt::Display| e.to_string();
     write_history_and_volume(&mesh, &solution, &out)?;
@@ -260,12 +411,20 @@ pub fn solve_case_file(
         .map_err(|e| io(&e))?;
     euler::output::write_surface_vtu(solution.surface_flow(), &out.join("surface.vtu"))
         .map_err(|e| io(&e))?;
+    let bounds = solution
+        .physical_bounds(&mesh)
+        .map_err(|e| format!("physical bounds: {e}"))?;
     let pressure_doc = json!({ "total": solution.forces.total.coefficients, "parts": solution.forces.parts.iter().map(|p| json!({"part": p.name, "coefficients": p.coefficients})).collect::<Vec<_>>() });
     let mut forces = json!({
-        "symmetry": if case.geometry.full { "full" } else { "half (loads of the y >= 0 half)" },
+        "symmetry": body.symmetry_label(),
         "mesh": { "nodes": mesh.nodes.len(), "tetrahedra": mesh.tetrahedra.len() },
         "iterations": solution.history.reports.len(),
-        "converged_by": format!("{:?}", solution.converged_by),
+        "convergence": ConvergenceVerdict::of(
+            &solution.history,
+            &settings.convergence,
+            not_converged.is_none().then_some(solution.converged_by),
+        ),
+        "physical_bounds": bounds,
         "solver_events": solution.history.events,
         "pressure": pressure_doc,
         "wall_seconds": { "mesh": mesh_seconds, "euler": euler_seconds },
@@ -332,6 +491,12 @@ pub fn solve_case_file(
     }
     let text = serde_json::to_vec_pretty(&forces).map_err(|e| e.to_string())?;
     write_atomic(&out.join("forces.json"), &text).map_err(|e| e.to_string())?;
+    if let Some(failure) = not_converged {
+        return Err(format!(
+            "{failure}; all outputs (forces.json with the convergence verdict, surface.csv, VTU, history.csv) are in {}",
+            out.display()
+        ));
+    }
     Ok(SolveSummary {
         forces,
         directory: out,
@@ -350,20 +515,4 @@ fn write_history_and_volume(
         .map_err(|e| e.to_string())?;
     euler::output::write_volume_vtu(mesh, solution, &out.join("volume.vtu"))
         .map_err(|e| e.to_string())
-}
-
-/// Writes an unconverged run's history and flow field into `out` for
-/// diagnosis; says what was written.
-fn keep_unconverged(
-    mesh: &crate::mesh::VolumeMesh,
-    solution: &euler::FlowSolution,
-    out: &Path,
-) -> String {
-    match write_history_and_volume(mesh, solution, out) {
-        Ok(()) => format!(
-            "its history and last flow field are in {} (history.csv, history.png, volume.vtu)",
-            out.display()
-        ),
-        Err(e) => format!("writing its history and flow field failed: {e}"),
-    }
 }

@@ -97,8 +97,8 @@ fn horus_case_writes_consistent_forces() {
         "{err}"
     );
 
-    // An unconverged run fails, and keeps its history and last flow field
-    // for diagnosis.
+    // An unconverged run fails, and still writes every output, with the
+    // convergence verdict in forces.json.
     let path = case_file(&dir, "");
     let text = std::fs::read_to_string(&path).unwrap();
     std::fs::write(
@@ -112,5 +112,19 @@ fn horus_case_writes_consistent_forces() {
     let history = std::fs::read_to_string(dir.join("out").join("history.csv")).unwrap();
     assert_eq!(history.lines().count(), 6, "header and 5 iterations");
     assert!(dir.join("out").join("volume.vtu").metadata().unwrap().len() > 0);
+    let forces: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(dir.join("out").join("forces.json")).unwrap(),
+    )
+    .unwrap();
+    assert_eq!(forces["convergence"]["converged"], false);
+    assert_eq!(forces["convergence"]["iterations"], 5);
+    assert!(
+        dir.join("out")
+            .join("surface.csv")
+            .metadata()
+            .unwrap()
+            .len()
+            > 0
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }

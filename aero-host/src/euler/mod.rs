@@ -14,6 +14,7 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod boundary;
+pub mod bounds;
 pub mod dual;
 pub mod flux;
 pub mod gas;
@@ -24,11 +25,14 @@ pub mod residual;
 mod solver;
 pub mod time;
 
+pub use bounds::{PhysicalBoundsLimits, PhysicalBoundsReport};
 pub use dual::{DualMesh, DualMeshError};
 pub use flux::FluxScheme;
 pub use gas::Freestream;
 pub use gradient::Limiter;
-pub use monitor::{ConvergenceHistory, ConvergenceReason, ConvergenceSettings, IterationReport};
+pub use monitor::{
+    ConvergenceHistory, ConvergenceReason, ConvergenceSettings, ConvergenceVerdict, IterationReport,
+};
 pub use solver::{solve, solve_observed, IterationState};
 pub use time::TimeIntegration;
 

@@ -128,24 +128,75 @@ impl Monitor {
         if let Some(tolerance) = self.settings.coefficient_tolerance {
             if report.iteration + 1 >= since + window && history.reports.len() >= window {
                 let recent = &history.reports[history.reports.len() - window..];
-                let spread = |f: fn(&AeroCoefficients) -> f64| {
-                    let (lo, hi) =
-                        recent
-                            .iter()
-                            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), r| {
-                                let v = f(&r.coefficients);
-                                (lo.min(v), hi.max(v))
-                            });
-                    hi - lo
-                };
-                let worst = spread(|c| c.c_l)
-                    .max(spread(|c| c.c_d))
-                    .max(spread(|c| c.c_m));
-                if worst <= tolerance {
+                if coefficient_spread(recent) <= tolerance {
                     return Some(ConvergenceReason::CoefficientsStable);
                 }
             }
         }
         None
+    }
+}
+
+/// Largest spread (max - min) of C_L, C_D and C_m over `reports`.
+pub fn coefficient_spread(reports: &[IterationReport]) -> f64 {
+    let spread = |f: fn(&AeroCoefficients) -> f64| {
+        let (lo, hi) = reports
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), r| {
+                let v = f(&r.coefficients);
+                (lo.min(v), hi.max(v))
+            });
+        (hi - lo).max(0.0)
+    };
+    spread(|c| c.c_l)
+        .max(spread(|c| c.c_d))
+        .max(spread(|c| c.c_m))
+}
+
+/// How a run ended, for the output documents.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ConvergenceVerdict {
+    /// A criterion was met.
+    pub converged: bool,
+    /// The criterion met (None: the iteration limit ended the run).
+    pub criterion: Option<ConvergenceReason>,
+    /// Iterations run.
+    pub iterations: usize,
+    /// Density residual drop of the last iteration, orders.
+    pub residual_drop_orders: f64,
+    /// Required drop (None: not a criterion).
+    pub residual_drop_target: Option<f64>,
+    /// Largest spread of C_L, C_D, C_m over the last `coefficient_window`
+    /// iterations (or all, if fewer).
+    pub coefficient_spread: f64,
+    /// Required spread (None: not a criterion).
+    pub coefficient_tolerance: Option<f64>,
+    /// Window of the spread.
+    pub coefficient_window: usize,
+}
+
+impl ConvergenceVerdict {
+    /// The verdict on `history` under `settings`; `criterion` is the
+    /// criterion that ended the run, if one did.
+    pub fn of(
+        history: &ConvergenceHistory,
+        settings: &ConvergenceSettings,
+        criterion: Option<ConvergenceReason>,
+    ) -> Self {
+        let window = settings.coefficient_window.max(2);
+        let recent = &history.reports[history.reports.len().saturating_sub(window)..];
+        ConvergenceVerdict {
+            converged: criterion.is_some(),
+            criterion,
+            iterations: history.reports.len(),
+            residual_drop_orders: history
+                .reports
+                .last()
+                .map_or(0.0, |r| r.residual_drop_orders),
+            residual_drop_target: settings.residual_drop_orders,
+            coefficient_spread: coefficient_spread(recent),
+            coefficient_tolerance: settings.coefficient_tolerance,
+            coefficient_window: window,
+        }
     }
 }

@@ -2,6 +2,14 @@
 //! fluxes into a boundary-vertex array, then a per-node gather in a fixed
 //! order. No scatter and no shared accumulators, so the residual is bitwise
 //! independent of the number of threads.
+//!
+//! Edge spectral radii take the larger of the two end values of |u.n| + c,
+//! not the value of the mean state: next to a nearly empty, hot node (a
+//! base-corner pocket) the mean underestimates the fastest wave by up to a
+//! factor 2, the local time step of its cold neighbours overshoots and the
+//! pocket grows. On the flat-based cone at Mach 1.8 / 8 deg (coarse) this
+//! alone turns a run that never converged into one that converges in 347
+//! iterations (docs/euler.md, "Robustness").
 
 // Fixed-size component loops over [f64; 3] and [f64; 5] read clearer with
 // indices than with zipped iterators.
@@ -154,9 +162,9 @@ impl<'a> Discretisation<'a> {
                 let area = dual.edge_area[e];
                 let (wa, wb) = (&prim[a], &prim[b]);
                 let (n, magnitude) = unit_normal(area);
-                let un = 0.5 * (dot(n, [wa[1], wa[2], wa[3]]) + dot(n, [wb[1], wb[2], wb[3]]));
-                let c = 0.5 * (gas.sound_speed(wa) + gas.sound_speed(wb));
-                *lambda = (un.abs() + c) * magnitude;
+                // The larger end value (see the module doc).
+                let speed = |w: &Primitive| dot(n, [w[1], w[2], w[3]]).abs() + gas.sound_speed(w);
+                *lambda = speed(wa).max(speed(wb)) * magnitude;
                 *flux = if second {
                     let half = sub(dual.nodes[b], dual.nodes[a]).map(|v| 0.5 * v);
                     let mut left = *wa;
@@ -249,6 +257,39 @@ mod tests {
             disc.evaluate(&prim, Accuracy::SecondOrder, &mut res, &mut spec);
             let worst = res.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
             assert!(worst < 1e-13, "{scheme:?}: {worst}");
+        }
+    }
+
+    /// Every edge's spectral radius covers the fastest wave of both of its
+    /// end states, also next to a nearly empty, hot node (where the wave
+    /// speed of the mean state falls short). Reference: the local time step
+    /// bound V / sum(|u.n| + c) |S| of the node on either side.
+    #[test]
+    fn edge_spectral_radius_covers_both_ends() {
+        let mesh = super::super::small_cone_sector();
+        let dual = DualMesh::new(&mesh).unwrap();
+        let gas = Gas { gamma: 1.4 };
+        let free = [1.0, 2.0, 0.0, 0.0, 1.0 / 1.4];
+        let mut disc = Discretisation::new(
+            &dual,
+            gas,
+            FluxScheme::default(),
+            Limiter::default(),
+            free,
+            2.0,
+        );
+        let mut prim = vec![free; dual.node_count()];
+        // 1e-4 of the density at the pressure: 1e4 times the temperature.
+        prim[10][0] = 1e-4;
+        let mut res = vec![[0.0; 5]; prim.len()];
+        let mut spec = vec![0.0; prim.len()];
+        disc.evaluate(&prim, Accuracy::FirstOrder, &mut res, &mut spec);
+        for (e, &[a, b]) in dual.edges.iter().enumerate() {
+            let (n, magnitude) = unit_normal(dual.edge_area[e]);
+            for w in [&prim[a as usize], &prim[b as usize]] {
+                let fastest = (dot(n, [w[1], w[2], w[3]]).abs() + gas.sound_speed(w)) * magnitude;
+                assert!(disc.edge_spectral[e] >= fastest * (1.0 - 1e-14), "edge {e}");
+            }
         }
     }
 
