@@ -159,10 +159,10 @@ impl FlowSolution {
                 &mut volume
             };
             counts.nodes += 1;
-            // Written so that NaN counts as a violation of both bounds.
-            let hot = !(temperature <= temperature_limit);
-            let thin = !(rho >= density_limit);
-            let empty = !(p >= pressure_limit);
+            // NaN counts as a violation.
+            let hot = temperature.is_nan() || temperature > temperature_limit;
+            let thin = rho.is_nan() || rho < density_limit;
+            let empty = p.is_nan() || p < pressure_limit;
             counts.above_temperature += usize::from(hot);
             counts.below_density += usize::from(thin);
             counts.below_pressure += usize::from(empty);
