@@ -296,26 +296,14 @@ pub fn attempt_settings(plan: &EulerSettings, attempt: usize) -> EulerSettings {
 /// converges in 196 iterations.
 pub const RETRY_TEMPERATURE_BOUND: f64 = 1.5;
 
-/// Largest max-min spread of C_L, C_D, C_m over the last `window` iterations.
+/// Largest max-min spread of C_L, C_D, C_m over the last `window`
+/// iterations (infinite for a run without iterations).
 fn coefficient_spread(history: &euler::ConvergenceHistory, window: usize) -> f64 {
     let reports = &history.reports;
-    let tail = &reports[reports.len().saturating_sub(window)..];
-    let spread = |f: fn(&euler::IterationReport) -> f64| {
-        let (lo, hi) = tail
-            .iter()
-            .map(f)
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
-                (lo.min(v), hi.max(v))
-            });
-        if tail.is_empty() {
-            f64::INFINITY
-        } else {
-            hi - lo
-        }
-    };
-    spread(|r| r.coefficients.c_l)
-        .max(spread(|r| r.coefficients.c_d))
-        .max(spread(|r| r.coefficients.c_m))
+    if reports.is_empty() {
+        return f64::INFINITY;
+    }
+    euler::monitor::coefficient_spread(&reports[reports.len().saturating_sub(window)..])
 }
 
 /// Largest wall-area share whose friction may be non-finite before the case
@@ -495,6 +483,10 @@ impl CaseRunner for ChainRunner {
                 friction_nonfinite_triangles: nonfinite_nominal,
                 unconverged_coefficient_spread: None,
                 convergence: Some(verdict),
+                flow_bounds: solution
+                    .physical_bounds(&mesh)
+                    .ok()
+                    .and_then(|report| serde_json::to_value(report).ok()),
                 solver_events: solution.history.events.clone(),
             },
         })

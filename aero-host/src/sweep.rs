@@ -68,6 +68,11 @@ pub struct CaseStats {
     /// verdicts; see [`CaseStats::verdict`]).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub convergence: Option<ConvergenceVerdict>,
+    /// The flow solver's count and location of nodes outside physical
+    /// bounds (for the chain: the Euler `PhysicalBoundsReport`; absent in
+    /// older entries).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub flow_bounds: Option<serde_json::Value>,
     /// The Euler solver's event log: phase switches, CFL back-offs, nodes
     /// held at first order, and the reason for a retry.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
