@@ -143,8 +143,76 @@ fn write_boundary_layer_vtu(
             .collect(),
     );
     grid.add_point_scalar("metric_coefficient", layer.metric_coefficient.clone());
+    grid.add_point_scalar(
+        "no_boundary_layer",
+        layer
+            .status
+            .iter()
+            .map(|s| f64::from(u8::from(s.is_flagged())))
+            .collect(),
+    );
     grid.write(path, VtuEncoding::Base64)
         .map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// `boundary_layer.csv`: one row per wall node. Nodes without a boundary
+/// layer (`status` other than `valid`/`not_on_surface`) have empty numeric
+/// fields: no number stands in for a failed result.
+fn boundary_layer_csv(
+    flow: &crate::surface::SurfaceFlow,
+    layer: &crate::boundary_layer::BoundaryLayerSolution,
+) -> String {
+    let mut csv = String::from(
+        "x,y,z,status,theta_m,re_theta,shape_factor,q_w_W_m2,c_f,running_length_m,turbulent,origin\n",
+    );
+    for (k, node) in flow.nodes.iter().enumerate() {
+        let status = layer.status[k];
+        let values = if status.is_flagged() {
+            ",,,,,,".to_string()
+        } else {
+            format!(
+                "{},{},{},{},{},{},{}",
+                layer.theta[k],
+                layer.re_theta[k],
+                layer.shape_factor[k],
+                layer.heat_flux[k],
+                layer.skin_friction[k],
+                layer.running_length[k],
+                layer.turbulent[k]
+            )
+        };
+        let _ = writeln!(
+            csv,
+            "{},{},{},{},{values},{:?}",
+            node[0],
+            node[1],
+            node[2],
+            status.name(),
+            layer.origin[k]
+        );
+    }
+    csv
+}
+
+/// The `boundary_layer` entry of `forces.json`: how much of the wall has no
+/// boundary layer (left out of the friction integral) and why.
+fn boundary_layer_summary(
+    layer: &crate::boundary_layer::BoundaryLayerSolution,
+) -> serde_json::Value {
+    let counts: serde_json::Map<String, serde_json::Value> = layer
+        .statistics
+        .status_counts
+        .iter()
+        .map(|(status, count)| (status.name().to_string(), json!(count)))
+        .collect();
+    json!({
+        "flagged_nodes": layer.flagged.nodes,
+        "flagged_triangles": layer.flagged.triangles,
+        "flagged_area_m2": layer.flagged.area_m2,
+        "wall_area_m2": layer.flagged.wall_area_m2,
+        "flagged_area_share": layer.flagged.share,
+        "node_status": counts,
+    })
 }
 
 /// Reads, solves and writes one case; errors name the file and field.
@@ -307,24 +375,8 @@ pub fn solve_case_file(
             "c_m": part_share(friction.c_m, p.c_m + friction.c_m),
         });
         forces["total"] = total;
-        let mut csv =
-            String::from("x,y,z,theta_m,re_theta,shape_factor,q_w_W_m2,c_f,turbulent,origin\n");
-        for (k, node) in flow.nodes.iter().enumerate() {
-            let _ = writeln!(
-                csv,
-                "{},{},{},{},{},{},{},{},{},{:?}",
-                node[0],
-                node[1],
-                node[2],
-                layer.theta[k],
-                layer.re_theta[k],
-                layer.shape_factor[k],
-                layer.heat_flux[k],
-                layer.skin_friction[k],
-                layer.turbulent[k],
-                layer.origin[k]
-            );
-        }
+        forces["boundary_layer"] = boundary_layer_summary(&layer);
+        let csv = boundary_layer_csv(flow, &layer);
         write_atomic(&out.join("boundary_layer.csv"), csv.as_bytes()).map_err(|e| e.to_string())?;
         write_boundary_layer_vtu(flow, &layer, &out.join("boundary_layer.vtu"))?;
     } else {

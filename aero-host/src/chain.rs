@@ -291,45 +291,22 @@ fn coefficient_spread(history: &euler::ConvergenceHistory, window: usize) -> f64
 /// fails (such triangles are left out of the friction integral).
 pub const MAX_NONFINITE_FRICTION_AREA: f64 = 0.01;
 
-/// Zeroes non-finite per-triangle friction forces (a boundary-layer trace
-/// that broke down there) and returns how many there were; fails when they
-/// cover more than [`MAX_NONFINITE_FRICTION_AREA`] of the wall.
+/// Returns the number of triangles the boundary layer left out of the
+/// friction integral (a node without a boundary layer, see
+/// `boundary_layer::NodeStatus`); fails when they cover more than
+/// [`MAX_NONFINITE_FRICTION_AREA`] of the wall.
 fn drop_nonfinite_friction(
-    flow: &SurfaceFlow,
-    layer: &mut crate::boundary_layer::BoundaryLayerSolution,
+    layer: &crate::boundary_layer::BoundaryLayerSolution,
 ) -> Result<usize, String> {
-    let area = |t: &[u32; 3]| {
-        let p = t.map(|i| flow.nodes.get(i as usize).copied().unwrap_or([0.0; 3]));
-        let (u, v) = (
-            [p[1][0] - p[0][0], p[1][1] - p[0][1], p[1][2] - p[0][2]],
-            [p[2][0] - p[0][0], p[2][1] - p[0][1], p[2][2] - p[0][2]],
-        );
-        0.5 * ((u[1] * v[2] - u[2] * v[1]).powi(2)
-            + (u[2] * v[0] - u[0] * v[2]).powi(2)
-            + (u[0] * v[1] - u[1] * v[0]).powi(2))
-        .sqrt()
-    };
-    let (mut bad, mut bad_area, mut total_area) = (0usize, 0.0, 0.0);
-    for (force, triangle) in layer
-        .triangle_friction_force
-        .iter_mut()
-        .zip(&flow.triangles)
-    {
-        let a = area(triangle);
-        total_area += a;
-        if !force.iter().all(|c| c.is_finite()) {
-            *force = [0.0; 3];
-            bad += 1;
-            bad_area += a;
-        }
-    }
-    if bad_area > MAX_NONFINITE_FRICTION_AREA * total_area {
+    let flagged = &layer.flagged;
+    if flagged.share > MAX_NONFINITE_FRICTION_AREA {
         return Err(format!(
-            "boundary layer: friction non-finite on {bad} triangles ({:.1} % of the wall)",
-            100.0 * bad_area / total_area
+            "boundary layer: friction non-finite on {} triangles ({:.1} % of the wall)",
+            flagged.triangles,
+            100.0 * flagged.share
         ));
     }
-    Ok(bad)
+    Ok(flagged.triangles)
 }
 
 impl CaseRunner for ChainRunner {
@@ -404,9 +381,9 @@ impl CaseRunner for ChainRunner {
             );
             let air = us76(altitude).map_err(|e| format!("altitude: {e}"))?;
             let flow = rescale(solution.surface_flow(), air.pressure, air.temperature);
-            let mut layer = solve_boundary_layer(&flow, &self.boundary_layer)
+            let layer = solve_boundary_layer(&flow, &self.boundary_layer)
                 .map_err(|e| format!("boundary layer at {altitude} m: {e}"))?;
-            let nonfinite = drop_nonfinite_friction(&flow, &mut layer)?;
+            let nonfinite = drop_nonfinite_friction(&layer)?;
             if k == 0 {
                 nonfinite_nominal = nonfinite;
             }

@@ -3,14 +3,34 @@
 use serde::{Deserialize, Serialize};
 
 use super::surface_interpolation::{InterpolatedSurface, Vec3};
+use super::NodeStatus;
+
+/// Wall left out of the friction integral: triangles with a node that has no
+/// boundary layer ([`NodeStatus::is_flagged`]).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct FlaggedWall {
+    /// Flagged nodes.
+    pub nodes: usize,
+    /// Triangles left out.
+    pub triangles: usize,
+    /// Their area, m^2.
+    pub area_m2: f64,
+    /// Area of all wall triangles, m^2.
+    pub wall_area_m2: f64,
+    /// `area_m2 / wall_area_m2`.
+    pub share: f64,
+}
 
 /// Friction force on each triangle, N, mesh frame: the mean of the nodal wall
 /// shear vectors (tau_w along the local velocity) times the area, projected
-/// onto the element plane (thesis 5.4 result aggregation).
+/// onto the element plane (thesis 5.4 result aggregation). Triangles with a
+/// flagged node get zero force and are counted in the returned
+/// [`FlaggedWall`] instead: a partial mean would hide the missing node.
 pub fn triangle_friction_forces(
     surface: &InterpolatedSurface,
     wall_shear: &[f64],
-) -> Vec<[f64; 3]> {
+    status: &[NodeStatus],
+) -> (Vec<[f64; 3]>, FlaggedWall) {
     let shear_vectors: Vec<Vec3> = surface
         .velocity
         .iter()
@@ -20,17 +40,33 @@ pub fn triangle_friction_forces(
                 .map_or_else(Vec3::zeros, |direction| direction * tau)
         })
         .collect();
-    surface
+    let mut flagged = FlaggedWall {
+        nodes: status.iter().filter(|s| s.is_flagged()).count(),
+        ..FlaggedWall::default()
+    };
+    let forces = surface
         .triangles
         .iter()
         .enumerate()
         .map(|(t, tri)| {
+            flagged.wall_area_m2 += surface.areas[t];
+            if tri.iter().any(|&node| status[node].is_flagged()) {
+                flagged.triangles += 1;
+                flagged.area_m2 += surface.areas[t];
+                return [0.0; 3];
+            }
             let mean =
                 (shear_vectors[tri[0]] + shear_vectors[tri[1]] + shear_vectors[tri[2]]) / 3.0;
             let n = surface.normals[t];
             ((mean - n * mean.dot(&n)) * surface.areas[t]).into()
         })
-        .collect()
+        .collect();
+    flagged.share = if flagged.wall_area_m2 > 0.0 {
+        flagged.area_m2 / flagged.wall_area_m2
+    } else {
+        0.0
+    };
+    (forces, flagged)
 }
 
 /// Force and moment, N and N m, mesh frame.

@@ -13,6 +13,7 @@
 //! epsilon curve h0 = L_eps/(2 pi) cos(psi), psi the angle between the flow
 //! and the radial direction; 1 m at lines, open edges and undetermined origins.
 
+use super::finite::max_keep_nan;
 use super::stagnation::StagnationPoint;
 use super::streamline::{Streamline, StreamlineOrigin};
 use super::surface_interpolation::{InterpolatedSurface, Vec3};
@@ -37,13 +38,13 @@ pub fn initial_metric(
             let radial = chord - n * chord.dot(&n);
             let v = surface.velocity_at(first);
             let cosine = match (radial.try_normalize(0.0), v.try_normalize(0.0)) {
-                (Some(r), Some(v)) => r.dot(&v).abs().max(MIN_EPSILON_COSINE),
+                (Some(r), Some(v)) => max_keep_nan(r.dot(&v).abs(), MIN_EPSILON_COSINE),
                 _ => 1.0,
             };
             stag.initial_metric * cosine
         }
         (StreamlineOrigin::InsideEpsilon, Some(stag)) => {
-            stag.initial_metric * (streamline.origin_offset / stag.epsilon).max(1e-6)
+            stag.initial_metric * max_keep_nan(streamline.origin_offset / stag.epsilon, 1e-6)
         }
         _ => 1.0,
     }
@@ -59,7 +60,7 @@ pub fn hamilton_metric(
     let speeds: Vec<f64> = streamline
         .points
         .iter()
-        .map(|p| surface.velocity_at(p).norm().max(speed_floor))
+        .map(|p| max_keep_nan(surface.velocity_at(p).norm(), speed_floor))
         .collect();
     let ratio: Vec<f64> = streamline
         .points

@@ -17,6 +17,7 @@
 
 pub mod analytic;
 pub mod error;
+pub mod finite;
 pub mod friction_force;
 pub mod heating;
 pub mod metric;
@@ -35,7 +36,7 @@ use serde::{Deserialize, Serialize};
 
 pub use analytic::{run_flat_plate, FlatPlate};
 pub use error::BoundaryLayerError;
-pub use friction_force::{integrate_loads, ForceMoment, LoadTotals};
+pub use friction_force::{integrate_loads, FlaggedWall, ForceMoment, LoadTotals};
 pub use settings::{
     BoundaryLayerSettings, LaminarFriction, MetricMethod, StagnationSearch, TransitionModel,
     TurbulentFriction, WallTemperature,
@@ -44,6 +45,7 @@ pub use stagnation::StagnationPoint;
 pub use streamline::{Streamline, StreamlineOrigin};
 
 use crate::surface::SurfaceFlow;
+use finite::max_keep_nan;
 use propagation::{NodeResult, Physics, StreamlineState};
 use reference_state::{EdgeState, GasProperties};
 use stagnation::AttachmentElement;
@@ -58,6 +60,59 @@ const ZERO_LENGTH_FRACTION: f64 = 1e-6;
 
 /// Offset of the Parhizkar adjacent streamline, in element altitudes.
 const PARHIZKAR_OFFSET_FRACTION: f64 = 0.25;
+
+/// Whether a node carries a boundary layer. Every status but `Valid` and
+/// `NotOnSurface` means "no boundary layer here": the node's numeric results
+/// are NaN (never a substitute number), and the triangles touching it are left
+/// out of the friction integral and reported in
+/// [`BoundaryLayerSolution::flagged`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum NodeStatus {
+    /// Finite results from a streamline with a determined origin.
+    Valid,
+    /// The backtrace hit the step limit without reaching an origin, so the
+    /// running length is unknown.
+    StepLimit,
+    /// A result came out NaN or infinite.
+    NonFinite,
+    /// Momentum thickness above the running length from an edge or critical
+    /// point: the edge state is not a boundary-layer edge (e.g. a base or a
+    /// trailing-edge singularity), the layer is not propagated there.
+    Unbounded,
+    /// The node belongs to no wall triangle (zero results, no wall area).
+    NotOnSurface,
+}
+
+impl NodeStatus {
+    /// All variants, for reports.
+    pub const ALL: [NodeStatus; 5] = [
+        NodeStatus::Valid,
+        NodeStatus::StepLimit,
+        NodeStatus::NonFinite,
+        NodeStatus::Unbounded,
+        NodeStatus::NotOnSurface,
+    ];
+
+    /// Whether the node has no boundary layer although it is on the wall.
+    pub fn is_flagged(self) -> bool {
+        matches!(
+            self,
+            NodeStatus::StepLimit | NodeStatus::NonFinite | NodeStatus::Unbounded
+        )
+    }
+
+    /// Name as written in `boundary_layer.csv`.
+    pub fn name(self) -> &'static str {
+        match self {
+            NodeStatus::Valid => "valid",
+            NodeStatus::StepLimit => "step_limit",
+            NodeStatus::NonFinite => "non_finite",
+            NodeStatus::Unbounded => "unbounded",
+            NodeStatus::NotOnSurface => "not_on_surface",
+        }
+    }
+}
 
 /// Per-node and per-triangle boundary-layer results.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -83,12 +138,17 @@ pub struct BoundaryLayerSolution {
     pub turbulent: Vec<bool>,
     /// Streamline origin per node.
     pub origin: Vec<StreamlineOrigin>,
+    /// Boundary-layer status per node (flagged nodes have NaN results).
+    pub status: Vec<NodeStatus>,
     /// Metric coefficient (equivalent radius) per node, m.
     pub metric_coefficient: Vec<f64>,
     /// Running length from the streamline origin per node, m.
     pub running_length: Vec<f64>,
-    /// Friction force per triangle, N, mesh frame.
+    /// Friction force per triangle, N, mesh frame (zero on flagged triangles).
     pub triangle_friction_force: Vec<[f64; 3]>,
+    /// Triangles left out of the friction integral (a flagged node) and
+    /// their share of the wall area.
+    pub flagged: FlaggedWall,
     /// Triangle centroids, m (application points of the forces).
     pub triangle_centroid: Vec<[f64; 3]>,
     /// Stagnation point, if one was found.
@@ -113,6 +173,8 @@ pub struct TraceStatistics {
     pub parhizkar_fallbacks: usize,
     /// Turbulent nodes whose N iteration did not converge.
     pub unconverged_turbulent: usize,
+    /// Number of nodes per status, in [`NodeStatus::ALL`] order.
+    pub status_counts: Vec<(NodeStatus, usize)>,
 }
 
 /// The prepared surface, stagnation point and attachment lines; exposes the
@@ -185,6 +247,7 @@ impl BoundaryLayerContext {
 struct NodeOutcome {
     result: NodeResult,
     origin: StreamlineOrigin,
+    status: NodeStatus,
     metric: f64,
     steps: usize,
     parhizkar_fallback: bool,
@@ -219,14 +282,45 @@ fn solve_node(context: &BoundaryLayerContext, physics: &Physics, node: usize) ->
         },
     };
     let state = streamline_state(context, physics, &streamline, metric_values);
-    let result = propagation::propagate(&state, physics);
+    let computed = propagation::propagate(&state, physics);
+    let status = node_status(streamline.origin, &computed);
+    let result = if status.is_flagged() {
+        computed.without_values()
+    } else {
+        computed
+    };
     NodeOutcome {
         result,
         origin: streamline.origin,
+        status,
         metric: *state.metric.last().unwrap_or(&h0),
         steps: streamline.steps,
         parhizkar_fallback,
     }
+}
+
+/// Classifies a node result; see [`NodeStatus`].
+pub fn node_status(origin: StreamlineOrigin, result: &NodeResult) -> NodeStatus {
+    match origin {
+        StreamlineOrigin::StepLimit => return NodeStatus::StepLimit,
+        StreamlineOrigin::NotOnSurface => return NodeStatus::NotOnSurface,
+        _ => {}
+    }
+    if !result.is_finite() {
+        return NodeStatus::NonFinite;
+    }
+    // From an edge or critical point theta grows from zero, and theta <= s
+    // holds for any Re_s above about 0.5 (Blasius: theta/s = 0.664/sqrt(Re_s));
+    // near a stagnation point or attachment line theta is finite at s = 0,
+    // so the bound does not apply there.
+    let grows_from_zero = matches!(
+        origin,
+        StreamlineOrigin::OpenEdge | StreamlineOrigin::CriticalPoint
+    );
+    if grows_from_zero && result.theta > result.running_length {
+        return NodeStatus::Unbounded;
+    }
+    NodeStatus::Valid
 }
 
 fn parhizkar(
@@ -286,11 +380,11 @@ fn streamline_state(
             } else {
                 edge[0].speed / stag.epsilon
             };
-            gradient * s0.max(1e-6 * stag.epsilon)
+            gradient * max_keep_nan(s0, 1e-6 * stag.epsilon)
         }),
         StreamlineOrigin::AttachmentLine if streamline.points.len() == 1 => context.attachment
             [streamline.points[0].triangle]
-            .map(|line| line.divergence_rate * s0.max(f64::MIN_POSITIVE)),
+            .map(|line| line.divergence_rate * max_keep_nan(s0, f64::MIN_POSITIVE)),
         _ => None,
     };
     let start = streamline.points[streamline.points.len() - 1];
@@ -309,6 +403,9 @@ fn streamline_state(
 fn assemble(context: &BoundaryLayerContext, outcomes: Vec<NodeOutcome>) -> BoundaryLayerSolution {
     let surface = &context.surface;
     let wall_shear: Vec<f64> = outcomes.iter().map(|o| o.result.wall_shear).collect();
+    let status: Vec<NodeStatus> = outcomes.iter().map(|o| o.status).collect();
+    let (triangle_friction_force, flagged) =
+        friction_force::triangle_friction_forces(surface, &wall_shear, &status);
     let statistics = TraceStatistics {
         origin_counts: StreamlineOrigin::ALL
             .iter()
@@ -318,6 +415,10 @@ fn assemble(context: &BoundaryLayerContext, outcomes: Vec<NodeOutcome>) -> Bound
         max_steps: outcomes.iter().map(|o| o.steps).max().unwrap_or(0),
         parhizkar_fallbacks: outcomes.iter().filter(|o| o.parhizkar_fallback).count(),
         unconverged_turbulent: outcomes.iter().filter(|o| !o.result.converged).count(),
+        status_counts: NodeStatus::ALL
+            .iter()
+            .map(|&kind| (kind, outcomes.iter().filter(|o| o.status == kind).count()))
+            .collect(),
     };
     let field =
         |f: fn(&NodeResult) -> f64| outcomes.iter().map(|o| f(&o.result)).collect::<Vec<f64>>();
@@ -332,8 +433,10 @@ fn assemble(context: &BoundaryLayerContext, outcomes: Vec<NodeOutcome>) -> Bound
         running_length: field(|r| r.running_length),
         turbulent: outcomes.iter().map(|o| o.result.turbulent).collect(),
         origin: outcomes.iter().map(|o| o.origin).collect(),
+        status,
         metric_coefficient: outcomes.iter().map(|o| o.metric).collect(),
-        triangle_friction_force: friction_force::triangle_friction_forces(surface, &wall_shear),
+        triangle_friction_force,
+        flagged,
         triangle_centroid: (0..surface.triangles.len())
             .map(|t| surface.centroid(t).into())
             .collect(),

@@ -4,6 +4,7 @@
 //! Both integrals are accumulated along a streamline from its origin; the
 //! metric coefficient h plays the role of the body radius r.
 
+use super::finite::max_keep_nan;
 use super::reference_state::EdgeState;
 
 /// Blasius coefficient of the laminar momentum thickness (4.40).
@@ -74,12 +75,12 @@ impl ProfileExponent {
 
     /// N(Re_theta).
     pub fn n(&self, re_theta: f64) -> f64 {
-        let re = re_theta.max(1.0);
+        let re = max_keep_nan(re_theta, 1.0);
         let value = match &self.table {
             Some(table) if re <= table[table.len() - 1][0] => interpolate_log(table, re),
             _ => zoby_exponent_fit(re),
         };
-        value.max(self.floor)
+        max_keep_nan(value, self.floor)
     }
 }
 
@@ -106,7 +107,7 @@ pub fn zoby_exponent_fit(re_theta: f64) -> f64 {
 /// Laminar momentum thickness (4.40) from the running integral of
 /// mu* rho* V_e h^2 ds.
 pub fn laminar_theta(integral: f64, edge: &EdgeState, h: f64) -> f64 {
-    LAMINAR_COEFFICIENT * integral.max(0.0).sqrt() / (edge.density * edge.speed * h)
+    LAMINAR_COEFFICIENT * max_keep_nan(integral, 0.0).sqrt() / (edge.density * edge.speed * h)
 }
 
 /// Turbulent momentum thickness (4.59) from the running integral of
@@ -117,7 +118,8 @@ pub fn turbulent_theta(
     edge: &EdgeState,
     h: f64,
 ) -> f64 {
-    (coefficients.c2 * integral.max(0.0)).powf(coefficients.c4) / (edge.density * edge.speed * h)
+    (coefficients.c2 * max_keep_nan(integral, 0.0)).powf(coefficients.c4)
+        / (edge.density * edge.speed * h)
 }
 
 /// Turbulent integral that reproduces momentum thickness `theta` at a point

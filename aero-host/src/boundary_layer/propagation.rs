@@ -2,6 +2,7 @@
 //! thickness, transition, turbulent momentum thickness with the N iteration,
 //! heating and skin friction at the wall node at its end (thesis 5.4).
 
+use super::finite::max_keep_nan;
 use super::heating::{heat_flux, laminar_stanton, turbulent_stanton};
 use super::momentum_thickness::{
     laminar_theta, origin_region_integral, turbulent_integral_for_theta, turbulent_theta,
@@ -122,6 +123,46 @@ pub struct NodeResult {
     pub profile_exponent: Option<f64>,
     /// Turbulent iteration converged (true for laminar nodes).
     pub converged: bool,
+}
+
+impl NodeResult {
+    /// All numeric results finite (NaN and infinity are failures, never
+    /// bounded into range).
+    pub fn is_finite(&self) -> bool {
+        let values = [
+            self.theta,
+            self.re_theta,
+            self.shape_factor,
+            self.stanton,
+            self.heat_flux,
+            self.skin_friction,
+            self.wall_shear,
+            self.wall_temperature,
+            self.running_length,
+        ];
+        values.iter().all(|v| v.is_finite())
+            && self.transition_length.is_none_or(f64::is_finite)
+            && self.profile_exponent.is_none_or(f64::is_finite)
+    }
+
+    /// The result of a node without a boundary layer: every number NaN, so
+    /// that nothing downstream can mistake it for a value.
+    pub fn without_values(&self) -> Self {
+        Self {
+            theta: f64::NAN,
+            re_theta: f64::NAN,
+            shape_factor: f64::NAN,
+            stanton: f64::NAN,
+            heat_flux: f64::NAN,
+            skin_friction: f64::NAN,
+            wall_shear: f64::NAN,
+            wall_temperature: f64::NAN,
+            running_length: f64::NAN,
+            transition_length: None,
+            profile_exponent: None,
+            ..*self
+        }
+    }
 }
 
 /// Propagate along one streamline and evaluate the node at its end.
@@ -309,7 +350,7 @@ fn turbulent_node(
         coefficients = TurbulentCoefficients::new(physics.exponent.n(re_theta));
         theta = theta_for(&coefficients);
         let updated = edge.reynolds(theta);
-        let change = (updated - re_theta).abs() / updated.abs().max(f64::MIN_POSITIVE);
+        let change = (updated - re_theta).abs() / max_keep_nan(updated.abs(), f64::MIN_POSITIVE);
         re_theta = updated;
         if change <= physics.tolerance {
             converged = true;

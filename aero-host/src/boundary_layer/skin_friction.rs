@@ -2,6 +2,7 @@
 //! momentum-thickness Reynolds number so that they apply on the equivalent
 //! body as well as on a flat plate.
 
+use super::finite::max_keep_nan;
 use super::momentum_thickness::{TurbulentCoefficients, LAMINAR_COEFFICIENT};
 use super::reference_state::{EdgeState, ReferenceState};
 
@@ -47,7 +48,7 @@ pub fn zoby_turbulent(
 /// Incompressible Karman-Schoenherr law in Re_theta:
 /// 1/c_f = 17.08 (log10 Re_theta)^2 + 25.11 log10 Re_theta + 6.012.
 pub fn karman_schoenherr(re_theta: f64) -> f64 {
-    let l = re_theta.max(1.0).log10();
+    let l = max_keep_nan(re_theta, 1.0).log10();
     1.0 / (17.08 * l * l + 25.11 * l + 6.012)
 }
 

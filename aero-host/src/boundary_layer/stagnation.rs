@@ -19,6 +19,7 @@
 
 use nalgebra::{Matrix3, Vector3};
 
+use super::finite::max_keep_nan;
 use super::settings::{AttachmentLineSettings, BoundaryLayerSettings, StagnationSearch};
 use super::surface_interpolation::{InterpolatedSurface, SurfacePoint, Vec3};
 
@@ -203,7 +204,7 @@ pub fn find_stagnation_point(
         position: position.into(),
         node,
         refined,
-        velocity_gradient: gradient.max(0.0),
+        velocity_gradient: max_keep_nan(gradient, 0.0),
         epsilon,
         epsilon_curve_length: length,
         epsilon_curve_closed: closed,

@@ -23,14 +23,17 @@ pub enum StreamlineOrigin {
     InsideEpsilon,
     /// Entered an element carrying an attachment line.
     AttachmentLine,
-    /// Left the surface through an open edge against the flow (e.g. the
-    /// leading edge of a plate).
+    /// Left the surface through an open edge against the flow, or stalled
+    /// at a sharp edge the flow divides at (a plate's leading edge: the walk
+    /// doubles back over the edge or makes no progress). The streamline ends
+    /// at the last point before the edge.
     OpenEdge,
     /// Reached a point where the velocity vanishes that is not the
     /// stagnation point.
     CriticalPoint,
-    /// Hit the step limit (e.g. a leeward vortex) or stalled - counted, not
-    /// an error.
+    /// Hit the step limit (e.g. a leeward vortex) without reaching an
+    /// origin: the node gets no boundary layer (flagged, see
+    /// [`super::NodeStatus::StepLimit`]).
     StepLimit,
     /// The node belongs to no wall triangle; it gets zero results.
     NotOnSurface,
@@ -89,6 +92,12 @@ const LEAVE_COSINE: f64 = 0.5;
 
 /// A step that moves less than this fraction of its length has stalled.
 const STALL_FRACTION: f64 = 1e-6;
+
+/// Two consecutive steps whose chord is below this fraction of their arc
+/// have turned back by more than about 150 deg: the walk straddles a sharp
+/// edge the flow divides at (upstream direction reverses across it). A
+/// resolved streamline turns by a few degrees per step.
+const DOUBLE_BACK_FRACTION: f64 = 0.25;
 
 /// Bisection steps used to place the epsilon-curve crossing.
 const CROSSING_BISECTIONS: usize = 40;
@@ -152,10 +161,20 @@ impl Tracer<'_> {
                     let moved =
                         (self.surface.position(&next) - self.surface.position(&current)).norm();
                     if moved <= STALL_FRACTION * h {
-                        // No progress (degenerate walk): stop as undetermined.
+                        // No progress: stuck in a corner of open edges.
+                        origin = StreamlineOrigin::OpenEdge;
                         break;
                     }
                     push(&mut points, &mut lengths, next, length);
+                    if self.doubled_back(&points, &lengths) {
+                        // The edge lies between the last three points; keep
+                        // the walk up to the point before it (running-length
+                        // error below one step).
+                        points.truncate(points.len() - 2);
+                        lengths.truncate(lengths.len() - 2);
+                        origin = StreamlineOrigin::OpenEdge;
+                        break;
+                    }
                     if let Some(line) = self.attachment[next.triangle] {
                         origin = StreamlineOrigin::AttachmentLine;
                         origin_offset = line.distance(&self.surface.position(&next));
@@ -175,6 +194,17 @@ impl Tracer<'_> {
             origin_offset,
             steps,
         }
+    }
+
+    /// Whether the last two steps turned back onto themselves.
+    fn doubled_back(&self, points: &[SurfacePoint], lengths: &[f64]) -> bool {
+        let n = points.len();
+        if n < 3 {
+            return false;
+        }
+        let chord =
+            (self.surface.position(&points[n - 1]) - self.surface.position(&points[n - 3])).norm();
+        chord < DOUBLE_BACK_FRACTION * (lengths[n - 1] - lengths[n - 3])
     }
 
     /// Unit upstream direction at a point, or None at a critical point.

@@ -476,6 +476,14 @@ fn build_neighbours(triangles: &[[usize; 3]]) -> Vec<[Option<usize>; 3]> {
     neighbours
 }
 
+/// A node whose area-weighted mean normal is shorter than this fraction of
+/// the incident area is a sharp edge or tip (a plate's bevelled leading or
+/// trailing edge: 0.1): its mean "tangent plane" is across the surface, and
+/// projecting the wall velocity onto it removes most of the speed (issue #16:
+/// near-zero edge speed at a plate's edges gave negative cold-wall heating at
+/// the leading edge and theta of 1e9 m at the trailing edge).
+const RIDGE_NORMAL_FRACTION: f64 = 0.5;
+
 fn tangential_node_velocity(
     flow: &SurfaceFlow,
     normals: &[Vec3],
@@ -487,15 +495,40 @@ fn tangential_node_velocity(
         .enumerate()
         .map(|(node, v)| {
             let v = Vec3::from(*v);
-            let n = node_triangles[node]
+            let incident = &node_triangles[node];
+            let n = incident
                 .iter()
                 .fold(Vec3::zeros(), |acc, &t| acc + normals[t] * areas[t]);
+            let area: f64 = incident.iter().map(|&t| areas[t]).sum();
+            if n.norm() < RIDGE_NORMAL_FRACTION * area {
+                return ridge_velocity(&v, incident, normals);
+            }
             match n.try_normalize(0.0) {
                 Some(n) => v - n * v.dot(&n),
                 None => v,
             }
         })
         .collect()
+}
+
+/// Velocity at a sharp-edge node: the wall velocity in the plane of the
+/// incident element it is most nearly tangent to, with its speed kept (the
+/// Euler wall state there is the flow just off the edge on that side).
+fn ridge_velocity(v: &Vec3, incident: &[usize], normals: &[Vec3]) -> Vec3 {
+    let speed = v.norm();
+    let best = incident
+        .iter()
+        .map(|&t| normals[t])
+        .min_by(|a, b| a.dot(v).abs().total_cmp(&b.dot(v).abs()));
+    match best {
+        Some(normal) => {
+            let tangential = v - normal * v.dot(&normal);
+            tangential
+                .try_normalize(0.0)
+                .map_or(tangential, |direction| direction * speed)
+        }
+        None => *v,
+    }
 }
 
 fn validate_flow(flow: &SurfaceFlow) -> Result<(), BoundaryLayerError> {
