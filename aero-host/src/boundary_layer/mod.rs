@@ -404,8 +404,21 @@ fn assemble(context: &BoundaryLayerContext, outcomes: Vec<NodeOutcome>) -> Bound
     let surface = &context.surface;
     let wall_shear: Vec<f64> = outcomes.iter().map(|o| o.result.wall_shear).collect();
     let status: Vec<NodeStatus> = outcomes.iter().map(|o| o.status).collect();
+    let node_shear: Vec<friction_force::NodeShear> = outcomes
+        .iter()
+        .map(|o| friction_force::NodeShear {
+            shear: o.result.wall_shear,
+            running_length: o.result.running_length,
+            turbulent: o.result.turbulent,
+            from_edge: matches!(
+                o.origin,
+                StreamlineOrigin::OpenEdge | StreamlineOrigin::CriticalPoint
+            ),
+            status: o.status,
+        })
+        .collect();
     let (triangle_friction_force, flagged) =
-        friction_force::triangle_friction_forces(surface, &wall_shear, &status);
+        friction_force::triangle_friction_forces(surface, &node_shear);
     let statistics = TraceStatistics {
         origin_counts: StreamlineOrigin::ALL
             .iter()

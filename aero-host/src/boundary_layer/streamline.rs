@@ -99,6 +99,13 @@ const STALL_FRACTION: f64 = 1e-6;
 /// resolved streamline turns by a few degrees per step.
 const DOUBLE_BACK_FRACTION: f64 = 0.25;
 
+/// After a double-back the walk restarts before the edge with half the step,
+/// down to this fraction of the normal step: the edge is then located to
+/// within 1/64 step (without refinement the running length of a node near a
+/// plate's leading edge was short by up to one step: c_f +43 % one cell
+/// downstream on the coarse plate).
+const MIN_EDGE_STEP_SCALE: f64 = 1.0 / 64.0;
+
 /// Bisection steps used to place the epsilon-curve crossing.
 const CROSSING_BISECTIONS: usize = 40;
 
@@ -138,9 +145,10 @@ impl Tracer<'_> {
         let mut origin_offset = 0.0;
         let mut current = start;
         let mut steps = 0;
+        let mut step_scale = 1.0;
         while steps < self.max_steps {
             steps += 1;
-            let h = self.step_fraction * self.surface.min_altitude[current.triangle];
+            let h = step_scale * self.step_fraction * self.surface.min_altitude[current.triangle];
             match self.rk4_step(current, h) {
                 StepEnd::Critical => {
                     origin = StreamlineOrigin::CriticalPoint;
@@ -167,13 +175,18 @@ impl Tracer<'_> {
                     }
                     push(&mut points, &mut lengths, next, length);
                     if self.doubled_back(&points, &lengths) {
-                        // The edge lies between the last three points; keep
-                        // the walk up to the point before it (running-length
-                        // error below one step).
+                        // The edge lies between the last three points: go
+                        // back to the point before it and approach the edge
+                        // with shorter steps.
                         points.truncate(points.len() - 2);
                         lengths.truncate(lengths.len() - 2);
-                        origin = StreamlineOrigin::OpenEdge;
-                        break;
+                        current = points[points.len() - 1];
+                        step_scale *= 0.5;
+                        if step_scale < MIN_EDGE_STEP_SCALE {
+                            origin = StreamlineOrigin::OpenEdge;
+                            break;
+                        }
+                        continue;
                     }
                     if let Some(line) = self.attachment[next.triangle] {
                         origin = StreamlineOrigin::AttachmentLine;
