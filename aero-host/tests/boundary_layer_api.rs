@@ -188,11 +188,12 @@ fn flat_plate_friction_drag_against_blasius() {
         "plate friction drag {drag:.5e} N, Blasius {blasius:.5e} N, ratio {:.4}",
         drag / blasius
     );
-    // Nodal c_f is exact (1 %), but the element average cannot follow
-    // tau ~ x^-1/2 in the leading-edge cell (tau = 0 at x = 0): expected
-    // deficit 0.75 sqrt(dx / L) = 3.75 %. Tolerance: 5 % below, 1 % above.
+    // Nodal c_f is exact (1 %); the leading-edge cell (tau = 0 at x = 0)
+    // is integrated with tau ~ x^-1/2 (edge-singular quadrature, issue #16;
+    // the nodal mean gave 0.9635, the expected 0.75 sqrt(dx / L) = 3.75 %
+    // deficit). Measured 1.0004. Tolerance 1 %.
     assert!(
-        drag / blasius > 0.95 && drag / blasius < 1.01,
+        (drag / blasius - 1.0).abs() < 0.01,
         "drag ratio {}",
         drag / blasius
     );
