@@ -380,6 +380,7 @@ fn boundary_layer_summary(
         "flagged_area_m2": layer.flagged.area_m2,
         "wall_area_m2": layer.flagged.wall_area_m2,
         "flagged_area_share": layer.flagged.share,
+        "step_limit_area_share": layer.flagged.step_limit_share,
         "node_status": counts,
     })
 }

@@ -406,6 +406,7 @@ impl CaseRunner for ChainRunner {
             .collect();
         let mut altitudes = Vec::new();
         let mut nonfinite_nominal = 0;
+        let mut step_limit_share = 0.0;
         for (k, &altitude) in case.altitudes.iter().enumerate() {
             progress(
                 0.8 + 0.2 * k as f64 / case.altitudes.len() as f64,
@@ -418,6 +419,7 @@ impl CaseRunner for ChainRunner {
             let nonfinite = drop_nonfinite_friction(&layer)?;
             if k == 0 {
                 nonfinite_nominal = nonfinite;
+                step_limit_share = layer.flagged.step_limit_share;
             }
             let loads = friction_loads(&flow, &layer, self.reference.moment_point);
             let v = flow.freestream.velocity;
@@ -458,6 +460,7 @@ impl CaseRunner for ChainRunner {
                     .unwrap_or(0.0),
                 wall_seconds: 0.0,
                 friction_nonfinite_triangles: nonfinite_nominal,
+                friction_step_limit_share: Some(step_limit_share),
                 unconverged_coefficient_spread: None,
                 convergence: Some(verdict),
                 flow_bounds: solution

@@ -58,6 +58,10 @@ pub struct CaseStats {
     /// was left out of the friction integral (at the nominal altitude).
     #[serde(default)]
     pub friction_nonfinite_triangles: usize,
+    /// Wall-area share whose boundary-layer backtrace hit the step limit
+    /// (values kept, origin unknown; at the nominal altitude).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub friction_step_limit_share: Option<f64>,
     /// Entries written before verdicts existed: for a run that hit the
     /// Euler iteration limit but was accepted, the C_L/C_D/C_m spread over
     /// its last iterations. Such a run did not meet its criterion, so

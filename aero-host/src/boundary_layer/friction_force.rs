@@ -19,6 +19,11 @@ pub struct FlaggedWall {
     pub wall_area_m2: f64,
     /// `area_m2 / wall_area_m2`.
     pub share: f64,
+    /// Wall area of triangles touching a node whose backtrace hit the step
+    /// limit (kept in the integral, see [`NodeStatus::StepLimit`]), m^2.
+    pub step_limit_area_m2: f64,
+    /// `step_limit_area_m2 / wall_area_m2`.
+    pub step_limit_share: f64,
 }
 
 /// Per-node inputs of the friction integral.
@@ -84,6 +89,12 @@ pub fn triangle_friction_forces(
         .enumerate()
         .map(|(t, tri)| {
             flagged.wall_area_m2 += surface.areas[t];
+            if tri
+                .iter()
+                .any(|&node| status[node] == NodeStatus::StepLimit)
+            {
+                flagged.step_limit_area_m2 += surface.areas[t];
+            }
             if tri.iter().any(|&node| status[node].is_flagged()) {
                 flagged.triangles += 1;
                 flagged.area_m2 += surface.areas[t];
@@ -102,11 +113,15 @@ pub fn triangle_friction_forces(
             force.into()
         })
         .collect();
-    flagged.share = if flagged.wall_area_m2 > 0.0 {
-        flagged.area_m2 / flagged.wall_area_m2
-    } else {
-        0.0
+    let share = |area: f64| {
+        if flagged.wall_area_m2 > 0.0 {
+            area / flagged.wall_area_m2
+        } else {
+            0.0
+        }
     };
+    flagged.share = share(flagged.area_m2);
+    flagged.step_limit_share = share(flagged.step_limit_area_m2);
     (forces, flagged)
 }
 

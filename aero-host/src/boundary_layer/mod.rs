@@ -72,7 +72,10 @@ pub enum NodeStatus {
     /// Finite results from a streamline with a determined origin.
     Valid,
     /// The backtrace hit the step limit without reaching an origin, so the
-    /// running length is unknown.
+    /// running length is the length walked. Not flagged (such nodes cover
+    /// some 40 % of the wall of the full HORUS models, whose walks have not
+    /// been diagnosed yet): their values are kept and their area is
+    /// reported apart ([`friction_force::FlaggedWall::step_limit_share`]).
     StepLimit,
     /// A result came out NaN or infinite.
     NonFinite,
@@ -96,10 +99,7 @@ impl NodeStatus {
 
     /// Whether the node has no boundary layer although it is on the wall.
     pub fn is_flagged(self) -> bool {
-        matches!(
-            self,
-            NodeStatus::StepLimit | NodeStatus::NonFinite | NodeStatus::Unbounded
-        )
+        matches!(self, NodeStatus::NonFinite | NodeStatus::Unbounded)
     }
 
     /// Name as written in `boundary_layer.csv`.
