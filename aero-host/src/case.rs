@@ -17,9 +17,8 @@
 //! `boundary_layer.vtu` (wall fields of the boundary layer),
 //! `history.csv` and `history.png` into the output directory.
 
-use crate::boundary_layer::{friction_loads, solve_boundary_layer, BoundaryLayerSettings};
-use crate::chain::overlay_settings;
-use crate::euler::{self, EulerSettings, Freestream};
+use crate::boundary_layer::{friction_loads, solve_boundary_layer};
+use crate::euler::{self, Freestream};
 use crate::forces::{coefficients, part_share, ForceReference};
 use crate::geometry::{Deflections, GeometrySpec, Symmetry};
 use crate::mesh::gmsh::Domain;
@@ -147,16 +146,51 @@ fn write_boundary_layer_vtu(
         .map_err(|e| format!("{}: {e}", path.display()))
 }
 
-/// Reads, solves and writes one case; errors name the file and field.
-pub fn solve_case_file(
-    path: &Path,
-    inviscid_only: bool,
-    progress: &mut dyn FnMut(&str),
-) -> Result<SolveSummary, String> {
-    let name = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|e| format!("{name}: {e}"))?;
-    let case: CaseFile = toml::from_str(&text).map_err(|e| format!("{name}: {e}"))?;
-    let base = path.parent().unwrap_or(Path::new("."));
+/// Rejects a reference whose area or lengths are not positive and finite or
+/// whose moment point is not finite, before any meshing.
+fn validate_reference(reference: &ForceReference) -> Result<(), String> {
+    for (field, value) in [
+        ("reference.s_ref", reference.area),
+        ("reference.c_ref", reference.pitch_length),
+        ("reference.b_ref", reference.lateral_length),
+    ] {
+        if !(value.is_finite() && value > 0.0) {
+            return Err(format!("{field} = {value}: must be positive and finite"));
+        }
+    }
+    if reference.moment_point.iter().any(|c| !c.is_finite()) {
+        return Err(format!(
+            "reference.moment_point = {:?}: must be finite",
+            reference.moment_point
+        ));
+    }
+    Ok(())
+}
+
+/// A case file read and checked: everything `solve` needs before meshing.
+#[derive(Debug, Clone)]
+pub struct PreparedCase {
+    /// The file as parsed.
+    pub case: CaseFile,
+    /// The geometry.
+    pub spec: GeometrySpec,
+    /// Control deflections.
+    pub deflections: Deflections,
+    /// Free stream.
+    pub freestream: Freestream,
+    /// Euler settings with the force reference.
+    pub settings: crate::euler::EulerSettings,
+    /// Boundary-layer settings.
+    pub layer_settings: crate::boundary_layer::BoundaryLayerSettings,
+    /// Output directory.
+    pub out: PathBuf,
+}
+
+/// Parses and checks case text (named `name`, relative paths from `base`)
+/// completely, so that no bad input reaches the mesher; errors name the
+/// file and field.
+pub fn prepare_case(text: &str, name: &str, base: &Path) -> Result<PreparedCase, String> {
+    let case: CaseFile = toml::from_str(text).map_err(|e| format!("{name}: {e}"))?;
     let symmetry = if case.geometry.full {
         Symmetry::Full
     } else {
@@ -200,28 +234,10 @@ pub fn solve_case_file(
             }
         }
     };
-    let mut settings = overlay_settings(&EulerSettings::default(), &case.solver, "solver")
-        .map_err(|e| format!("{name}: {e}"))?;
+    let mut settings =
+        crate::settings_check::euler_settings(&case.solver).map_err(|e| format!("{name}: {e}"))?;
     settings.reference = reference;
-    let layer_settings = overlay_settings(
-        &BoundaryLayerSettings::default(),
-        &case.boundary_layer,
-        "boundary_layer",
-    )
-    .map_err(|e| format!("{name}: {e}"))?;
-    let out = base.join(&case.output.directory);
-    std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
-
-    progress("meshing");
-    let mesh_started = Instant::now();
-    let domain = if f.mach > 1.0 {
-        Domain::Supersonic { mach: f.mach }
-    } else {
-        Domain::Subsonic
-    };
-    let mesh = generate_volume_mesh_in(&spec, &deflections, case.geometry.level, domain)
-        .map_err(|e| format!("mesh: {e}"))?;
-    let mesh_seconds = mesh_started.elapsed().as_secs_f64();
+    validate_reference(&reference).map_err(|e| format!("{name}: {e}"))?;
     let freestream = Freestream {
         mach: f.mach,
         alpha: f.alpha_deg.to_radians(),
@@ -230,6 +246,54 @@ pub fn solve_case_file(
         temperature,
         gas: GasModel::default(),
     };
+    euler::validate_inputs(&freestream, &settings).map_err(|e| format!("{name}: {e}"))?;
+    let layer_settings = crate::settings_check::boundary_layer_settings(&case.boundary_layer)
+        .map_err(|e| format!("{name}: {e}"))?;
+    let out = base.join(&case.output.directory);
+    Ok(PreparedCase {
+        case,
+        spec,
+        deflections,
+        freestream,
+        settings,
+        layer_settings,
+        out,
+    })
+}
+
+/// Reads, solves and writes one case; errors name the file and field.
+pub fn solve_case_file(
+    path: &Path,
+    inviscid_only: bool,
+    progress: &mut dyn FnMut(&str),
+) -> Result<SolveSummary, String> {
+    let name = path.display().to_string();
+    let text = crate::input_file::read_text(path).map_err(|e| format!("{name}: {e}"))?;
+    let base = path.parent().unwrap_or(Path::new("."));
+    let PreparedCase {
+        case,
+        spec,
+        deflections,
+        freestream,
+        settings,
+        layer_settings,
+        out,
+    } = prepare_case(&text, &name, base)?;
+    let reference = settings.reference;
+    std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
+
+    progress("meshing");
+    let mesh_started = Instant::now();
+    let domain = if freestream.mach > 1.0 {
+        Domain::Supersonic {
+            mach: freestream.mach,
+        }
+    } else {
+        Domain::Subsonic
+    };
+    let mesh = generate_volume_mesh_in(&spec, &deflections, case.geometry.level, domain)
+        .map_err(|e| format!("mesh: {e}"))?;
+    let mesh_seconds = mesh_started.elapsed().as_secs_f64();
     let mut on_iteration = |r: &euler::IterationReport| {
         if r.iteration.is_multiple_of(25) {
             progress(&format!(

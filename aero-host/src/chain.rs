@@ -59,6 +59,23 @@ fn merge_table(base: &mut toml::Table, overrides: &toml::Table, path: &str) -> R
     Ok(())
 }
 
+/// Cache-key text of the user surface (STL or MSH) a geometry file points
+/// to: its SHA-256, so editing the surface invalidates the cached cases
+/// (the geometry file's own text does not change). Empty for other bodies,
+/// which keeps the keys of existing cases.
+fn user_surface_key(spec: &GeometrySpec) -> Result<String, String> {
+    use sha2::{Digest, Sha256};
+    let crate::geometry::GeometryKind::Body(crate::geometry::BodySpec::User { path }) = &spec.kind
+    else {
+        return Ok(String::new());
+    };
+    let bytes = crate::input_file::read_bounded(path, crate::input_file::MAX_BINARY_INPUT_BYTES)
+        .map_err(|e| format!("vehicle.geometry: {}: {e}", path.display()))?;
+    let digest: [u8; 32] = Sha256::digest(&bytes).into();
+    let hex: String = digest.iter().map(|b| format!("{b:02x}")).collect();
+    Ok(format!("\nuser surface sha256 {hex}"))
+}
+
 /// The chain with the plan's settings resolved.
 #[derive(Debug, Clone)]
 pub struct ChainRunner {
@@ -83,15 +100,13 @@ impl ChainRunner {
             )
         } else {
             let path = plan.base_dir.join(&plan.vehicle.geometry);
-            let text = std::fs::read_to_string(&path)
+            let text = crate::input_file::read_text(&path)
                 .map_err(|e| format!("vehicle.geometry {}: {e}", path.display()))?;
             let load =
                 |s| GeometrySpec::from_file(&path, s).map_err(|e| format!("vehicle.geometry: {e}"));
-            (
-                load(GeometrySymmetry::Half)?,
-                load(GeometrySymmetry::Full)?,
-                text,
-            )
+            let half = load(GeometrySymmetry::Half)?;
+            let key = text + &user_surface_key(&half)?;
+            (half, load(GeometrySymmetry::Full)?, key)
         };
         let reference = ForceReference {
             area: plan.reference.s_ref,

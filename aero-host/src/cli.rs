@@ -57,12 +57,13 @@ pub struct MonteCarloArgs {
     /// Only the trajectory points at these Mach numbers (nearest point each).
     #[arg(long, value_delimiter = ',')]
     pub mach: Vec<f64>,
-    /// Centre of mass x,y,z in the mesh frame, m (default: the table's moment reference).
-    #[arg(long, value_delimiter = ',', num_args = 3)]
-    pub center_of_mass: Option<Vec<f64>>,
-    /// Samples per point.
-    #[arg(long, default_value_t = 1000)]
-    pub samples: usize,
+    /// Centre of mass x,y,z in the mesh frame, m, e.g. `14.03,0,-0.2`
+    /// (default: the table's moment reference).
+    #[arg(long, allow_hyphen_values = true, value_parser = parse_point3)]
+    pub center_of_mass: Option<[f64; 3]>,
+    /// Samples per point (at least 1).
+    #[arg(long, default_value_t = 1000, value_parser = clap::value_parser!(u64).range(1..=10_000_000))]
+    pub samples: u64,
     /// Seed (same seed, same results, whatever the thread count).
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
@@ -108,7 +109,7 @@ pub struct MeshArgs {
     #[arg(long)]
     pub full: bool,
     /// Size a shock-enclosing domain for this supersonic Mach number.
-    #[arg(long)]
+    #[arg(long, value_parser = parse_mach)]
     pub mach: Option<f64>,
     /// Output directory.
     #[arg(long)]
@@ -149,9 +150,10 @@ pub struct AnalyzeArgs {
     /// Trajectory CSV (mach,altitude_m,alpha_deg,gamma_deg,sigma_deg); default: built-in TAEM.
     #[arg(long)]
     pub trajectory: Option<PathBuf>,
-    /// Centre of mass x,y,z in the mesh frame, m (default: the table's moment reference).
-    #[arg(long, value_delimiter = ',', num_args = 3)]
-    pub center_of_mass: Option<Vec<f64>>,
+    /// Centre of mass x,y,z in the mesh frame, m, e.g. `14.03,0,-0.2`
+    /// (default: the table's moment reference).
+    #[arg(long, allow_hyphen_values = true, value_parser = parse_point3)]
+    pub center_of_mass: Option<[f64; 3]>,
     /// Body-flap deflection, deg.
     #[arg(long, default_value_t = -20.0, allow_hyphen_values = true)]
     pub body_flap_deg: f64,
@@ -216,6 +218,15 @@ pub enum CliError {
     /// Bad point file.
     #[error(transparent)]
     Point(#[from] PointError),
+    /// The command ran but some requested results are missing: `output`
+    /// is still printed, the exit status is non-zero.
+    #[error("{message}")]
+    Incomplete {
+        /// What was produced.
+        output: String,
+        /// What is missing.
+        message: String,
+    },
     /// Analysis failure.
     #[error("{path}: {message}")]
     Analysis {
@@ -234,7 +245,7 @@ pub fn run_modes(args: &ModesArgs) -> Result<String, CliError> {
     let (derivatives, table_note) = match &args.table {
         Some(path) => {
             let table_name = path.display().to_string();
-            let bytes = std::fs::read(path).map_err(|source| PointError::Io {
+            let bytes = crate::input_file::read_bounded(path, crate::input_file::MAX_BINARY_INPUT_BYTES).map_err(|source| PointError::Io {
                 path: table_name.clone(),
                 source,
             })?;
@@ -269,6 +280,10 @@ pub fn run_modes(args: &ModesArgs) -> Result<String, CliError> {
         path: name.clone(),
         message: e.to_string(),
     })?;
+    check_finite_modes(&analysis).map_err(|message| CliError::Analysis {
+        path: name.clone(),
+        message,
+    })?;
     Ok(if args.json {
         let mut doc = modes_json(&analysis);
         if let (Some(note), Some(object)) = (table_note, doc.as_object_mut()) {
@@ -285,6 +300,24 @@ pub fn run_modes(args: &ModesArgs) -> Result<String, CliError> {
     })
 }
 
+/// Extreme inputs (C_D 1e300, mass 1e-300) overflow the linear model to
+/// inf or NaN eigenvalues, which print as `inf` (null in JSON): an error.
+fn check_finite_modes(analysis: &stab_core::analysis::PointAnalysis<f64>) -> Result<(), String> {
+    match analysis
+        .modes
+        .iter()
+        .find(|m| !(m.characteristics.re.is_finite() && m.characteristics.im.is_finite()))
+    {
+        Some(mode) => Err(format!(
+            "the {} eigenvalue is not finite ({} {:+}i): the vehicle, condition or coefficients are outside any physical range",
+            mode.label.abbreviation(),
+            mode.characteristics.re,
+            mode.characteristics.im
+        )),
+        None => Ok(()),
+    }
+}
+
 /// Runs `analyze` and returns the text to print.
 pub fn run_analyze(args: &AnalyzeArgs) -> Result<String, CliError> {
     use crate::trajectory::analyse_trajectory;
@@ -295,17 +328,29 @@ pub fn run_analyze(args: &AnalyzeArgs) -> Result<String, CliError> {
         message: format!("table rejected: {e}"),
     })?;
     let points = read_trajectory(args.trajectory.as_deref())?;
-    let mut settings = trajectory_settings(args.center_of_mass.as_deref());
+    let mut settings = trajectory_settings(args.center_of_mass);
     settings.body_flap_deg = args.body_flap_deg;
     settings.trim_elevon = !args.no_trim;
     settings.neglect_mach = args.neglect_mach;
     settings.altitude_offset = args.altitude_offset;
     settings.policy = args.domain.into();
     let report = analyse_trajectory(&table, &points, &settings);
-    Ok(if args.json {
+    let output = if args.json {
         serde_json::to_string_pretty(&crate::report::trajectory_json(&report)).unwrap_or_default()
     } else {
         crate::report::trajectory_text(&report)
+    };
+    incomplete_unless(output, failed_points(&report))
+}
+
+/// How many trajectory points failed, or None when all were analysed.
+fn failed_points(report: &crate::trajectory::TrajectoryReport) -> Option<String> {
+    let failed = report.points.iter().filter(|p| p.is_err()).count();
+    (failed > 0).then(|| {
+        format!(
+            "{failed} of {} trajectory points could not be analysed (see the point failed lines)",
+            report.points.len()
+        )
     })
 }
 
@@ -362,7 +407,7 @@ pub fn run_sweep_command(args: &SweepArgs) -> Result<String, CliError> {
     let (mut plan, text, name) = match &args.plan {
         Some(path) => {
             let name = path.display().to_string();
-            let text = std::fs::read_to_string(path).map_err(|source| PointError::Io {
+            let text = crate::input_file::read_text(path).map_err(|source| PointError::Io {
                 path: name.clone(),
                 source,
             })?;
@@ -382,6 +427,12 @@ pub fn run_sweep_command(args: &SweepArgs) -> Result<String, CliError> {
         plan.mesh.level = crate::mesh::job::MeshLevel::parse(level)
             .map_err(|e| analysis("--level", e.to_string()))?;
     }
+    if let Some(missing) = args.seed_caches.iter().find(|d| !d.is_dir()) {
+        return Err(analysis(
+            "--seed-cache",
+            format!("{} is not a directory", missing.display()),
+        ));
+    }
     let options = crate::pipeline::JobOptions {
         out_dir: args.out.clone(),
         jobs: args.jobs,
@@ -399,26 +450,70 @@ pub fn run_sweep_command(args: &SweepArgs) -> Result<String, CliError> {
         report.seconds,
         report.case_seconds,
         report.table_path.display(),
-        args.out.join("report").display()
+        report.report_dir.display()
     ));
     for (label, message) in &report.failures {
         out.push_str(&format!("FAILED {label}: {message}\n"));
     }
-    Ok(out)
+    incomplete_unless(out, sweep_shortfall(&report, &args.out))
 }
 
-/// HORUS trajectory settings with moments about `--center-of-mass` when
-/// given (clap guarantees three values).
-fn trajectory_settings(center_of_mass: Option<&[f64]>) -> crate::trajectory::TrajectorySettings {
+/// What a sweep left undone, or None when every case succeeded.
+fn sweep_shortfall(report: &crate::pipeline::JobReport, out_dir: &std::path::Path) -> Option<String> {
+    let c = &report.counts;
+    let missing = c.failed + c.cancelled;
+    (missing > 0).then(|| {
+        format!(
+            "{missing} of {} cases failed or were not run; the table and report were written to {} and the outputs in {} were left as they were",
+            missing + c.computed + c.reused,
+            out_dir.join(crate::pipeline::INCOMPLETE_DIR).display(),
+            out_dir.display()
+        )
+    })
+}
+
+/// `Ok(output)`, or [`CliError::Incomplete`] carrying it when something
+/// requested is missing (the command then exits non-zero).
+fn incomplete_unless(output: String, shortfall: Option<String>) -> Result<String, CliError> {
+    match shortfall {
+        None => Ok(output),
+        Some(message) => Err(CliError::Incomplete { output, message }),
+    }
+}
+
+/// HORUS trajectory settings with moments about `--center-of-mass` when given.
+fn trajectory_settings(center_of_mass: Option<[f64; 3]>) -> crate::trajectory::TrajectorySettings {
     let mut settings = crate::trajectory::TrajectorySettings::horus();
-    if let Some(&[x, y, z]) = center_of_mass {
-        settings.moments = stab_core::coefficients::MomentReference::CenterOfMass([x, y, z]);
+    if let Some(point) = center_of_mass {
+        settings.moments = stab_core::coefficients::MomentReference::CenterOfMass(point);
     }
     settings
 }
 
+/// `x,y,z` (finite numbers, m).
+pub fn parse_point3(text: &str) -> Result<[f64; 3], String> {
+    let values: Vec<f64> = text
+        .split(',')
+        .map(|v| v.trim().parse::<f64>().ok().filter(|x| x.is_finite()))
+        .collect::<Option<_>>()
+        .ok_or_else(|| format!("`{text}`: expected three finite numbers x,y,z"))?;
+    <[f64; 3]>::try_from(values)
+        .map_err(|v| format!("`{text}`: expected three numbers x,y,z, got {}", v.len()))
+}
+
+/// A finite, positive Mach number.
+pub fn parse_mach(text: &str) -> Result<f64, String> {
+    match text.trim().parse::<f64>() {
+        Ok(m) if m.is_finite() && m > 0.0 && m <= crate::trajectory::MAX_TRAJECTORY_MACH => Ok(m),
+        _ => Err(format!(
+            "`{text}`: Mach must be a number in (0, {}]",
+            crate::trajectory::MAX_TRAJECTORY_MACH
+        )),
+    }
+}
+
 fn read_bytes(path: &std::path::Path) -> Result<Vec<u8>, CliError> {
-    std::fs::read(path).map_err(|source| {
+    crate::input_file::read_bounded(path, crate::input_file::MAX_BINARY_INPUT_BYTES).map_err(|source| {
         CliError::Point(PointError::Io {
             path: path.display().to_string(),
             source,
@@ -432,7 +527,7 @@ fn read_trajectory(
     use crate::trajectory::{parse_trajectory, BUILTIN_TAEM};
     let (text, file) = match path {
         Some(path) => (
-            std::fs::read_to_string(path).map_err(|source| PointError::Io {
+            crate::input_file::read_text(path).map_err(|source| PointError::Io {
                 path: path.display().to_string(),
                 source,
             })?,
@@ -478,14 +573,14 @@ pub fn run_monte_carlo_command(args: &MonteCarloArgs) -> Result<String, CliError
     if !args.mach.is_empty() {
         points = points_nearest(&points, &args.mach);
     }
-    let settings = trajectory_settings(args.center_of_mass.as_deref());
+    let settings = trajectory_settings(args.center_of_mass);
     let conditions = points
         .iter()
         .map(|point| monte_carlo_condition(&table, point, &settings))
         .collect::<Result<Vec<_>, _>>()
         .map_err(|m| fail(&table_name, m))?;
     let run_settings = MonteCarloSettings {
-        samples: args.samples,
+        samples: usize::try_from(args.samples).unwrap_or(usize::MAX),
         seed: args.seed,
         bins: args.bins.max(1),
         policy: settings.policy,

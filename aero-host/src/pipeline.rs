@@ -42,6 +42,8 @@ pub struct JobReport {
     pub failures: Vec<(String, String)>,
     /// Written table.
     pub table_path: PathBuf,
+    /// Written report directory.
+    pub report_dir: PathBuf,
     /// Derivatives per condition, altitude and centre of mass.
     pub derivatives: Vec<ConditionDerivatives>,
     /// Trajectory analysis at the first centre of mass.
@@ -59,6 +61,8 @@ pub struct JobReport {
 pub fn run_job(plan: &Plan, plan_text: &str, options: &JobOptions) -> Result<JobReport, String> {
     let started = Instant::now();
     let runner = ChainRunner::from_plan(plan)?;
+    check_table_axes(plan)?;
+    let _lock = OutputLock::acquire(&options.out_dir)?;
     let cases = plan.cases();
     let sweep_options = SweepOptions {
         jobs: options.jobs,
@@ -83,6 +87,9 @@ pub fn run_job(plan: &Plan, plan_text: &str, options: &JobOptions) -> Result<Job
     let mut hasher = Sha256::new();
     hasher.update(plan_text.as_bytes());
     hasher.update(CHAIN_VERSION.as_bytes());
+    // `--level` overrides the plan text: without it the coarse and medium
+    // tables of one plan carried the same input hash.
+    hasher.update(format!("mesh level {:?}", plan.mesh.level).as_bytes());
     let input_hash: [u8; 32] = hasher.finalize().into();
     let note = format!(
         "plan {}; {} cases, {} failed",
@@ -99,7 +106,7 @@ pub fn run_job(plan: &Plan, plan_text: &str, options: &JobOptions) -> Result<Job
         &note,
     )
     .map_err(|e| e.to_string())?;
-    let tables_dir = options.out_dir.join("tables");
+    let (tables_dir, report_dir) = output_dirs(&options.out_dir, failures.len() + counts.cancelled);
     let table_path = tables_dir.join(format!("{}.stab", plan.name));
     write_atomic(&table_path, &bytes).map_err(|e| format!("{}: {e}", table_path.display()))?;
     let seconds = started.elapsed().as_secs_f64();
@@ -169,7 +176,6 @@ pub fn run_job(plan: &Plan, plan_text: &str, options: &JobOptions) -> Result<Job
     )
     .map_err(|e| format!("exports: {e}"))?;
     let clean = crate::report::clean_coefficients(plan, &index);
-    let report_dir = options.out_dir.join("report");
     let monte_carlo = if plan.monte_carlo.samples > 0 {
         Some(plan_monte_carlo(
             plan,
@@ -197,11 +203,94 @@ pub fn run_job(plan: &Plan, plan_text: &str, options: &JobOptions) -> Result<Job
         counts,
         failures,
         table_path,
+        report_dir,
         derivatives,
         trajectory,
         seconds,
         case_seconds,
     })
+}
+
+/// `<out>/sweep.lock`, held while a sweep writes into `<out>`: two sweeps
+/// on one directory would compute the same cases and overwrite each
+/// other's outputs. It holds the owner's process id; a lock whose process
+/// is gone (killed with SIGKILL) is taken over.
+#[derive(Debug)]
+pub struct OutputLock(PathBuf);
+
+impl OutputLock {
+    /// Takes the lock of `out_dir` (created if needed).
+    pub fn acquire(out_dir: &Path) -> Result<Self, String> {
+        use std::io::Write;
+        std::fs::create_dir_all(out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
+        let path = out_dir.join("sweep.lock");
+        for _ in 0..2 {
+            match std::fs::OpenOptions::new()
+                .write(true)
+                .create_new(true)
+                .open(&path)
+            {
+                Ok(mut file) => {
+                    write!(file, "{}", std::process::id())
+                        .map_err(|e| format!("{}: {e}", path.display()))?;
+                    return Ok(Self(path));
+                }
+                Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => {
+                    let owner = std::fs::read_to_string(&path).unwrap_or_default();
+                    let owner = owner.trim();
+                    if process_alive(owner) {
+                        return Err(format!(
+                            "{} is in use by another sweep (process {owner}); wait for it or use another --out",
+                            out_dir.display()
+                        ));
+                    }
+                    // Stale: its owner is gone.
+                    let _ = std::fs::remove_file(&path);
+                }
+                Err(e) => return Err(format!("{}: {e}", path.display())),
+            }
+        }
+        Err(format!("{}: could not take the lock", path.display()))
+    }
+}
+
+impl Drop for OutputLock {
+    fn drop(&mut self) {
+        let _ = std::fs::remove_file(&self.0);
+    }
+}
+
+/// True if `pid` names a running process (Linux /proc); an unreadable or
+/// empty lock (a writer killed mid-write) counts as stale.
+fn process_alive(pid: &str) -> bool {
+    pid.parse::<u32>()
+        .is_ok_and(|pid| Path::new(&format!("/proc/{pid}")).exists())
+}
+
+/// Directory of the outputs of a run with failed cases, beside the good
+/// ones.
+pub const INCOMPLETE_DIR: &str = "incomplete";
+
+/// Where the tables and the report go: `tables/` and `report/` when every
+/// case succeeded, otherwise `incomplete/tables/` and `incomplete/report/`,
+/// so that a run with failed cases never replaces the outputs of a good run.
+pub fn output_dirs(out_dir: &Path, failed_cases: usize) -> (PathBuf, PathBuf) {
+    let base = if failed_cases == 0 {
+        out_dir.to_path_buf()
+    } else {
+        out_dir.join(INCOMPLETE_DIR)
+    };
+    (base.join("tables"), base.join("report"))
+}
+
+/// Encodes the plan's table with no case results, so a plan whose axes
+/// cannot make a table (one condition, one alpha, beta only 0, two
+/// conditions at one Mach) is rejected before the first case is computed.
+fn check_table_axes(plan: &Plan) -> Result<(), String> {
+    let grids = assemble_grids(plan, &ResultIndex::from_outcomes(&[]));
+    encode_table(plan, &grids, CHAIN_VERSION, [0; 32], &utc_date_today(), "")
+        .map(|_| ())
+        .map_err(|e| format!("the plan's axes cannot make a table: {e}"))
 }
 
 /// What the report is made of.

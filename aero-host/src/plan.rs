@@ -290,6 +290,19 @@ impl CaseSpec {
     }
 }
 
+/// The plan name becomes file names under `--out/tables`: a separator or a
+/// leading dot (`/abs/x`, `../..`) would write outside the output directory.
+fn check_plan_name(name: &str) -> Result<(), String> {
+    let allowed = |c: char| c.is_ascii_alphanumeric() || matches!(c, '-' | '_' | '.');
+    if name.is_empty() || name.len() > 100 || name.starts_with('.') || !name.chars().all(allowed) {
+        return Err(format!(
+            "'{name}' must be 1-100 characters of letters, digits, '-', '_' and '.', \
+             not starting with '.' (it names the output files)"
+        ));
+    }
+    Ok(())
+}
+
 impl Plan {
     /// The built-in HORUS-2B plan.
     pub fn builtin_horus() -> Result<Self, PlanError> {
@@ -303,7 +316,7 @@ impl Plan {
     /// Reads a plan file.
     pub fn read(path: &Path) -> Result<Self, PlanError> {
         let name = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|source| PlanError::Io {
+        let text = crate::input_file::read_text(path).map_err(|source| PlanError::Io {
             path: name.clone(),
             source,
         })?;
@@ -328,6 +341,11 @@ impl Plan {
             field: field.to_string(),
             reason,
         };
+        check_plan_name(&self.name).map_err(|reason| invalid("name", reason))?;
+        crate::settings_check::euler_settings(&self.solver)
+            .map_err(|reason| invalid("solver", reason))?;
+        crate::settings_check::boundary_layer_settings(&self.boundary_layer)
+            .map_err(|reason| invalid("boundary_layer", reason))?;
         let positive = [
             ("vehicle.mass", self.vehicle.mass),
             ("vehicle.ixx", self.vehicle.ixx),

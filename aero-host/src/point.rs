@@ -54,6 +54,17 @@ pub enum PointError {
     },
 }
 
+/// Mach numbers a point may have: below 0.05 the dimensional derivatives
+/// vanish with the dynamic pressure; above 40 no re-entry vehicle flies.
+pub const MACH_RANGE: (f64, f64) = (0.05, 40.0);
+/// Altitudes a point may have, m: a few hundred metres below sea level to
+/// the edge of the sensible atmosphere (a given density may go past US76).
+pub const ALTITUDE_RANGE_M: (f64, f64) = (-500.0, 200_000.0);
+/// Air temperatures, K (exclusive lower bound).
+pub const TEMPERATURE_RANGE_K: (f64, f64) = (0.0, 5000.0);
+/// Air densities, kg/m^3 (exclusive lower bound; sea level is 1.225).
+pub const DENSITY_RANGE: (f64, f64) = (0.0, 10.0);
+
 /// `[vehicle]`.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -238,7 +249,7 @@ pub struct PointFile {
 /// Reads and parses a point file.
 pub fn read_point_file(path: &Path) -> Result<PointFile, PointError> {
     let name = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|source| PointError::Io {
+    let text = crate::input_file::read_text(path).map_err(|source| PointError::Io {
         path: name.clone(),
         source,
     })?;
@@ -263,10 +274,18 @@ pub fn reference_state(
         field,
         reason,
     };
-    if !(condition.mach.is_finite() && condition.mach > 0.0) {
+    let (lo, hi) = MACH_RANGE;
+    if !(condition.mach >= lo && condition.mach <= hi) {
         return Err(invalid(
             "condition.mach",
-            format!("must be positive, got {}", condition.mach),
+            format!("must lie in [{lo}, {hi}], got {}", condition.mach),
+        ));
+    }
+    let (lo, hi) = ALTITUDE_RANGE_M;
+    if !(condition.altitude >= lo && condition.altitude <= hi) {
+        return Err(invalid(
+            "condition.altitude",
+            format!("must lie in [{lo}, {hi}] m, got {}", condition.altitude),
         ));
     }
     let needs_atmosphere = condition.density.is_none() || condition.temperature.is_none();
@@ -279,20 +298,22 @@ pub fn reference_state(
         .temperature
         .or(atmosphere.map(|a| a.temperature))
         .unwrap_or(f64::NAN);
-    if !(temperature.is_finite() && temperature > 0.0) {
+    let (lo, hi) = TEMPERATURE_RANGE_K;
+    if !(temperature > lo && temperature <= hi) {
         return Err(invalid(
             "condition.temperature",
-            format!("must be positive, got {temperature}"),
+            format!("must lie in ({lo}, {hi}] K, got {temperature}"),
         ));
     }
     let density = condition
         .density
         .or(atmosphere.map(|a| a.density))
         .unwrap_or(f64::NAN);
-    if !(density.is_finite() && density > 0.0) {
+    let (lo, hi) = DENSITY_RANGE;
+    if !(density > lo && density <= hi) {
         return Err(invalid(
             "condition.density",
-            format!("must be positive, got {density}"),
+            format!("must lie in ({lo}, {hi}] kg/m^3, got {density}"),
         ));
     }
     let speed_of_sound = (GAMMA_AIR * GAS_CONSTANT_AIR * temperature).sqrt();

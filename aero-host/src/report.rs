@@ -195,9 +195,9 @@ pub fn trajectory_text(report: &crate::trajectory::TrajectoryReport) -> String {
                     .map(|t| format!("{:.1}", t.to_degrees()))
                     .unwrap_or_else(|| "-".into());
                 let flag = if p.lookup.out_of_domain {
-                    " (table edge: clamped)"
+                    format!(" ({})", report.out_of_domain_label)
                 } else {
-                    ""
+                    String::new()
                 };
                 let modes: Vec<String> = p
                     .analysis

@@ -74,14 +74,8 @@ pub fn lookup(
             None => elevon_range(table)
                 .ok_or("trim_elevon: the table has no elevon grids; give elevon limits")?,
         };
-        let trim =
-            trim_elevon_fn(table, &query, policy, request.moments, limits, 1e-6).map_err(|e| {
-                format!(
-                    "no elevon trim within {:.1}..{:.1} deg: {e:?}",
-                    limits.0.to_degrees(),
-                    limits.1.to_degrees()
-                )
-            })?;
+        let trim = trim_elevon_fn(table, &query, policy, request.moments, limits, 1e-6)
+            .map_err(|e| trim_failure(&e, limits))?;
         query.deflections.elevon_left = trim.value - aileron;
         query.deflections.elevon_right = trim.value + aileron;
         trim_elevon = Some(trim.value);
@@ -125,6 +119,7 @@ pub fn derivatives_at_point(
     policy: DomainPolicy,
 ) -> Result<LookedUp, String> {
     let table = Table::parse(table_bytes).map_err(|e| format!("table rejected: {e}"))?;
+    check_reference_matches(&table, &point.vehicle)?;
     let controls = &point.controls;
     let request = LookupRequest {
         mach: reference.velocity / reference.speed_of_sound,
@@ -144,6 +139,34 @@ pub fn derivatives_at_point(
         },
     };
     lookup(&table, &request, policy)
+}
+
+/// Relative difference up to which the point file's reference quantities
+/// count as the table's: both are typed from the same numbers, so anything
+/// beyond rounding is a different vehicle or a typo.
+pub const REFERENCE_MATCH_TOLERANCE: f64 = 1e-6;
+
+/// The table's coefficients are normalised with its own s_ref, b_ref and
+/// c_ref; dimensional derivatives built with other values are wrong by
+/// their ratio (s_ref 11 against 110 made the short period ten times slower).
+pub fn check_reference_matches(
+    table: &Table<'_>,
+    vehicle: &crate::point::VehicleSection,
+) -> Result<(), String> {
+    let table_ref = table.reference();
+    for (field, point_value, table_value) in [
+        ("vehicle.s_ref", vehicle.s_ref, table_ref.s_ref),
+        ("vehicle.b_ref", vehicle.b_ref, table_ref.b_ref),
+        ("vehicle.c_ref", vehicle.c_ref, table_ref.c_ref),
+    ] {
+        let scale = point_value.abs().max(table_value.abs());
+        if !((point_value - table_value).abs() <= REFERENCE_MATCH_TOLERANCE * scale) {
+            return Err(format!(
+                "{field} = {point_value} differs from the table's {table_value}: the table's coefficients are normalised with its own reference quantities"
+            ));
+        }
+    }
+    Ok(())
 }
 
 /// The deflection range both elevon grids cover, rad.
@@ -457,6 +480,28 @@ pub fn encode_table(
     let written = encode(&spec, &mut bytes).map_err(|e| TableBuildError::Encode(e.to_string()))?;
     bytes.truncate(written);
     Ok(bytes)
+}
+
+/// Why the elevon trim failed, by cause: a table look-up that failed (out of
+/// the domain with `--domain error`, say) is not a missing trim.
+fn trim_failure(
+    error: &stab_core::stability::TrimError<stab_core::table::TableError>,
+    limits: (f64, f64),
+) -> String {
+    use stab_core::stability::TrimError;
+    let range = format!(
+        "{:.1}..{:.1} deg",
+        limits.0.to_degrees(),
+        limits.1.to_degrees()
+    );
+    match error {
+        TrimError::Evaluation(e) => format!("table look-up during the elevon trim: {e}"),
+        TrimError::NoTrimWithinLimits { at_lower, at_upper } => format!(
+            "no elevon trim within {range}: C_m is {at_lower:.4} and {at_upper:.4} at the limits"
+        ),
+        TrimError::InvalidLimits => format!("elevon trim limits {range} are invalid"),
+        TrimError::NoConvergence => format!("elevon trim within {range} did not converge"),
+    }
 }
 
 /// Today's date (UTC) as `YYYY-MM-DD`, from the system clock.

@@ -55,13 +55,26 @@ pub struct TrajectoryError {
     pub message: String,
 }
 
-/// Parses `mach,altitude_m,alpha_deg,gamma_deg,sigma_deg` lines; `#`
-/// comments and the header line are skipped.
+/// Column names of a trajectory CSV, in the order used without a header.
+pub const TRAJECTORY_COLUMNS: [&str; 5] =
+    ["mach", "altitude_m", "alpha_deg", "gamma_deg", "sigma_deg"];
+/// Most points a trajectory may have: a TAEM trajectory has tens to
+/// hundreds; the analysis and its output grow with the count (1e6 rows
+/// took 6 GB of text), so longer files are refused.
+pub const MAX_TRAJECTORY_POINTS: usize = 10_000;
+/// Largest Mach number accepted (re-entry starts near Mach 25-30).
+pub const MAX_TRAJECTORY_MACH: f64 = 40.0;
+
+/// Parses a trajectory CSV. A header line, when present, names the columns
+/// (`mach,altitude_m,alpha_deg,gamma_deg,sigma_deg` in any order);
+/// without one the columns are in that order. `#` comments are skipped.
+/// Every value is range-checked; errors name the line.
 pub fn parse_trajectory(text: &str, file: &str) -> Result<Vec<TrajectoryPoint>, TrajectoryError> {
     let mut points = Vec::new();
+    let mut order: Option<[usize; 5]> = None;
     for (i, raw) in text.lines().enumerate() {
         let line = raw.trim();
-        if line.is_empty() || line.starts_with('#') || line.starts_with("mach") {
+        if line.is_empty() || line.starts_with('#') {
             continue;
         }
         let error = |message: String| TrajectoryError {
@@ -70,33 +83,107 @@ pub fn parse_trajectory(text: &str, file: &str) -> Result<Vec<TrajectoryPoint>, 
             message,
         };
         let fields: Vec<&str> = line.split(',').map(str::trim).collect();
-        if fields.len() != 5 {
+        let is_header = fields
+            .first()
+            .is_some_and(|f| f.parse::<f64>().is_err() && f.starts_with(char::is_alphabetic));
+        if is_header {
+            if order.is_some() || !points.is_empty() {
+                return Err(error("a header line is only allowed before the data".into()));
+            }
+            order = Some(header_order(&fields).map_err(error)?);
+            continue;
+        }
+        if points.len() == MAX_TRAJECTORY_POINTS {
             return Err(error(format!(
-                "expected 5 fields (mach,altitude_m,alpha_deg,gamma_deg,sigma_deg), found {}",
-                fields.len()
+                "more than {MAX_TRAJECTORY_POINTS} points; split the trajectory"
             )));
         }
-        let names = ["mach", "altitude_m", "alpha_deg", "gamma_deg", "sigma_deg"];
-        let mut v = [0.0; 5];
-        for ((slot, text), name) in v.iter_mut().zip(&fields).zip(names) {
-            *slot = text
-                .parse::<f64>()
-                .ok()
-                .filter(|x| x.is_finite())
-                .ok_or_else(|| error(format!("{name}: `{text}` is not a number")))?;
-        }
-        if v[0] <= 0.0 {
-            return Err(error(format!("mach must be positive, got {}", v[0])));
-        }
-        points.push(TrajectoryPoint {
-            mach: v[0],
-            altitude: v[1],
-            alpha_deg: v[2],
-            gamma_deg: v[3],
-            sigma_deg: v[4],
+        let columns = order.unwrap_or([0, 1, 2, 3, 4]);
+        points.push(parse_row(&fields, &columns).map_err(error)?);
+    }
+    if points.is_empty() {
+        return Err(TrajectoryError {
+            file: file.to_string(),
+            line: text.lines().count(),
+            message: "the trajectory has no points".into(),
         });
     }
     Ok(points)
+}
+
+/// Column index of each of [`TRAJECTORY_COLUMNS`] from a header.
+fn header_order(fields: &[&str]) -> Result<[usize; 5], String> {
+    let expected = TRAJECTORY_COLUMNS.join(",");
+    if fields.len() != 5 {
+        return Err(format!(
+            "header has {} columns, expected the 5 of {expected}",
+            fields.len()
+        ));
+    }
+    let mut order = [usize::MAX; 5];
+    for (column, name) in fields.iter().enumerate() {
+        let slot = TRAJECTORY_COLUMNS
+            .iter()
+            .position(|n| n.eq_ignore_ascii_case(name))
+            .ok_or_else(|| format!("unknown column `{name}` (expected {expected})"))?;
+        if order[slot] != usize::MAX {
+            return Err(format!("column `{name}` appears twice"));
+        }
+        order[slot] = column;
+    }
+    Ok(order)
+}
+
+/// One data row; `columns[k]` is the field index of `TRAJECTORY_COLUMNS[k]`.
+fn parse_row(fields: &[&str], columns: &[usize; 5]) -> Result<TrajectoryPoint, String> {
+    if fields.len() != 5 {
+        return Err(format!(
+            "expected 5 fields ({}), found {}",
+            TRAJECTORY_COLUMNS.join(","),
+            fields.len()
+        ));
+    }
+    let mut v = [0.0; 5];
+    for (k, name) in TRAJECTORY_COLUMNS.iter().enumerate() {
+        let text = fields[columns[k]];
+        v[k] = text
+            .parse::<f64>()
+            .ok()
+            .filter(|x| x.is_finite())
+            .ok_or_else(|| format!("{name}: `{text}` is not a number"))?;
+    }
+    let [mach, altitude, alpha_deg, gamma_deg, sigma_deg] = v;
+    let ranges = [
+        ("mach", mach, 0.0, MAX_TRAJECTORY_MACH, false),
+        (
+            "altitude_m",
+            altitude,
+            0.0,
+            stab_core::atmosphere::MAX_ALTITUDE,
+            true,
+        ),
+        ("alpha_deg", alpha_deg, -90.0, 90.0, false),
+        ("gamma_deg", gamma_deg, -90.0, 90.0, true),
+        ("sigma_deg", sigma_deg, -180.0, 180.0, true),
+    ];
+    for (name, value, lo, hi, closed) in ranges {
+        let inside = if closed {
+            (lo..=hi).contains(&value)
+        } else {
+            value > lo && value < hi
+        };
+        if !inside {
+            let (open, close) = if closed { ('[', ']') } else { ('(', ')') };
+            return Err(format!("{name} = {value} is outside {open}{lo}, {hi}{close}"));
+        }
+    }
+    Ok(TrajectoryPoint {
+        mach,
+        altitude,
+        alpha_deg,
+        gamma_deg,
+        sigma_deg,
+    })
 }
 
 /// Settings of a trajectory analysis.
@@ -155,6 +242,16 @@ pub struct TrajectoryReport {
     pub corrected_swaps: Vec<(usize, usize, usize)>,
     /// Number of tracks.
     pub track_count: usize,
+    /// How a query outside the table was answered (for the flag of such points).
+    pub out_of_domain_label: &'static str,
+}
+
+/// The flag text of a point whose query left the table under `policy`.
+pub fn out_of_domain_label(policy: DomainPolicy) -> &'static str {
+    match policy {
+        DomainPolicy::ExtrapolateAndFlag => "outside the table: extrapolated",
+        _ => "table edge: clamped",
+    }
 }
 
 fn reference_state(
@@ -347,8 +444,13 @@ pub fn analyse_trajectory(
     let mut report = TrajectoryReport {
         points: ordered
             .iter()
-            .map(|p| analyse_trajectory_point(table, p, settings))
+            .map(|p| {
+                analyse_trajectory_point(table, p, settings).map_err(|e| {
+                    format!("Mach {:.2}, altitude {:.0} m: {e}", p.mach, p.altitude)
+                })
+            })
             .collect(),
+        out_of_domain_label: out_of_domain_label(settings.policy),
         ..TrajectoryReport::default()
     };
     track_modes(&mut report);

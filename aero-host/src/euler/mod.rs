@@ -29,7 +29,7 @@ pub use flux::FluxScheme;
 pub use gas::Freestream;
 pub use gradient::Limiter;
 pub use monitor::{ConvergenceHistory, ConvergenceReason, ConvergenceSettings, IterationReport};
-pub use solver::{solve, solve_observed, IterationState};
+pub use solver::{solve, solve_observed, validate_inputs, validate_settings, IterationState};
 pub use time::TimeIntegration;
 
 use crate::forces::{ForceBreakdown, ForceReference};

@@ -62,7 +62,7 @@ pub fn solve_observed(
     settings: &EulerSettings,
     observer: &mut dyn FnMut(&IterationReport, &IterationState),
 ) -> Result<FlowSolution, EulerError> {
-    validate(freestream, settings)?;
+    validate_inputs(freestream, settings)?;
     let pool = match settings.threads {
         Some(threads) => Some(
             rayon::ThreadPoolBuilder::new()
@@ -103,7 +103,9 @@ fn positive(field: &'static str, value: f64) -> Result<(), EulerError> {
     }
 }
 
-fn validate(freestream: &Freestream, settings: &EulerSettings) -> Result<(), EulerError> {
+/// Checks the free stream and the settings before a solve (callers use it
+/// to reject a case before meshing).
+pub fn validate_inputs(freestream: &Freestream, settings: &EulerSettings) -> Result<(), EulerError> {
     for (field, value) in [
         ("mach", freestream.mach),
         ("pressure", freestream.pressure),
@@ -134,6 +136,12 @@ fn validate(freestream: &Freestream, settings: &EulerSettings) -> Result<(), Eul
             });
         }
     }
+    validate_settings(settings)
+}
+
+/// Checks the solver settings alone, so callers can reject a bad case file
+/// before any meshing starts.
+pub fn validate_settings(settings: &EulerSettings) -> Result<(), EulerError> {
     let c = &settings.cfl;
     positive("cfl.initial", c.initial)?;
     positive("cfl.max", c.max)?;
@@ -174,6 +182,20 @@ fn validate(freestream: &Freestream, settings: &EulerSettings) -> Result<(), Eul
     }
     if let Some(tol) = settings.convergence.coefficient_tolerance {
         positive("convergence.coefficient_tolerance", tol)?;
+    }
+    // A non-positive drop is met by the first residual, so the run would
+    // "converge" at min_iterations on an unconverged flow.
+    if let Some(drop) = settings.convergence.residual_drop_orders {
+        positive("convergence.residual_drop_orders", drop)?;
+    }
+    for (k, value) in settings.reference.moment_point.iter().enumerate() {
+        if !value.is_finite() {
+            return Err(EulerError::InvalidSetting {
+                field: ["moment_point[0]", "moment_point[1]", "moment_point[2]"][k],
+                value: *value,
+                reason: "must be finite",
+            });
+        }
     }
     Ok(())
 }

@@ -170,7 +170,7 @@ impl HorusParams {
         (outboard - self.fins.thickness, outboard)
     }
 
-    /// Checks the ordering constraints the construction relies on.
+    /// Checks the ranges and ordering constraints the construction relies on.
     pub fn validate(&self) -> Result<(), GeometryError> {
         let f = &self.fuselage;
         let w = &self.wing;
@@ -201,6 +201,39 @@ impl HorusParams {
             if !(v.is_finite() && v > 0.0) {
                 return bad(name, "must be a positive number");
             }
+        }
+        // The surface spacing is absolute (metres), so the node count grows
+        // with the size: a 1e9 m fuselage would ask for billions of nodes.
+        if f.length > MAX_FUSELAGE_LENGTH_M {
+            return bad(
+                "fuselage.length",
+                &format!("{} m exceeds the {MAX_FUSELAGE_LENGTH_M} m limit", f.length),
+            );
+        }
+        for (name, v) in [
+            ("wing.semi_span", w.semi_span),
+            ("fuselage.half_width", f.half_width),
+            ("fuselage.crown_height", f.crown_height),
+            ("fuselage.keel_depth", f.keel_depth),
+            ("fins.top_z", self.fins.top_z.abs()),
+        ] {
+            if !(v.is_finite() && v <= f.length) {
+                return bad(name, "must be finite and at most fuselage.length");
+            }
+        }
+        // A wing thicker than this is no wing, and gmsh struggles for
+        // minutes on the resulting slivers (thickness_ratio = 5 ran > 240 s).
+        if w.thickness_ratio > MAX_THICKNESS_RATIO {
+            return bad(
+                "wing.thickness_ratio",
+                &format!("must not exceed {MAX_THICKNESS_RATIO}"),
+            );
+        }
+        if f.section_exponent > MAX_SECTION_EXPONENT {
+            return bad(
+                "fuselage.section_exponent",
+                &format!("must not exceed {MAX_SECTION_EXPONENT}"),
+            );
         }
         let r = f.nose_radius;
         if !(f.full_width_x > 2.0 * r && f.crown_x > 2.0 * r && f.keel_x > 2.0 * r) {
@@ -469,6 +502,14 @@ fn naca_half_thickness(xi: f64) -> f64 {
         - 0.1015 * xi.powi(4)
         + 0.03 * xi * xi
 }
+
+/// Largest fuselage length, m: twenty times HORUS-2B, far beyond any
+/// winged re-entry vehicle, yet small enough to keep the surface bounded.
+pub const MAX_FUSELAGE_LENGTH_M: f64 = 500.0;
+/// Largest wing thickness ratio (thickest practical aerofoils are ~0.3).
+pub const MAX_THICKNESS_RATIO: f64 = 0.3;
+/// Largest superellipse exponent of the fuselage section.
+pub const MAX_SECTION_EXPONENT: f64 = 20.0;
 
 /// Surface resolution: 1 = coarse; counts scale linearly with it.
 #[derive(Debug, Clone, Copy, PartialEq)]

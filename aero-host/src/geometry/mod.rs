@@ -203,7 +203,18 @@ impl GeometrySpec {
                     }
                 }
             }
-            GeometryKind::Body(body)
+            let kind = GeometryKind::Body(body);
+            // Build once now, so a bad body (or user surface) is rejected
+            // where it is read, not in every case of a sweep.
+            let probe = Self {
+                kind,
+                symmetry,
+            };
+            build_surface(&probe, Resolution(1.0)).map_err(|e| GeometryError::Parse {
+                origin: origin_name.clone(),
+                message: e.to_string(),
+            })?;
+            probe.kind
         } else {
             let params: HorusParams = toml::Value::Table(table).try_into().map_err(parse_err)?;
             params.validate()?;
@@ -214,7 +225,7 @@ impl GeometrySpec {
 
     /// Reads and parses a geometry file.
     pub fn from_file(path: &Path, default_symmetry: Symmetry) -> Result<Self, GeometryError> {
-        let text = std::fs::read_to_string(path).map_err(|source| GeometryError::Io {
+        let text = crate::input_file::read_text(path).map_err(|source| GeometryError::Io {
             path: path.to_owned(),
             source,
         })?;
@@ -292,8 +303,44 @@ pub struct Resolution(pub f64);
 /// A built wall surface with its control surfaces.
 pub use horus::BuiltBody;
 
-/// Builds the (undeflected) wall surface of `spec`.
+/// Largest extent of any wall surface, m: a body bigger than this is a
+/// units mistake (an STL in millimetres) or a typo, and would make the
+/// volume mesh unbounded.
+pub const MAX_SURFACE_EXTENT_M: f64 = 1000.0;
+
+/// Builds the (undeflected) wall surface of `spec` and checks that it is
+/// finite, non-empty and of bounded size.
 pub fn build_surface(
+    spec: &GeometrySpec,
+    resolution: Resolution,
+) -> Result<BuiltBody, GeometryError> {
+    let built = build_surface_unchecked(spec, resolution)?;
+    check_surface_bounds(&built.surface)?;
+    Ok(built)
+}
+
+fn check_surface_bounds(surface: &SurfaceMesh) -> Result<(), GeometryError> {
+    let invalid = |reason: String| GeometryError::Invalid {
+        field: "surface".into(),
+        reason,
+    };
+    if surface.triangles.is_empty() {
+        return Err(invalid("has no triangles".into()));
+    }
+    if let Some(p) = surface.nodes.iter().find(|p| p.iter().any(|c| !c.is_finite())) {
+        return Err(invalid(format!("node {p:?} is not finite")));
+    }
+    let (lo, hi) = surface::bounding_box(&surface.nodes);
+    let extent = (0..3).map(|k| hi[k] - lo[k]).fold(0.0, f64::max);
+    if !(extent > 0.0 && extent <= MAX_SURFACE_EXTENT_M) {
+        return Err(invalid(format!(
+            "extent {extent} m is outside (0, {MAX_SURFACE_EXTENT_M}] m (units are metres)"
+        )));
+    }
+    Ok(())
+}
+
+fn build_surface_unchecked(
     spec: &GeometrySpec,
     resolution: Resolution,
 ) -> Result<BuiltBody, GeometryError> {
@@ -310,6 +357,17 @@ pub fn build_surface(
             Err(GeometryError::Invalid {
                 field: field.to_owned(),
                 reason: "must be a positive number".into(),
+            })
+        }
+    };
+    // Angles of cones, wedges and ramps: a 90 deg cone is a disc.
+    let acute = |field: &str, v: f64| {
+        if v.is_finite() && v > 0.0 && v < 90.0 {
+            Ok(v)
+        } else {
+            Err(GeometryError::Invalid {
+                field: field.to_owned(),
+                reason: format!("{v} deg must lie strictly between 0 and 90 deg"),
             })
         }
     };
@@ -333,7 +391,7 @@ pub fn build_surface(
                 half_angle_deg,
                 length,
             } => {
-                let t = positive("half_angle_deg", half_angle_deg)?.to_radians();
+                let t = acute("half_angle_deg", half_angle_deg)?.to_radians();
                 let m = bodies::cone_meridian(t, positive("length", length)?, cells(12.0));
                 Ok(plain(bodies::revolve(
                     &m,
@@ -347,7 +405,7 @@ pub fn build_surface(
                 half_angle_deg,
                 base_radius,
             } => {
-                let t = positive("half_angle_deg", half_angle_deg)?.to_radians();
+                let t = acute("half_angle_deg", half_angle_deg)?.to_radians();
                 let m = bodies::sphere_cone_meridian(
                     positive("nose_radius", nose_radius)?,
                     t,
@@ -416,7 +474,7 @@ pub fn build_surface(
                 width,
             } => {
                 let profile = bodies::Profile2d::wedge(
-                    positive("half_angle_deg", half_angle_deg)?.to_radians(),
+                    acute("half_angle_deg", half_angle_deg)?.to_radians(),
                     positive("length", length)?,
                     cells(16.0),
                 );
@@ -438,7 +496,7 @@ pub fn build_surface(
             } => {
                 let profile = bodies::Profile2d::ramp(
                     positive("plate_length", plate_length)?,
-                    positive("ramp_angle_deg", ramp_angle_deg)?.to_radians(),
+                    acute("ramp_angle_deg", ramp_angle_deg)?.to_radians(),
                     positive("ramp_length", ramp_length)?,
                     positive("thickness", thickness)?,
                     cells(16.0),

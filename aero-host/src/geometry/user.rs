@@ -11,7 +11,7 @@ use std::path::Path;
 
 /// Reads a user surface by extension (`.stl` or `.msh`).
 pub fn read_user_surface(path: &Path) -> Result<SurfaceMesh, GeometryError> {
-    let bytes = std::fs::read(path).map_err(|source| GeometryError::Io {
+    let bytes = crate::input_file::read_bounded(path, crate::input_file::MAX_BINARY_INPUT_BYTES).map_err(|source| GeometryError::Io {
         path: path.to_owned(),
         source,
     })?;
@@ -31,6 +31,19 @@ pub fn read_user_surface(path: &Path) -> Result<SurfaceMesh, GeometryError> {
             })
         }
     };
+    if let Some(name) = mesh
+        .part_names
+        .iter()
+        .find(|n| crate::mesh::gmsh::looks_like_outer_boundary(n))
+    {
+        return Err(GeometryError::Parse {
+            origin,
+            message: format!(
+                "part '{name}' looks like an outer boundary; a user surface is the wall \
+                 only (aero-host builds the outer domain itself)"
+            ),
+        });
+    }
     if open_edges_only_on_y0(&mesh) {
         mesh.symmetry_planes_y.push(0.0);
     }
@@ -73,6 +86,36 @@ impl VertexPool {
     }
 }
 
+/// Most triangles a user surface may have: 50x the medium HORUS-2B wall,
+/// and about 1 GB of merged surface before any volume meshing.
+pub const MAX_USER_TRIANGLES: usize = 5_000_000;
+
+fn check_triangle_count(count: usize, origin: &str) -> Result<(), GeometryError> {
+    if count > MAX_USER_TRIANGLES {
+        return Err(GeometryError::Parse {
+            origin: origin.to_owned(),
+            message: format!("more than {MAX_USER_TRIANGLES} triangles"),
+        });
+    }
+    Ok(())
+}
+
+/// A NaN or infinite vertex would poison the bounding box, the domain and
+/// every size field downstream (a NaN vertex made `mesh` grow without bound).
+fn finite_vertex(
+    p: [f64; 3],
+    origin: impl FnOnce() -> String,
+) -> Result<[f64; 3], GeometryError> {
+    if p.iter().all(|c| c.is_finite()) {
+        Ok(p)
+    } else {
+        Err(GeometryError::Parse {
+            origin: origin(),
+            message: format!("vertex {p:?} is not finite"),
+        })
+    }
+}
+
 /// Parses STL text or binary.
 pub fn read_stl(bytes: &[u8], origin: &str) -> Result<SurfaceMesh, GeometryError> {
     let is_binary = bytes.len() >= 84 && {
@@ -85,16 +128,20 @@ pub fn read_stl(bytes: &[u8], origin: &str) -> Result<SurfaceMesh, GeometryError
     };
     if is_binary {
         let part = mesh.part("wall");
-        for rec in bytes[84..].chunks_exact(50) {
+        let facets = (bytes.len() - 84) / 50;
+        check_triangle_count(facets, origin)?;
+        for (index, rec) in bytes[84..].chunks_exact(50).enumerate() {
             let f =
                 |o: usize| f32::from_le_bytes([rec[o], rec[o + 1], rec[o + 2], rec[o + 3]]) as f64;
-            let v: Vec<u32> = (0..3)
-                .map(|k| {
-                    let o = 12 + 12 * k;
-                    pool.get(&mut mesh, [f(o), f(o + 4), f(o + 8)])
-                })
-                .collect();
-            mesh.push_triangle([v[0], v[1], v[2]], part);
+            let mut v = [0u32; 3];
+            for (k, slot) in v.iter_mut().enumerate() {
+                let o = 12 + 12 * k;
+                let p = finite_vertex([f(o), f(o + 4), f(o + 8)], || {
+                    format!("{origin}: facet {}", index + 1)
+                })?;
+                *slot = pool.get(&mut mesh, p);
+            }
+            mesh.push_triangle(v, part);
         }
         return Ok(mesh);
     }
@@ -121,7 +168,8 @@ pub fn read_stl(bytes: &[u8], origin: &str) -> Result<SurfaceMesh, GeometryError
                             origin: format!("{origin}:{}", line_no + 1),
                             message: "vertex needs three numbers".into(),
                         })?;
-                corners.push(pool.get(&mut mesh, [c[0], c[1], c[2]]));
+                let p = finite_vertex([c[0], c[1], c[2]], || format!("{origin}:{}", line_no + 1))?;
+                corners.push(pool.get(&mut mesh, p));
             }
             Some("endloop") => {
                 if corners.len() != 3 {
@@ -132,6 +180,7 @@ pub fn read_stl(bytes: &[u8], origin: &str) -> Result<SurfaceMesh, GeometryError
                 }
                 mesh.push_triangle([corners[0], corners[1], corners[2]], part);
                 corners.clear();
+                check_triangle_count(mesh.triangles.len(), origin)?;
             }
             _ => {}
         }
@@ -254,10 +303,12 @@ pub fn read_msh_surface(bytes: &[u8], origin: &str) -> Result<SurfaceMesh, Geome
                         el.element_tag
                     ))
                 })?;
-                tri[k] = *index.entry(*tag).or_insert_with(|| mesh.push_node(*p));
+                let p = finite_vertex(*p, || format!("{origin}: node {tag}"))?;
+                tri[k] = *index.entry(*tag).or_insert_with(|| mesh.push_node(p));
             }
             mesh.push_triangle(tri, part);
         }
+        check_triangle_count(mesh.triangles.len(), origin)?;
     }
     Ok(mesh)
 }

@@ -85,6 +85,17 @@ pub enum GmshError {
     /// The wall surface cannot be passed to gmsh (e.g. symmetry boundary not closed).
     #[error("wall surface not meshable: {0}")]
     Surface(String),
+    /// gmsh was stopped at a time or memory limit.
+    #[error("gmsh stopped on {geo}: it {reason} (limits: STAB_GMSH_TIMEOUT_S, STAB_GMSH_MAX_MEMORY_MB); the geometry is probably degenerate or far too large")]
+    LimitExceeded {
+        /// Input file.
+        geo: PathBuf,
+        /// Which limit.
+        reason: String,
+    },
+    /// A limit setting is malformed.
+    #[error("gmsh limit: {0}")]
+    Limit(String),
     /// Writing an intermediate file failed.
     #[error("writing {path}: {source}")]
     Io {
@@ -472,30 +483,211 @@ pub fn outer_patch_name(kind: BoundaryKind) -> &'static str {
     }
 }
 
-/// Runs gmsh on `geo_path`, writing `msh_path` (MSH 4.1 ASCII).
+/// Time and memory gmsh may use before it is stopped: a degenerate input
+/// (a NaN coordinate, a sliver wing) can keep gmsh busy or growing for as
+/// long as it is let run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GmshLimits {
+    /// Wall-clock limit, s (`STAB_GMSH_TIMEOUT_S`, default 2 h: the medium
+    /// HORUS-2B full model meshes in minutes).
+    pub seconds: f64,
+    /// Resident-memory limit, bytes (`STAB_GMSH_MAX_MEMORY_MB`, default
+    /// three quarters of the machine's memory).
+    pub memory_bytes: u64,
+}
+
+const DEFAULT_GMSH_SECONDS: f64 = 7200.0;
+/// Fallback when /proc/meminfo is unreadable.
+const DEFAULT_GMSH_MEMORY_BYTES: u64 = 16 << 30;
+const GMSH_POLL: std::time::Duration = std::time::Duration::from_millis(100);
+
+impl GmshLimits {
+    /// The limits from the environment, defaults where unset.
+    pub fn from_env() -> Result<Self, GmshError> {
+        let read = |name: &str| -> Result<Option<f64>, GmshError> {
+            match std::env::var(name) {
+                Err(_) => Ok(None),
+                Ok(text) => match text.trim().parse::<f64>() {
+                    Ok(v) if v.is_finite() && v > 0.0 => Ok(Some(v)),
+                    _ => Err(GmshError::Limit(format!(
+                        "{name} = '{text}' must be a positive number"
+                    ))),
+                },
+            }
+        };
+        let seconds = read("STAB_GMSH_TIMEOUT_S")?.unwrap_or(DEFAULT_GMSH_SECONDS);
+        let memory_bytes = match read("STAB_GMSH_MAX_MEMORY_MB")? {
+            Some(mb) => (mb * 1024.0 * 1024.0) as u64,
+            None => machine_memory_bytes().map_or(DEFAULT_GMSH_MEMORY_BYTES, |m| m / 4 * 3),
+        };
+        Ok(Self {
+            seconds,
+            memory_bytes,
+        })
+    }
+}
+
+fn machine_memory_bytes() -> Option<u64> {
+    let text = std::fs::read_to_string("/proc/meminfo").ok()?;
+    kib_field(&text, "MemTotal:").map(|k| k * 1024)
+}
+
+/// A `Name:   1234 kB` field of a /proc status file, kB.
+fn kib_field(text: &str, name: &str) -> Option<u64> {
+    text.lines()
+        .find_map(|l| l.strip_prefix(name))
+        .and_then(|rest| rest.split_whitespace().next())
+        .and_then(|v| v.parse().ok())
+}
+
+/// Resident memory of a running process, bytes (None where /proc is absent).
+fn resident_bytes(pid: u32) -> Option<u64> {
+    let text = std::fs::read_to_string(format!("/proc/{pid}/status")).ok()?;
+    kib_field(&text, "VmRSS:").map(|k| k * 1024)
+}
+
+/// Runs gmsh on `geo_path`, writing `msh_path` (MSH 4.1 ASCII), within the
+/// limits of [`GmshLimits::from_env`].
 pub fn run_gmsh(geo_path: &Path, msh_path: &Path) -> Result<(), GmshError> {
+    run_gmsh_limited(geo_path, msh_path, &GmshLimits::from_env()?)
+}
+
+/// As [`run_gmsh`] with explicit limits. gmsh's output goes to
+/// `<geo>.log` (a file, not a pipe, so a chatty run cannot block on a
+/// full pipe while it is being watched).
+pub fn run_gmsh_limited(
+    geo_path: &Path,
+    msh_path: &Path,
+    limits: &GmshLimits,
+) -> Result<(), GmshError> {
     let program = gmsh_program();
-    let output = Command::new(&program)
+    let log_path = geo_path.with_extension("log");
+    let log_file = std::fs::File::create(&log_path).map_err(|source| GmshError::Io {
+        path: log_path.clone(),
+        source,
+    })?;
+    let log_err = log_file.try_clone().map_err(|source| GmshError::Io {
+        path: log_path.clone(),
+        source,
+    })?;
+    let mut child = Command::new(&program)
         .arg(geo_path)
         .args(["-3", "-nt", "1", "-format", "msh41", "-v", "3", "-o"])
         .arg(msh_path)
-        .output()
+        .stdin(std::process::Stdio::null())
+        .stdout(log_file)
+        .stderr(log_err)
+        .spawn()
         .map_err(|source| GmshError::Missing {
             program: program.clone(),
             source,
         })?;
-    let log = String::from_utf8_lossy(&output.stdout).into_owned()
-        + &String::from_utf8_lossy(&output.stderr);
+    let status = watch_child(&mut child, limits, geo_path)?;
+    let log = read_log_tail(&log_path);
     let has_error = log.lines().any(|l| l.starts_with("Error"));
-    if !output.status.success() || has_error || !msh_path.exists() {
-        let tail: Vec<&str> = log.lines().rev().take(25).collect();
+    if !status.success() || has_error || !msh_path.exists() {
         return Err(GmshError::Failed {
             geo: geo_path.to_owned(),
-            status: output.status.to_string(),
-            log: tail.into_iter().rev().collect::<Vec<_>>().join("\n"),
+            status: status.to_string(),
+            log: log_tail(&log),
         });
     }
     Ok(())
+}
+
+/// Waits for `child`, killing it once it exceeds a limit.
+fn watch_child(
+    child: &mut std::process::Child,
+    limits: &GmshLimits,
+    geo_path: &Path,
+) -> Result<std::process::ExitStatus, GmshError> {
+    let started = std::time::Instant::now();
+    let io = |source| GmshError::Io {
+        path: geo_path.to_owned(),
+        source,
+    };
+    loop {
+        if let Some(status) = child.try_wait().map_err(io)? {
+            return Ok(status);
+        }
+        let exceeded = if started.elapsed().as_secs_f64() > limits.seconds {
+            Some(format!("ran longer than {:.0} s", limits.seconds))
+        } else {
+            resident_bytes(child.id())
+                .filter(|&rss| rss > limits.memory_bytes)
+                .map(|rss| {
+                    format!(
+                        "used {} MB, more than the {} MB allowed",
+                        rss >> 20,
+                        limits.memory_bytes >> 20
+                    )
+                })
+        };
+        if let Some(reason) = exceeded {
+            // Already exited between the checks is fine: the limit still applies.
+            let _ = child.kill();
+            let _ = child.wait();
+            return Err(GmshError::LimitExceeded {
+                geo: geo_path.to_owned(),
+                reason,
+            });
+        }
+        std::thread::sleep(GMSH_POLL);
+    }
+}
+
+/// The end of gmsh's log (at most 1 MB: a runaway run can log gigabytes).
+fn read_log_tail(path: &Path) -> String {
+    use std::io::{Read, Seek, SeekFrom};
+    const TAIL_BYTES: u64 = 1 << 20;
+    let Ok(mut file) = std::fs::File::open(path) else {
+        return String::new();
+    };
+    let len = file.metadata().map(|m| m.len()).unwrap_or(0);
+    let _ = file.seek(SeekFrom::Start(len.saturating_sub(TAIL_BYTES)));
+    let mut bytes = Vec::new();
+    let _ = file.take(TAIL_BYTES).read_to_end(&mut bytes);
+    String::from_utf8_lossy(&bytes).into_owned()
+}
+
+fn log_tail(log: &str) -> String {
+    let tail: Vec<&str> = log.lines().rev().take(25).collect();
+    tail.into_iter().rev().collect::<Vec<_>>().join("\n")
+}
+
+/// Names meshers give to outer boundaries (OpenFOAM's `inlet`/`outlet`,
+/// `symY`, `farField`, ...). A patch name not in [`patch_kind`]'s list is a
+/// wall, so such a name in a mesh or user surface is refused rather than
+/// silently turned into a wall.
+pub fn looks_like_outer_boundary(name: &str) -> bool {
+    let lower = name.to_ascii_lowercase();
+    [
+        "inlet",
+        "outlet",
+        "inflow",
+        "outflow",
+        "sym",
+        "farfield",
+        "far_field",
+        "far-field",
+        "freestream",
+        "free_stream",
+    ]
+    .iter()
+    .any(|prefix| lower.starts_with(prefix))
+}
+
+/// The kind of a patch in a volume mesh; an error for a name that looks like
+/// an outer boundary but is not one of ours.
+pub(crate) fn checked_patch_kind(name: &str) -> Result<BoundaryKind, String> {
+    let kind = patch_kind(name);
+    if kind == BoundaryKind::Wall && looks_like_outer_boundary(name) {
+        return Err(format!(
+            "patch '{name}' looks like an outer boundary but would be treated as a wall; \
+             name outer patches farfield, symmetry, inflow or outflow"
+        ));
+    }
+    Ok(kind)
 }
 
 pub(crate) fn patch_kind(name: &str) -> BoundaryKind {
@@ -589,6 +781,8 @@ pub fn read_volume_msh(bytes: &[u8], path: &Path) -> Result<VolumeMesh, GmshErro
                     });
                     next
                 });
+                let name = &mesh.patches[patch as usize].name;
+                checked_patch_kind(name).map_err(&err)?;
                 for el in &block.elements {
                     let mut f = [0u32; 3];
                     for (slot, &tag) in f.iter_mut().zip(&el.nodes) {

@@ -4,7 +4,7 @@
 //! read back, so that a peer code and aero-host solve one identical mesh.
 
 use crate::mesh::checks::tet_volume;
-use crate::mesh::gmsh::{orient_boundary_faces, patch_kind};
+use crate::mesh::gmsh::{checked_patch_kind, orient_boundary_faces};
 use crate::mesh::{BoundaryPatch, VolumeMesh};
 use std::collections::HashMap;
 use std::fmt::Write as _;
@@ -231,10 +231,11 @@ pub fn read_msh22(text: &str) -> Result<VolumeMesh, Msh2Error> {
             .cloned()
             .unwrap_or_else(|| format!("group_{group}"));
         patch_of_group.insert(group, mesh.patches.len() as u32);
-        mesh.patches.push(BoundaryPatch {
-            kind: patch_kind(&name),
-            name,
-        });
+        let kind = checked_patch_kind(&name).map_err(|message| Msh2Error {
+            line: 0,
+            message,
+        })?;
+        mesh.patches.push(BoundaryPatch { kind, name });
     }
     let mut faces = Vec::with_capacity(faces_by_tag.len());
     for (tags, group) in faces_by_tag {
