@@ -245,10 +245,12 @@ pub fn run_modes(args: &ModesArgs) -> Result<String, CliError> {
     let (derivatives, table_note) = match &args.table {
         Some(path) => {
             let table_name = path.display().to_string();
-            let bytes = crate::input_file::read_bounded(path, crate::input_file::MAX_BINARY_INPUT_BYTES).map_err(|source| PointError::Io {
-                path: table_name.clone(),
-                source,
-            })?;
+            let bytes =
+                crate::input_file::read_bounded(path, crate::input_file::MAX_BINARY_INPUT_BYTES)
+                    .map_err(|source| PointError::Io {
+                        path: table_name.clone(),
+                        source,
+                    })?;
             let looked_up =
                 crate::tables::derivatives_at_point(&bytes, &point, &reference, args.domain.into())
                     .map_err(|message| CliError::Analysis {
@@ -300,16 +302,24 @@ pub fn run_modes(args: &ModesArgs) -> Result<String, CliError> {
     })
 }
 
+/// Largest eigenvalue magnitude accepted, 1/s: rigid-body modes of a
+/// flight vehicle are far slower than 1e4 rad/s, so a larger one means
+/// inputs outside any physical range.
+pub const MAX_EIGENVALUE_MAGNITUDE: f64 = 1e4;
+
 /// Extreme inputs (C_D 1e300, mass 1e-300) overflow the linear model to
-/// inf or NaN eigenvalues, which print as `inf` (null in JSON): an error.
+/// huge, inf or NaN eigenvalues, which print as `inf` (null in JSON): an error.
 fn check_finite_modes(analysis: &stab_core::analysis::PointAnalysis<f64>) -> Result<(), String> {
+    let physical = |c: &stab_core::modes::MotionCharacteristics<f64>| {
+        c.natural_frequency <= MAX_EIGENVALUE_MAGNITUDE && c.re.is_finite() && c.im.is_finite()
+    };
     match analysis
         .modes
         .iter()
-        .find(|m| !(m.characteristics.re.is_finite() && m.characteristics.im.is_finite()))
+        .find(|m| !physical(&m.characteristics))
     {
         Some(mode) => Err(format!(
-            "the {} eigenvalue is not finite ({} {:+}i): the vehicle, condition or coefficients are outside any physical range",
+            "the {} eigenvalue {:e} {:+e}i is not finite or above {MAX_EIGENVALUE_MAGNITUDE:e} 1/s: the vehicle, condition or coefficients are outside any physical range",
             mode.label.abbreviation(),
             mode.characteristics.re,
             mode.characteristics.im
@@ -459,7 +469,10 @@ pub fn run_sweep_command(args: &SweepArgs) -> Result<String, CliError> {
 }
 
 /// What a sweep left undone, or None when every case succeeded.
-fn sweep_shortfall(report: &crate::pipeline::JobReport, out_dir: &std::path::Path) -> Option<String> {
+fn sweep_shortfall(
+    report: &crate::pipeline::JobReport,
+    out_dir: &std::path::Path,
+) -> Option<String> {
     let c = &report.counts;
     let missing = c.failed + c.cancelled;
     (missing > 0).then(|| {
@@ -513,12 +526,14 @@ pub fn parse_mach(text: &str) -> Result<f64, String> {
 }
 
 fn read_bytes(path: &std::path::Path) -> Result<Vec<u8>, CliError> {
-    crate::input_file::read_bounded(path, crate::input_file::MAX_BINARY_INPUT_BYTES).map_err(|source| {
-        CliError::Point(PointError::Io {
-            path: path.display().to_string(),
-            source,
-        })
-    })
+    crate::input_file::read_bounded(path, crate::input_file::MAX_BINARY_INPUT_BYTES).map_err(
+        |source| {
+            CliError::Point(PointError::Io {
+                path: path.display().to_string(),
+                source,
+            })
+        },
+    )
 }
 
 fn read_trajectory(

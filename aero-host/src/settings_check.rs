@@ -15,8 +15,7 @@ pub fn reject_unknown_keys<T: Serialize>(
     overrides: &toml::Table,
     section: &str,
 ) -> Result<(), String> {
-    let resolved =
-        toml::Table::try_from(resolved).map_err(|e| format!("{section}: {e}"))?;
+    let resolved = toml::Table::try_from(resolved).map_err(|e| format!("{section}: {e}"))?;
     first_unknown(&resolved, overrides, section).map_or(Ok(()), |field| {
         Err(format!("{field}: unknown setting (misspelt?)"))
     })
@@ -45,7 +44,11 @@ pub fn euler_settings(overrides: &toml::Table) -> Result<EulerSettings, String> 
 
 /// Resolves and checks boundary-layer settings from a `[boundary_layer]` section.
 pub fn boundary_layer_settings(overrides: &toml::Table) -> Result<BoundaryLayerSettings, String> {
-    let settings = overlay_settings(&BoundaryLayerSettings::default(), overrides, "boundary_layer")?;
+    let settings = overlay_settings(
+        &BoundaryLayerSettings::default(),
+        overrides,
+        "boundary_layer",
+    )?;
     reject_unknown_keys(&settings, overrides, "boundary_layer")?;
     settings
         .validate()
@@ -79,7 +82,8 @@ mod tests {
 
     #[test]
     fn non_positive_residual_drop_is_rejected() {
-        let err = euler_settings(&table("[convergence]\nresidual_drop_orders = -3.0\n")).unwrap_err();
+        let err =
+            euler_settings(&table("[convergence]\nresidual_drop_orders = -3.0\n")).unwrap_err();
         assert!(err.contains("residual_drop_orders"), "{err}");
     }
 

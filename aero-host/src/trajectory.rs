@@ -88,7 +88,9 @@ pub fn parse_trajectory(text: &str, file: &str) -> Result<Vec<TrajectoryPoint>, 
             .is_some_and(|f| f.parse::<f64>().is_err() && f.starts_with(char::is_alphabetic));
         if is_header {
             if order.is_some() || !points.is_empty() {
-                return Err(error("a header line is only allowed before the data".into()));
+                return Err(error(
+                    "a header line is only allowed before the data".into(),
+                ));
             }
             order = Some(header_order(&fields).map_err(error)?);
             continue;
@@ -174,7 +176,9 @@ fn parse_row(fields: &[&str], columns: &[usize; 5]) -> Result<TrajectoryPoint, S
         };
         if !inside {
             let (open, close) = if closed { ('[', ']') } else { ('(', ')') };
-            return Err(format!("{name} = {value} is outside {open}{lo}, {hi}{close}"));
+            return Err(format!(
+                "{name} = {value} is outside {open}{lo}, {hi}{close}"
+            ));
         }
     }
     Ok(TrajectoryPoint {
@@ -445,9 +449,8 @@ pub fn analyse_trajectory(
         points: ordered
             .iter()
             .map(|p| {
-                analyse_trajectory_point(table, p, settings).map_err(|e| {
-                    format!("Mach {:.2}, altitude {:.0} m: {e}", p.mach, p.altitude)
-                })
+                analyse_trajectory_point(table, p, settings)
+                    .map_err(|e| format!("Mach {:.2}, altitude {:.0} m: {e}", p.mach, p.altitude))
             })
             .collect(),
         out_of_domain_label: out_of_domain_label(settings.policy),

@@ -92,7 +92,10 @@ fn gmsh_is_stopped_at_its_time_limit() {
         .env("STAB_GMSH", &gmsh)
         .env("STAB_GMSH_TIMEOUT_S", "1"));
     assert_rejected(result, &["gmsh stopped", "ran longer than 1 s"]);
-    assert!(started.elapsed() < Duration::from_secs(30), "not stopped in time");
+    assert!(
+        started.elapsed() < Duration::from_secs(30),
+        "not stopped in time"
+    );
 }
 
 #[test]
@@ -118,7 +121,10 @@ fn nan_vertex_in_a_user_stl_is_rejected_with_its_line() {
         &dir.join("body.stl"),
         "solid wall\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex nan 1 0\nendloop\nendfacet\nendsolid wall\n",
     );
-    let geometry = write(&dir.join("g.toml"), "body = \"user\"\npath = \"body.stl\"\n");
+    let geometry = write(
+        &dir.join("g.toml"),
+        "body = \"user\"\npath = \"body.stl\"\n",
+    );
     let result = run(aero_host()
         .args(["mesh", "--geometry"])
         .arg(&geometry)
@@ -135,7 +141,10 @@ fn outer_boundary_part_names_in_a_user_surface_are_rejected() {
         &dir.join("body.stl"),
         "solid inlet\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid inlet\n",
     );
-    let geometry = write(&dir.join("g.toml"), "body = \"user\"\npath = \"body.stl\"\n");
+    let geometry = write(
+        &dir.join("g.toml"),
+        "body = \"user\"\npath = \"body.stl\"\n",
+    );
     let result = run(aero_host()
         .args(["mesh", "--geometry"])
         .arg(&geometry)
@@ -150,7 +159,11 @@ fn oversized_and_over_thick_horus_geometries_are_rejected_before_meshing() {
     let dir = scratch("horus-size");
     for (from, to, field) in [
         ("length = 25.0 ", "length = 1e9 ", "fuselage.length"),
-        ("thickness_ratio = 0.08", "thickness_ratio = 5", "wing.thickness_ratio"),
+        (
+            "thickness_ratio = 0.08",
+            "thickness_ratio = 5",
+            "wing.thickness_ratio",
+        ),
     ] {
         let geometry = horus_geometry_with(&dir, from, to);
         let started = Instant::now();
@@ -161,7 +174,10 @@ fn oversized_and_over_thick_horus_geometries_are_rejected_before_meshing() {
             .arg(dir.join("out"))
             .env("STAB_GMSH", "false"));
         assert_rejected(result, &[field]);
-        assert!(started.elapsed() < Duration::from_secs(20), "{field}: slow rejection");
+        assert!(
+            started.elapsed() < Duration::from_secs(20),
+            "{field}: slow rejection"
+        );
     }
 }
 
@@ -199,6 +215,8 @@ fn a_sweep_with_failed_cases_exits_1_and_keeps_the_good_outputs() {
         std::fs::create_dir_all(path.parent().unwrap()).unwrap();
         write(path, text);
     }
+    // A lock left by a killed sweep (no such process) is taken over.
+    write(&out.join("sweep.lock"), "4294967295");
     // Every case fails at meshing: this gmsh exits 1 at once.
     let result = run(aero_host()
         .args(["sweep", "--quiet", "--jobs", "1", "--plan"])
@@ -211,8 +229,74 @@ fn a_sweep_with_failed_cases_exits_1_and_keeps_the_good_outputs() {
     assert!(stderr.contains("cases failed or were not run"), "{stderr}");
     assert!(stdout.contains("FAILED"), "{stdout}");
     assert_eq!(std::fs::read_to_string(&good_table).unwrap(), "good table");
-    assert_eq!(std::fs::read_to_string(&good_report).unwrap(), "good report");
+    assert_eq!(
+        std::fs::read_to_string(&good_report).unwrap(),
+        "good report"
+    );
     assert!(out.join("incomplete/tables/horus-2b-tiny.stab").is_file());
+    assert!(!out.join("sweep.lock").exists(), "lock not released");
+}
+
+#[test]
+fn a_sweep_refuses_an_output_directory_another_sweep_holds() {
+    let dir = scratch("locked");
+    let out = dir.join("out");
+    std::fs::create_dir_all(&out).unwrap();
+    // This test process stands in for the other, running sweep.
+    write(&out.join("sweep.lock"), &std::process::id().to_string());
+    let result = run(aero_host()
+        .args(["sweep", "--quiet", "--plan"])
+        .arg(repo().join("examples/plans/tiny.toml"))
+        .arg("--out")
+        .arg(&out)
+        .env("STAB_GMSH", "false"));
+    assert_rejected(result, &["in use by another sweep"]);
+    assert!(!out.join("cache").exists(), "a case ran");
+}
+
+#[test]
+fn editing_a_user_surface_changes_the_cache_key() {
+    use aero_host::chain::ChainRunner;
+    use aero_host::plan::Plan;
+    use aero_host::sweep::CaseRunner;
+    let dir = scratch("user-key");
+    // A closed tetrahedron, outward oriented.
+    let tetrahedron = |apex: f64| {
+        let v = [
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [0.0, 0.0, apex],
+        ];
+        let mut text = String::from("solid wall\n");
+        for [a, b, c] in [[0, 2, 1], [0, 1, 3], [1, 2, 3], [0, 3, 2]] {
+            text.push_str("facet normal 0 0 0\nouter loop\n");
+            for k in [a, b, c] {
+                let p: [f64; 3] = v[k];
+                text.push_str(&format!("vertex {} {} {}\n", p[0], p[1], p[2]));
+            }
+            text.push_str("endloop\nendfacet\n");
+        }
+        text + "endsolid wall\n"
+    };
+    write(&dir.join("body.stl"), &tetrahedron(1.0));
+    write(
+        &dir.join("g.toml"),
+        "body = \"user\"\npath = \"body.stl\"\n",
+    );
+    let plan_path = tiny_plan_with(
+        &dir,
+        &[("geometry = \"builtin:horus-2b\"", "geometry = \"g.toml\"")],
+    );
+    let key = || {
+        let plan = Plan::read(&plan_path).expect("plan");
+        let runner = ChainRunner::from_plan(&plan).expect("runner");
+        runner.key_material(&plan.cases()[0])
+    };
+    let before = key();
+    assert_eq!(before, key(), "the key is deterministic");
+    write(&dir.join("body.stl"), &tetrahedron(2.0));
+    assert_ne!(before, key(), "an edited STL must not reuse cached cases");
 }
 
 // ---- Medium ----
@@ -244,7 +328,10 @@ fn plans_whose_axes_cannot_make_a_table_fail_before_the_first_case() {
         vec![(second, "")],
         vec![("alpha_deg = [5.0, 10.0]", "alpha_deg = [10.0]")],
         vec![("beta_deg = [0.0, 2.0]", "beta_deg = [0.0]")],
-        vec![("mach = 2.0\naltitude = 20000.0", "mach = 1.6\naltitude = 20000.0")],
+        vec![(
+            "mach = 2.0\naltitude = 20000.0",
+            "mach = 1.6\naltitude = 20000.0",
+        )],
     ] {
         let plan = tiny_plan_with(&dir, &edits);
         let result = run(aero_host()
@@ -254,10 +341,7 @@ fn plans_whose_axes_cannot_make_a_table_fail_before_the_first_case() {
             .arg(dir.join("out"))
             .env("STAB_GMSH", "false"));
         assert_rejected(result, &["axes cannot make a table"]);
-        assert!(
-            !dir.join("out/cache").exists(),
-            "a case ran for {edits:?}"
-        );
+        assert!(!dir.join("out/cache").exists(), "a case ran for {edits:?}");
     }
 }
 
@@ -270,7 +354,10 @@ fn a_misspelt_solver_key_in_a_plan_is_named() {
         .arg(&plan)
         .arg("--out")
         .arg(dir.join("out")));
-    assert_rejected(result, &["solver.convergence.max_iteration", "unknown setting"]);
+    assert_rejected(
+        result,
+        &["solver.convergence.max_iteration", "unknown setting"],
+    );
 }
 
 fn solve_case(dir: &Path, extra_solver: &str, reference: &str) -> PathBuf {
@@ -322,7 +409,10 @@ fn modes_rejects_a_point_whose_reference_area_differs_from_the_table() {
         .arg(&point)
         .arg("--table")
         .arg(repo().join(TABLE)));
-    assert_rejected(result, &["vehicle.s_ref = 11", "differs from the table's 110"]);
+    assert_rejected(
+        result,
+        &["vehicle.s_ref = 11", "differs from the table's 110"],
+    );
     // The matching point is accepted (the reference of the check).
     let point = point_file(&dir, &[]);
     let (code, _, err) = run(aero_host()
@@ -394,7 +484,10 @@ fn analyze_reads_trajectory_columns_by_header_name() {
     let ordered = run_with("mach,altitude_m,alpha_deg,gamma_deg,sigma_deg\n1.6,16000,10,-6,0\n");
     let swapped = run_with("altitude_m,mach,alpha_deg,sigma_deg,gamma_deg\n16000,1.6,10,0,-6\n");
     assert_eq!(ordered, swapped);
-    let bad = write(&dir.join("bad.csv"), "mach,altitude,alpha_deg,gamma_deg,sigma_deg\n1.6,16000,10,-6,0\n");
+    let bad = write(
+        &dir.join("bad.csv"),
+        "mach,altitude,alpha_deg,gamma_deg,sigma_deg\n1.6,16000,10,-6,0\n",
+    );
     let result = run(aero_host()
         .args(["analyze", "--table"])
         .arg(repo().join(TABLE))
@@ -440,7 +533,10 @@ fn extrapolated_points_are_labelled_extrapolated() {
 #[test]
 fn output_to_a_closed_pipe_or_a_full_disk_does_not_panic() {
     // /dev/full: the write fails with ENOSPC, which is an error (exit 2).
-    let full = std::fs::OpenOptions::new().write(true).open("/dev/full").unwrap();
+    let full = std::fs::OpenOptions::new()
+        .write(true)
+        .open("/dev/full")
+        .unwrap();
     let result = run(aero_host()
         .args(["analyze", "--table"])
         .arg(repo().join(TABLE))
@@ -466,9 +562,22 @@ fn modes_rejects_unphysical_conditions_and_non_finite_results() {
     let dir = scratch("modes-range");
     for (from, to, needle) in [
         ("mach = 2.5", "mach = 1e-9", "condition.mach"),
-        ("altitude = 26700.0", "altitude = -6371000.0", "condition.altitude"),
-        ("density = 0.0301677", "density = 1e300", "condition.density"),
-        ("cd = 0.1954", "cd = 1e300", "not finite"),
+        (
+            "altitude = 26700.0",
+            "altitude = -6371000.0",
+            "condition.altitude",
+        ),
+        (
+            "density = 0.0301677",
+            "density = 1e300",
+            "condition.density",
+        ),
+        ("cd = 0.1954", "cd = 1e300", "outside any physical range"),
+        (
+            "mass = 26029.2",
+            "mass = 1e-300",
+            "outside any physical range",
+        ),
     ] {
         let point = point_file(&dir, &[(from, to)]);
         let result = run(aero_host().args(["modes", "--input"]).arg(&point));
@@ -481,7 +590,14 @@ fn meaningless_command_line_values_are_rejected() {
     let dir = scratch("cli-values");
     assert_rejected(
         run(aero_host()
-            .args(["montecarlo", "--relative-band", "0.1", "--samples", "0", "--table"])
+            .args([
+                "montecarlo",
+                "--relative-band",
+                "0.1",
+                "--samples",
+                "0",
+                "--table",
+            ])
             .arg(repo().join(TABLE))
             .arg("--out")
             .arg(dir.join("mc"))),

@@ -15,9 +15,12 @@ use aero_host::chain::ChainRunner;
 use aero_host::cli::{run_modes, DomainArg, ModesArgs};
 use aero_host::geometry::{build_surface, GeometrySpec, Resolution, Symmetry};
 use aero_host::plan::Plan;
-use aero_host::trajectory::{analyse_trajectory, parse_trajectory, TrajectorySettings, BUILTIN_TAEM};
+use aero_host::trajectory::{
+    analyse_trajectory, parse_trajectory, TrajectorySettings, BUILTIN_TAEM,
+};
 use proptest::prelude::*;
 use std::path::{Path, PathBuf};
+use std::sync::{Mutex, OnceLock};
 use std::time::{Duration, Instant};
 
 /// Longest time one input may take. A valid HORUS-2B surface builds in
@@ -29,8 +32,26 @@ const MAX_PEAK_RSS_BYTES: u64 = 2 << 30;
 
 /// Values that broke or could break validation.
 const NASTY: &[&str] = &[
-    "nan", "inf", "-inf", "0", "-0.0", "-1", "1e300", "-1e300", "1e-300", "1e9", "-6371000",
-    "5", "90", "-90", "1e-9", "18446744073709551616", "\"x\"", "[]", "{}", "true",
+    "nan",
+    "inf",
+    "-inf",
+    "0",
+    "-0.0",
+    "-1",
+    "1e300",
+    "-1e300",
+    "1e-300",
+    "1e9",
+    "-6371000",
+    "5",
+    "90",
+    "-90",
+    "1e-9",
+    "18446744073709551616",
+    "\"x\"",
+    "[]",
+    "{}",
+    "true",
 ];
 
 fn repo() -> PathBuf {
@@ -85,7 +106,9 @@ fn number_spans(text: &str) -> Vec<(usize, usize)> {
         let word_before = i > 0 && (bytes[i - 1].is_ascii_alphanumeric() || bytes[i - 1] == b'_');
         if starts && !word_before {
             let mut j = i + 1;
-            while j < bytes.len() && matches!(bytes[j], b'0'..=b'9' | b'.' | b'e' | b'E' | b'+' | b'-') {
+            while j < bytes.len()
+                && matches!(bytes[j], b'0'..=b'9' | b'.' | b'e' | b'E' | b'+' | b'-')
+            {
                 j += 1;
             }
             if text[i..j].parse::<f64>().is_ok() {
@@ -158,8 +181,32 @@ fn input(seed_text: String) -> impl Strategy<Value = String> {
     ]
 }
 
-/// Runs `f` and checks the time bound and, afterwards, the memory bound.
+/// The input being handled, for the memory watchdog's message.
+static CURRENT: Mutex<String> = Mutex::new(String::new());
+
+/// Starts (once) a thread that aborts the process, naming the input, as
+/// soon as the resident memory passes [`MAX_PEAK_RSS_BYTES`]: an unbounded
+/// allocation must fail the test, not take the machine down.
+fn start_memory_watchdog() {
+    static STARTED: OnceLock<()> = OnceLock::new();
+    STARTED.get_or_init(|| {
+        std::thread::spawn(|| loop {
+            if rss_bytes("VmRSS:").is_some_and(|rss| rss > MAX_PEAK_RSS_BYTES) {
+                let input = CURRENT.lock().map(|s| s.clone()).unwrap_or_default();
+                eprintln!("memory bound exceeded; input:\n{input}");
+                std::process::abort();
+            }
+            std::thread::sleep(Duration::from_millis(20));
+        });
+    });
+}
+
+/// Runs `f` and checks the time bound and the memory bound.
 fn bounded<T>(what: &str, text: &str, f: impl FnOnce() -> T) -> T {
+    start_memory_watchdog();
+    if let Ok(mut current) = CURRENT.lock() {
+        *current = format!("{what}:\n{text}");
+    }
     let started = Instant::now();
     let result = f();
     let elapsed = started.elapsed();
@@ -167,17 +214,21 @@ fn bounded<T>(what: &str, text: &str, f: impl FnOnce() -> T) -> T {
         elapsed < Duration::from_secs(MAX_SECONDS_PER_INPUT),
         "{what} took {elapsed:?} on:\n{text}"
     );
-    if let Some(peak) = peak_rss_bytes() {
-        assert!(peak < MAX_PEAK_RSS_BYTES, "{what}: peak RSS {peak} B on:\n{text}");
+    if let Some(peak) = rss_bytes("VmHWM:") {
+        assert!(
+            peak < MAX_PEAK_RSS_BYTES,
+            "{what}: peak RSS {peak} B on:\n{text}"
+        );
     }
     result
 }
 
-fn peak_rss_bytes() -> Option<u64> {
+/// A memory field of /proc/self/status (`VmRSS:` now, `VmHWM:` peak), bytes.
+fn rss_bytes(field: &str) -> Option<u64> {
     let status = std::fs::read_to_string("/proc/self/status").ok()?;
     let kib: u64 = status
         .lines()
-        .find_map(|l| l.strip_prefix("VmHWM:"))?
+        .find_map(|l| l.strip_prefix(field))?
         .split_whitespace()
         .next()?
         .parse()

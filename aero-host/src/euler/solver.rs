@@ -105,7 +105,10 @@ fn positive(field: &'static str, value: f64) -> Result<(), EulerError> {
 
 /// Checks the free stream and the settings before a solve (callers use it
 /// to reject a case before meshing).
-pub fn validate_inputs(freestream: &Freestream, settings: &EulerSettings) -> Result<(), EulerError> {
+pub fn validate_inputs(
+    freestream: &Freestream,
+    settings: &EulerSettings,
+) -> Result<(), EulerError> {
     for (field, value) in [
         ("mach", freestream.mach),
         ("pressure", freestream.pressure),

@@ -210,16 +210,47 @@ impl HorusParams {
                 &format!("{} m exceeds the {MAX_FUSELAGE_LENGTH_M} m limit", f.length),
             );
         }
-        for (name, v) in [
+        // Every other length is bounded by the fuselage length, so the node
+        // count is bounded too (the input fuzz found an unbounded
+        // nose_part_length taking over 20 GB).
+        let stations = [
+            ("fuselage.full_width_x", f.full_width_x),
+            ("fuselage.crown_x", f.crown_x),
+            ("fuselage.keel_x", f.keel_x),
+            ("fuselage.nose_part_length", f.nose_part_length),
+            ("wing.strake_x", w.strake_x),
+            ("wing.crank_x", w.crank_x),
+            ("wing.tip_leading_edge_x", w.tip_leading_edge_x),
+        ];
+        for (name, v) in stations {
+            if !(v >= 0.0 && v <= f.length) {
+                return bad(name, "must lie within [0, fuselage.length]");
+            }
+        }
+        let sizes = [
             ("wing.semi_span", w.semi_span),
+            ("wing.crank_y", w.crank_y),
+            ("wing.forebody_edge_y", w.forebody_edge_y),
+            ("wing.plane_z", w.plane_z),
+            ("fuselage.nose_radius", f.nose_radius),
             ("fuselage.half_width", f.half_width),
             ("fuselage.crown_height", f.crown_height),
             ("fuselage.keel_depth", f.keel_depth),
-            ("fins.top_z", self.fins.top_z.abs()),
-        ] {
-            if !(v.is_finite() && v <= f.length) {
-                return bad(name, "must be finite and at most fuselage.length");
+            ("fins.top_z", self.fins.top_z),
+            ("fins.thickness", self.fins.thickness),
+            ("fins.inset", self.fins.inset),
+            ("elevons.inboard_y", self.elevons.inboard_y),
+        ];
+        for (name, v) in sizes {
+            if !(v.abs() <= f.length) {
+                return bad(name, "must be finite and at most fuselage.length in size");
             }
+        }
+        if !(self.fins.thickness_taper <= MAX_FIN_TAPER) {
+            return bad(
+                "fins.thickness_taper",
+                &format!("must not exceed {MAX_FIN_TAPER}"),
+            );
         }
         // A wing thicker than this is no wing, and gmsh struggles for
         // minutes on the resulting slivers (thickness_ratio = 5 ran > 240 s).
@@ -508,6 +539,8 @@ fn naca_half_thickness(xi: f64) -> f64 {
 pub const MAX_FUSELAGE_LENGTH_M: f64 = 500.0;
 /// Largest wing thickness ratio (thickest practical aerofoils are ~0.3).
 pub const MAX_THICKNESS_RATIO: f64 = 0.3;
+/// Largest fin tip/root thickness ratio.
+pub const MAX_FIN_TAPER: f64 = 10.0;
 /// Largest superellipse exponent of the fuselage section.
 pub const MAX_SECTION_EXPONENT: f64 = 20.0;
 

@@ -206,10 +206,7 @@ impl GeometrySpec {
             let kind = GeometryKind::Body(body);
             // Build once now, so a bad body (or user surface) is rejected
             // where it is read, not in every case of a sweep.
-            let probe = Self {
-                kind,
-                symmetry,
-            };
+            let probe = Self { kind, symmetry };
             build_surface(&probe, Resolution(1.0)).map_err(|e| GeometryError::Parse {
                 origin: origin_name.clone(),
                 message: e.to_string(),
@@ -327,7 +324,11 @@ fn check_surface_bounds(surface: &SurfaceMesh) -> Result<(), GeometryError> {
     if surface.triangles.is_empty() {
         return Err(invalid("has no triangles".into()));
     }
-    if let Some(p) = surface.nodes.iter().find(|p| p.iter().any(|c| !c.is_finite())) {
+    if let Some(p) = surface
+        .nodes
+        .iter()
+        .find(|p| p.iter().any(|c| !c.is_finite()))
+    {
         return Err(invalid(format!("node {p:?} is not finite")));
     }
     let (lo, hi) = surface::bounding_box(&surface.nodes);

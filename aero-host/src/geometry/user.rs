@@ -11,10 +11,11 @@ use std::path::Path;
 
 /// Reads a user surface by extension (`.stl` or `.msh`).
 pub fn read_user_surface(path: &Path) -> Result<SurfaceMesh, GeometryError> {
-    let bytes = crate::input_file::read_bounded(path, crate::input_file::MAX_BINARY_INPUT_BYTES).map_err(|source| GeometryError::Io {
-        path: path.to_owned(),
-        source,
-    })?;
+    let bytes = crate::input_file::read_bounded(path, crate::input_file::MAX_BINARY_INPUT_BYTES)
+        .map_err(|source| GeometryError::Io {
+            path: path.to_owned(),
+            source,
+        })?;
     let origin = path.display().to_string();
     let ext = path
         .extension()
@@ -102,10 +103,7 @@ fn check_triangle_count(count: usize, origin: &str) -> Result<(), GeometryError>
 
 /// A NaN or infinite vertex would poison the bounding box, the domain and
 /// every size field downstream (a NaN vertex made `mesh` grow without bound).
-fn finite_vertex(
-    p: [f64; 3],
-    origin: impl FnOnce() -> String,
-) -> Result<[f64; 3], GeometryError> {
+fn finite_vertex(p: [f64; 3], origin: impl FnOnce() -> String) -> Result<[f64; 3], GeometryError> {
     if p.iter().all(|c| c.is_finite()) {
         Ok(p)
     } else {

@@ -231,10 +231,7 @@ pub fn read_msh22(text: &str) -> Result<VolumeMesh, Msh2Error> {
             .cloned()
             .unwrap_or_else(|| format!("group_{group}"));
         patch_of_group.insert(group, mesh.patches.len() as u32);
-        let kind = checked_patch_kind(&name).map_err(|message| Msh2Error {
-            line: 0,
-            message,
-        })?;
+        let kind = checked_patch_kind(&name).map_err(|message| Msh2Error { line: 0, message })?;
         mesh.patches.push(BoundaryPatch { kind, name });
     }
     let mut faces = Vec::with_capacity(faces_by_tag.len());
