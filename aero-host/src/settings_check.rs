@@ -90,6 +90,7 @@ mod tests {
     #[test]
     fn misspelt_boundary_layer_key_is_named() {
         let err = boundary_layer_settings(&table("wall_temprature = 300.0\n")).unwrap_err();
-        assert!(err.contains("boundary_layer.wall_temprature"), "{err}");
+        // Caught by serde (the type denies unknown fields) or by the key check.
+        assert!(err.contains("wall_temprature"), "{err}");
     }
 }

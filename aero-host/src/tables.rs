@@ -160,7 +160,8 @@ pub fn check_reference_matches(
         ("vehicle.c_ref", vehicle.c_ref, table_ref.c_ref),
     ] {
         let scale = point_value.abs().max(table_value.abs());
-        if !((point_value - table_value).abs() <= REFERENCE_MATCH_TOLERANCE * scale) {
+        let difference = (point_value - table_value).abs();
+        if difference.is_nan() || difference > REFERENCE_MATCH_TOLERANCE * scale {
             return Err(format!(
                 "{field} = {point_value} differs from the table's {table_value}: the table's coefficients are normalised with its own reference quantities"
             ));

@@ -242,11 +242,11 @@ impl HorusParams {
             ("elevons.inboard_y", self.elevons.inboard_y),
         ];
         for (name, v) in sizes {
-            if !(v.abs() <= f.length) {
+            if !(v.is_finite() && v.abs() <= f.length) {
                 return bad(name, "must be finite and at most fuselage.length in size");
             }
         }
-        if !(self.fins.thickness_taper <= MAX_FIN_TAPER) {
+        if self.fins.thickness_taper.is_nan() || self.fins.thickness_taper > MAX_FIN_TAPER {
             return bad(
                 "fins.thickness_taper",
                 &format!("must not exceed {MAX_FIN_TAPER}"),
