@@ -571,6 +571,12 @@ pub fn run_monte_carlo_command(args: &MonteCarloArgs) -> Result<String, CliError
     let bytes = read_bytes(&args.table)?;
     let table = stab_core::table::Table::parse(&bytes)
         .map_err(|e| fail(&table_name, format!("table rejected: {e}")))?;
+    if args.write_sigma.is_some() && args.reference.is_none() {
+        return Err(fail(
+            "--write-sigma",
+            "needs --reference (the sigma is |table - reference| / sqrt(12))".into(),
+        ));
+    }
     let reference = args.reference.as_deref().map(read_bytes).transpose()?;
     let model = match (&reference, args.node_sigma, args.relative_band) {
         (Some(other), _, _) => SamplingModel::BetweenTables(other),

@@ -60,8 +60,9 @@ pub const TRAJECTORY_COLUMNS: [&str; 5] =
     ["mach", "altitude_m", "alpha_deg", "gamma_deg", "sigma_deg"];
 /// Most points a trajectory may have: a TAEM trajectory has tens to
 /// hundreds; the analysis and its output grow with the count (1e6 rows
-/// took 6 GB of text), so longer files are refused.
-pub const MAX_TRAJECTORY_POINTS: usize = 10_000;
+/// took 6 GB of text; 10 000 rows with `--json` peaked at 1.85 GB), so
+/// longer files are refused.
+pub const MAX_TRAJECTORY_POINTS: usize = 2_000;
 /// Largest Mach number accepted (re-entry starts near Mach 25-30).
 pub const MAX_TRAJECTORY_MACH: f64 = 40.0;
 

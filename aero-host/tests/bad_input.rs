@@ -497,6 +497,24 @@ fn analyze_reads_trajectory_columns_by_header_name() {
 }
 
 #[test]
+fn an_overlong_trajectory_is_refused_with_its_line() {
+    // Memory of the analysis grows with the rows (1e6 rows took 6 GB).
+    let dir = scratch("long-trajectory");
+    let mut csv = String::from("mach,altitude_m,alpha_deg,gamma_deg,sigma_deg\n");
+    for _ in 0..=aero_host::trajectory::MAX_TRAJECTORY_POINTS {
+        csv.push_str("2.0,20000,10,-6,0\n");
+    }
+    let path = trajectory(&dir, &csv);
+    let line = aero_host::trajectory::MAX_TRAJECTORY_POINTS + 2;
+    let result = run(aero_host()
+        .args(["analyze", "--table"])
+        .arg(repo().join(TABLE))
+        .arg("--trajectory")
+        .arg(&path));
+    assert_rejected(result, &[&format!("trajectory.csv:{line}"), "more than"]);
+}
+
+#[test]
 fn center_of_mass_accepts_the_readme_form_and_negative_values() {
     for com in ["14.03,0,0", "-1,0,-0.5"] {
         let (code, _, err) = run(aero_host()
@@ -602,6 +620,20 @@ fn meaningless_command_line_values_are_rejected() {
             .arg("--out")
             .arg(dir.join("mc"))),
         &["--samples"],
+    );
+    assert_rejected(
+        run(aero_host()
+            .args(["montecarlo", "--relative-band", "0.1", "--table"])
+            .arg(repo().join(TABLE))
+            .arg("--write-sigma")
+            .arg(dir.join("sigma.stab"))
+            .arg("--out")
+            .arg(dir.join("mc"))),
+        &["--write-sigma", "needs --reference"],
+    );
+    assert!(
+        !dir.join("mc").exists(),
+        "ran without writing what was asked"
     );
     assert_rejected(
         run(aero_host()
