@@ -37,9 +37,8 @@
 //! 31 x 21 x 12, fine 41 x 26 x 14. The default reference is the full
 //! cone's base area and length about the tip; loads are the quarter's.
 
-use crate::boundary_layer::{friction_loads, solve_boundary_layer, BoundaryLayerSettings};
-use crate::chain::overlay_settings;
-use crate::euler::{self, ConvergenceVerdict, EulerSettings, Freestream};
+use crate::boundary_layer::{friction_loads, solve_boundary_layer};
+use crate::euler::{self, ConvergenceVerdict, Freestream};
 use crate::forces::{coefficients, part_share, ForceReference};
 use crate::geometry::{Deflections, GeometrySpec, Symmetry};
 use crate::mesh::gmsh::Domain;
@@ -78,6 +77,7 @@ pub struct CaseGeometry {
 }
 
 /// The body of a case: a geometry for gmsh, or the structured cone sector.
+#[derive(Debug, Clone)]
 enum CaseBody {
     Geometry(GeometrySpec),
     ConeSector(ConeSector),
@@ -385,16 +385,51 @@ fn boundary_layer_summary(
     })
 }
 
-/// Reads, solves and writes one case; errors name the file and field.
-pub fn solve_case_file(
-    path: &Path,
-    inviscid_only: bool,
-    progress: &mut dyn FnMut(&str),
-) -> Result<SolveSummary, String> {
-    let name = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|e| format!("{name}: {e}"))?;
-    let case: CaseFile = toml::from_str(&text).map_err(|e| format!("{name}: {e}"))?;
-    let base = path.parent().unwrap_or(Path::new("."));
+/// Rejects a reference whose area or lengths are not positive and finite or
+/// whose moment point is not finite, before any meshing.
+fn validate_reference(reference: &ForceReference) -> Result<(), String> {
+    for (field, value) in [
+        ("reference.s_ref", reference.area),
+        ("reference.c_ref", reference.pitch_length),
+        ("reference.b_ref", reference.lateral_length),
+    ] {
+        if !(value.is_finite() && value > 0.0) {
+            return Err(format!("{field} = {value}: must be positive and finite"));
+        }
+    }
+    if reference.moment_point.iter().any(|c| !c.is_finite()) {
+        return Err(format!(
+            "reference.moment_point = {:?}: must be finite",
+            reference.moment_point
+        ));
+    }
+    Ok(())
+}
+
+/// A case file read and checked: everything `solve` needs before meshing.
+#[derive(Debug, Clone)]
+pub struct PreparedCase {
+    /// The file as parsed.
+    pub case: CaseFile,
+    /// The body to mesh.
+    body: CaseBody,
+    /// Control deflections.
+    pub deflections: Deflections,
+    /// Free stream.
+    pub freestream: Freestream,
+    /// Euler settings with the force reference.
+    pub settings: crate::euler::EulerSettings,
+    /// Boundary-layer settings.
+    pub layer_settings: crate::boundary_layer::BoundaryLayerSettings,
+    /// Output directory.
+    pub out: PathBuf,
+}
+
+/// Parses and checks case text (named `name`, relative paths from `base`)
+/// completely, so that no bad input reaches the mesher; errors name the
+/// file and field.
+pub fn prepare_case(text: &str, name: &str, base: &Path) -> Result<PreparedCase, String> {
+    let case: CaseFile = toml::from_str(text).map_err(|e| format!("{name}: {e}"))?;
     let body = CaseBody::from_case(&case, base).map_err(|e| format!("{name}: {e}"))?;
     let deflections = Deflections::parse_deg(&case.geometry.deflect)
         .map_err(|e| format!("{name}: geometry.deflect: {e}"))?;
@@ -420,27 +455,10 @@ pub fn solve_case_file(
         },
         None => body.reference(),
     };
-    let mut settings = overlay_settings(&EulerSettings::default(), &case.solver, "solver")
-        .map_err(|e| format!("{name}: {e}"))?;
+    let mut settings =
+        crate::settings_check::euler_settings(&case.solver).map_err(|e| format!("{name}: {e}"))?;
     settings.reference = reference;
-    let layer_settings = overlay_settings(
-        &BoundaryLayerSettings::default(),
-        &case.boundary_layer,
-        "boundary_layer",
-    )
-    .map_err(|e| format!("{name}: {e}"))?;
-    let out = base.join(&case.output.directory);
-    std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
-
-    progress("meshing");
-    let mesh_started = Instant::now();
-    let domain = if f.mach > 1.0 {
-        Domain::Supersonic { mach: f.mach }
-    } else {
-        Domain::Subsonic
-    };
-    let mesh = body.mesh(&deflections, case.geometry.level, domain)?;
-    let mesh_seconds = mesh_started.elapsed().as_secs_f64();
+    validate_reference(&reference).map_err(|e| format!("{name}: {e}"))?;
     let freestream = Freestream {
         mach: f.mach,
         alpha: f.alpha_deg.to_radians(),
@@ -449,6 +467,53 @@ pub fn solve_case_file(
         temperature,
         gas: GasModel::default(),
     };
+    euler::validate_inputs(&freestream, &settings).map_err(|e| format!("{name}: {e}"))?;
+    let layer_settings = crate::settings_check::boundary_layer_settings(&case.boundary_layer)
+        .map_err(|e| format!("{name}: {e}"))?;
+    let out = base.join(&case.output.directory);
+    Ok(PreparedCase {
+        case,
+        body,
+        deflections,
+        freestream,
+        settings,
+        layer_settings,
+        out,
+    })
+}
+
+/// Reads, solves and writes one case; errors name the file and field.
+pub fn solve_case_file(
+    path: &Path,
+    inviscid_only: bool,
+    progress: &mut dyn FnMut(&str),
+) -> Result<SolveSummary, String> {
+    let name = path.display().to_string();
+    let text = crate::input_file::read_text(path).map_err(|e| format!("{name}: {e}"))?;
+    let base = path.parent().unwrap_or(Path::new("."));
+    let PreparedCase {
+        case,
+        body,
+        deflections,
+        freestream,
+        settings,
+        layer_settings,
+        out,
+    } = prepare_case(&text, &name, base)?;
+    let reference = settings.reference;
+    std::fs::create_dir_all(&out).map_err(|e| format!("{}: {e}", out.display()))?;
+
+    progress("meshing");
+    let mesh_started = Instant::now();
+    let domain = if freestream.mach > 1.0 {
+        Domain::Supersonic {
+            mach: freestream.mach,
+        }
+    } else {
+        Domain::Subsonic
+    };
+    let mesh = body.mesh(&deflections, case.geometry.level, domain)?;
+    let mesh_seconds = mesh_started.elapsed().as_secs_f64();
     let mut on_iteration = |r: &euler::IterationReport| {
         if r.iteration.is_multiple_of(25) {
             progress(&format!(

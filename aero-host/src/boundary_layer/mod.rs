@@ -301,13 +301,14 @@ fn solve_node(context: &BoundaryLayerContext, physics: &Physics, node: usize) ->
 
 /// Classifies a node result; see [`NodeStatus`].
 pub fn node_status(origin: StreamlineOrigin, result: &NodeResult) -> NodeStatus {
-    match origin {
-        StreamlineOrigin::StepLimit => return NodeStatus::StepLimit,
-        StreamlineOrigin::NotOnSurface => return NodeStatus::NotOnSurface,
-        _ => {}
+    if origin == StreamlineOrigin::NotOnSurface {
+        return NodeStatus::NotOnSurface;
     }
     if !result.is_finite() {
         return NodeStatus::NonFinite;
+    }
+    if origin == StreamlineOrigin::StepLimit {
+        return NodeStatus::StepLimit;
     }
     // From an edge or critical point theta grows from zero, and theta <= s
     // holds for any Re_s above about 0.5 (Blasius: theta/s = 0.664/sqrt(Re_s));

@@ -33,7 +33,7 @@ pub use gradient::Limiter;
 pub use monitor::{
     ConvergenceHistory, ConvergenceReason, ConvergenceSettings, ConvergenceVerdict, IterationReport,
 };
-pub use solver::{solve, solve_observed, IterationState};
+pub use solver::{solve, solve_observed, validate_inputs, validate_settings, IterationState};
 pub use time::TimeIntegration;
 
 use crate::forces::{ForceBreakdown, ForceReference};
