@@ -7,7 +7,7 @@
 //! the command with one message naming each missing piece and the command
 //! that installs it, instead of every case failing for the same reason.
 
-use crate::mesh::gmsh::{gmsh_available, gmsh_program};
+use crate::mesh::gmsh::gmsh_available;
 use std::io::Write;
 use std::process::{Command, Stdio};
 
@@ -20,11 +20,6 @@ pub enum SystemNeedsError {
     /// The script said what is missing (its message went to stderr).
     #[error("missing system needs (listed above, with the command to install each); nothing was started")]
     Missing,
-    /// gmsh is named by `STAB_GMSH` but does not run.
-    #[error(
-        "gmsh executable '{0}' (from STAB_GMSH) does not run; unset STAB_GMSH or point it at gmsh"
-    )]
-    CustomGmsh(String),
     /// The script could not be run at all.
     #[error("cannot run the system-needs check with bash: {0}")]
     Shell(String),
@@ -32,12 +27,13 @@ pub enum SystemNeedsError {
 
 /// Makes sure gmsh runs, installing it when the machine allows (root and
 /// Debian's archive); otherwise fails before any work.
+///
+/// A gmsh named by `STAB_GMSH` is the user's choice and is not probed here
+/// (it may be a wrapper that only meshes); its failures are reported by the
+/// mesher, which bounds its time and memory.
 pub fn ensure_gmsh() -> Result<(), SystemNeedsError> {
-    if gmsh_available() {
+    if std::env::var_os("STAB_GMSH").is_some() || gmsh_available() {
         return Ok(());
-    }
-    if std::env::var_os("STAB_GMSH").is_some() {
-        return Err(SystemNeedsError::CustomGmsh(gmsh_program()));
     }
     run_script("run")?;
     if gmsh_available() {
