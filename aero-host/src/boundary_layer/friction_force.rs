@@ -100,6 +100,11 @@ pub fn triangle_friction_forces(
                 flagged.area_m2 += surface.areas[t];
                 return [0.0; 3];
             }
+            // A step-limit node whose values came out non-finite (counted
+            // in the step-limit area above) contributes nothing.
+            if tri.iter().any(|&node| !nodes[node].shear.is_finite()) {
+                return [0.0; 3];
+            }
             let mean =
                 (shear_vectors[tri[0]] + shear_vectors[tri[1]] + shear_vectors[tri[2]]) / 3.0;
             let n = surface.normals[t];

@@ -72,10 +72,12 @@ pub enum NodeStatus {
     /// Finite results from a streamline with a determined origin.
     Valid,
     /// The backtrace hit the step limit without reaching an origin, so the
-    /// running length is the length walked. Not flagged (such nodes cover
-    /// some 40 % of the wall of the full HORUS models, whose walks have not
-    /// been diagnosed yet): their values are kept and their area is
-    /// reported apart ([`friction_force::FlaggedWall::step_limit_share`]).
+    /// running length is the length walked. Not flagged, because such nodes
+    /// cover up to some 40 % of the wall of the full HORUS models, whose
+    /// walks are not yet diagnosed: finite values are kept, non-finite ones
+    /// are NaN and their triangles left out of the friction integral, and
+    /// the area is reported apart
+    /// ([`friction_force::FlaggedWall::step_limit_share`]).
     StepLimit,
     /// A result came out NaN or infinite.
     NonFinite,
@@ -284,7 +286,7 @@ fn solve_node(context: &BoundaryLayerContext, physics: &Physics, node: usize) ->
     let state = streamline_state(context, physics, &streamline, metric_values);
     let computed = propagation::propagate(&state, physics);
     let status = node_status(streamline.origin, &computed);
-    let result = if status.is_flagged() {
+    let result = if status.is_flagged() || !computed.is_finite() {
         computed.without_values()
     } else {
         computed
@@ -301,14 +303,13 @@ fn solve_node(context: &BoundaryLayerContext, physics: &Physics, node: usize) ->
 
 /// Classifies a node result; see [`NodeStatus`].
 pub fn node_status(origin: StreamlineOrigin, result: &NodeResult) -> NodeStatus {
-    if origin == StreamlineOrigin::NotOnSurface {
-        return NodeStatus::NotOnSurface;
+    match origin {
+        StreamlineOrigin::NotOnSurface => return NodeStatus::NotOnSurface,
+        StreamlineOrigin::StepLimit => return NodeStatus::StepLimit,
+        _ => {}
     }
     if !result.is_finite() {
         return NodeStatus::NonFinite;
-    }
-    if origin == StreamlineOrigin::StepLimit {
-        return NodeStatus::StepLimit;
     }
     // From an edge or critical point theta grows from zero, and theta <= s
     // holds for any Re_s above about 0.5 (Blasius: theta/s = 0.664/sqrt(Re_s));
