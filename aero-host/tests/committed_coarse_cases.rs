@@ -1,10 +1,11 @@
-//! The committed coarse HORUS-2B table is what today's code computes
-//! (issue #16): three of its committed cases, covering the half model, the
-//! full model and a control deflection, are recomputed by the chain exactly
-//! as the sweep runs them and must reproduce the stored results.
+//! The committed coarse HORUS-2B cases are what today's code computes
+//! (issue #16): three of them, covering the half model, the full model and
+//! a control deflection, are recomputed by the chain exactly as the sweep
+//! runs them and must reproduce the stored results.
 //!
 //! Reference: the committed cache entries in
-//! `tables/horus-2b-thesis-cases/cases/`, made by the README's main command.
+//! `tables/horus-2b-thesis-cases/cases/`, made by the README's main command
+//! with chain 2 (62 of the plan's 81 cases so far; see the README).
 //! The key material (code version, settings, case) must be the stored one,
 //! the iteration count must be equal, and every coefficient of every
 //! altitude must agree to 1e-12 absolute (the solver's reductions are
@@ -90,7 +91,7 @@ fn recompute(label: &str) {
 #[test]
 fn half_model_clean_case_is_reproduced() {
     if gmsh_available() {
-        recompute("clean-m2.000-a+5.00-b+0.00");
+        recompute("clean-m1.200-a+5.00-b+0.00");
     }
 }
 
@@ -104,6 +105,6 @@ fn full_model_sideslip_case_is_reproduced() {
 #[test]
 fn deflected_elevon_case_is_reproduced() {
     if gmsh_available() {
-        recompute("elevon-m2.000-a+5.00-b+0.00-elevon_left-27.50");
+        recompute("elevon-m1.200-a+10.00-b+0.00-elevon_left-27.50");
     }
 }
