@@ -240,7 +240,8 @@ pub enum CliError {
     /// Bad point file.
     #[error(transparent)]
     Point(#[from] PointError),
-    /// The command ran but some requested results are missing: `output`
+    /// The command ran but some requested results are missing (or, for
+    /// `check-table`, the table has unexplained quality failures): `output`
     /// is still printed, the exit status is non-zero.
     #[error("{message}")]
     Incomplete {
@@ -255,15 +256,6 @@ pub enum CliError {
         /// Input file.
         path: String,
         /// What failed.
-        message: String,
-    },
-    /// The command ran and has output to show, but its result is not good
-    /// (exit status 1).
-    #[error("{message}")]
-    Rejected {
-        /// What the command printed.
-        output: String,
-        /// Why the result is rejected.
         message: String,
     },
 }
@@ -306,7 +298,7 @@ pub fn run_check_table(args: &CheckTableArgs) -> Result<String, CliError> {
     };
     match report.unexplained() {
         0 => Ok(output),
-        n => Err(CliError::Rejected {
+        n => Err(CliError::Incomplete {
             output,
             message: format!("{name}: {n} unexplained table-quality failure(s)"),
         }),

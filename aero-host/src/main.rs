@@ -19,11 +19,6 @@ fn main() -> ExitCode {
             report_error(&message);
             ExitCode::from(EXIT_INCOMPLETE)
         }
-        Err(aero_host::cli::CliError::Rejected { output, message }) => {
-            println!("{output}");
-            eprintln!("error: {message}");
-            ExitCode::from(1)
-        }
         Err(error) => {
             report_error(&error.to_string());
             ExitCode::from(EXIT_ERROR)
