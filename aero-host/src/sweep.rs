@@ -255,9 +255,14 @@ struct CacheEntry {
 
 /// Hex SHA-256 cache key of a case for a runner.
 pub fn cache_key(runner: &dyn CaseRunner, case: &CaseSpec) -> String {
+    key_of(&runner.key_material(case))
+}
+
+/// The cache key of some key material.
+fn key_of(key_material: &str) -> String {
     let mut hasher = Sha256::new();
     hasher.update(CACHE_FORMAT.to_le_bytes());
-    hasher.update(runner.key_material(case).as_bytes());
+    hasher.update(key_material.as_bytes());
     hasher
         .finalize()
         .iter()
@@ -452,10 +457,22 @@ pub fn run_sweep(
         .build()
         .map_err(|e| SweepError::Pool(e.to_string()))?;
     let older_code = older_code_index(options);
+    // Key material and key of every case, made once for both phases below.
+    let keys: Vec<(String, String)> = pool.install(|| {
+        cases
+            .par_iter()
+            .map(|case| {
+                let material = runner.key_material(case);
+                let key = key_of(&material);
+                (material, key)
+            })
+            .collect()
+    });
     let stored: Vec<Option<CaseOutcome>> = pool.install(|| {
         cases
             .par_iter()
-            .map(|case| stored_outcome(case, runner, options, &older_code))
+            .zip(&keys)
+            .map(|(case, key)| stored_outcome(case, key, runner, options, &older_code))
             .collect()
     });
     let pending = stored.iter().filter(|s| s.is_none()).count();
@@ -467,8 +484,10 @@ pub fn run_sweep(
         cases
             .par_iter()
             .zip(stored)
-            .map(|(case, stored)| {
-                let outcome = stored.unwrap_or_else(|| compute_one(case, runner, options, &multi));
+            .zip(&keys)
+            .map(|((case, stored), key)| {
+                let outcome =
+                    stored.unwrap_or_else(|| compute_one(case, key, runner, options, &multi));
                 let failed = if matches!(outcome.status, CaseStatus::Failed(_)) {
                     failures.fetch_add(1, Ordering::Relaxed) + 1
                 } else {
@@ -498,24 +517,22 @@ pub fn run_sweep(
 /// older code version when the sweep may reuse those.
 fn stored_outcome(
     case: &CaseSpec,
+    (key_material, key): &(String, String),
     runner: &dyn CaseRunner,
     options: &SweepOptions,
     older_code: &OlderCodeIndex,
 ) -> Option<CaseOutcome> {
-    let key_material = runner.key_material(case);
-    let key = cache_key(runner, case);
     let outcome = |status, result| CaseOutcome {
         case: case.clone(),
         key: key.clone(),
         status,
         result: Some(result),
     };
-    if let Some(result) =
-        reusable_entry(options, &key, &key_material).filter(|r| runner.reusable(r))
+    if let Some(result) = reusable_entry(options, key, key_material).filter(|r| runner.reusable(r))
     {
         return Some(outcome(CaseStatus::Reused, result));
     }
-    let (material, version) = split_version(&key_material)?;
+    let (material, version) = split_version(key_material)?;
     let (result, made_by) = older_code
         .get(&material)
         .filter(|(_, made_by)| *made_by != version)?;
@@ -529,12 +546,11 @@ fn stored_outcome(
 /// cancelled, and stores it.
 fn compute_one(
     case: &CaseSpec,
+    (key_material, key): &(String, String),
     runner: &dyn CaseRunner,
     options: &SweepOptions,
     multi: &MultiProgress,
 ) -> CaseOutcome {
-    let key_material = runner.key_material(case);
-    let key = cache_key(runner, case);
     let outcome = |status, result| CaseOutcome {
         case: case.clone(),
         key: key.clone(),
@@ -571,14 +587,14 @@ fn compute_one(
             result.stats.wall_seconds = started.elapsed().as_secs_f64();
             let entry = CacheEntry {
                 format: CACHE_FORMAT,
-                key_material,
+                key_material: key_material.clone(),
                 case: case.clone(),
                 result,
             };
             let stored = serde_json::to_vec_pretty(&entry)
                 .map_err(|e| e.to_string())
                 .and_then(|bytes| {
-                    write_atomic(&entry_path(&options.cache_dir, &key), &bytes)
+                    write_atomic(&entry_path(&options.cache_dir, key), &bytes)
                         .map_err(|e| e.to_string())
                 });
             match stored {
