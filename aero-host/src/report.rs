@@ -34,7 +34,7 @@ fn mode_json(mode: &Mode<f64>) -> Value {
                 (*name).to_string(),
                 json!({
                     "modulus": entry.modulus,
-                    "phase_deg": entry.phase.to_degrees(),
+                    "phase_deg": entry.phase().to_degrees(),
                     "dominance": entry.dominance,
                 }),
             )

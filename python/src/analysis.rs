@@ -564,7 +564,7 @@ impl Mode {
                 self.mode
                     .shape
                     .iter()
-                    .map(|e| (e.modulus, e.phase, e.dominance)),
+                    .map(|e| (e.modulus, e.phase(), e.dominance)),
             )
             .collect()
     }

@@ -208,10 +208,23 @@ impl<T: Scalar> MotionCharacteristics<T> {
 pub struct ShapeEntry<T> {
     /// Raw modulus, largest entry 1.
     pub modulus: T,
-    /// Phase relative to the largest raw entry, rad, in (-pi, pi].
-    pub phase: T,
+    /// Real part of the component divided by the largest raw component.
+    pub relative_re: T,
+    /// Imaginary part of the same ratio; [`ShapeEntry::phase`] is its argument.
+    pub relative_im: T,
     /// Dimensionally scaled dominance, largest entry 1.
     pub dominance: T,
+}
+
+impl<T: Scalar> ShapeEntry<T> {
+    /// Phase relative to the largest raw entry, rad, in (-pi, pi].
+    ///
+    /// Taken on demand rather than stored: flight software that needs only
+    /// the names and ratings should not pay an arc tangent per state and mode
+    /// (about 2 200 instructions per trajectory point on the Cortex-M4F).
+    pub fn phase(&self) -> T {
+        phase(Complex::new(self.relative_re, self.relative_im))
+    }
 }
 
 /// A named mode.
@@ -318,7 +331,8 @@ fn fill_shape<T: Scalar>(
     for ((entry, &component), &scale) in shape.iter_mut().zip(vector).zip(&scale) {
         let relative = divide(component, pivot);
         entry.modulus = modulus(relative);
-        entry.phase = phase(relative);
+        entry.relative_re = relative.re;
+        entry.relative_im = relative.im;
         entry.dominance = modulus(component) * scale;
         max_dominance = max_dominance.larger(entry.dominance);
     }
@@ -463,7 +477,8 @@ fn blank_mode<T: Scalar>() -> Mode<T> {
         eigen_index: 0,
         shape: [ShapeEntry {
             modulus: zero,
-            phase: zero,
+            relative_re: zero,
+            relative_im: zero,
             dominance: zero,
         }; state::COUNT],
         coupling_ratio: zero,
