@@ -724,14 +724,6 @@ fn sum_of(terms: &[String]) -> String {
     }
 }
 
-fn min_of(values: &[f64]) -> f64 {
-    values.iter().copied().fold(f64::INFINITY, f64::min)
-}
-
-fn max_of(values: &[f64]) -> f64 {
-    values.iter().copied().fold(f64::NEG_INFINITY, f64::max)
-}
-
 /// The `<lt>` and `<gt>` tests for `property` leaving `[low, high]`.
 fn range_exit_terms(property: &str, low: f64, high: f64) -> [String; 2] {
     [("lt", low), ("gt", high)].map(|(op, bound)| {
@@ -874,13 +866,12 @@ pub fn jsbsim_aerodynamics_element(table: &Table<'_>) -> Result<String, TableErr
         "  <function name=\"{JSBSIM_OUT_OF_DOMAIN}\">\n    <description>1 while a table variable is outside its grid (JSBSim clamps to the edge value), else 0</description>\n    <or>{}</or>\n  </function>",
         out_of_domain_terms(table).concat()
     );
-    if let Some(([mach, alpha], _)) = &rates {
-        let degrees: Vec<f64> = alpha.iter().map(|a| a.to_degrees()).collect();
-        let mut terms = range_exit_terms("velocities/mach", min_of(mach), max_of(mach)).to_vec();
+    if let Some((mach, alpha)) = table.rate_axes() {
+        let mut terms = range_exit_terms("velocities/mach", mach.min(), mach.max()).to_vec();
         terms.extend(range_exit_terms(
             "aero/alpha-deg",
-            min_of(&degrees),
-            max_of(&degrees),
+            alpha.min().to_degrees(),
+            alpha.max().to_degrees(),
         ));
         let _ = writeln!(
             out,

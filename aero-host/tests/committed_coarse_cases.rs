@@ -14,6 +14,8 @@
 //!
 //! Needs gmsh (CI installs it); fails unless STAB_ALLOW_MISSING_GMSH=1.
 
+mod euler_common;
+
 use aero_host::chain::ChainRunner;
 use aero_host::plan::Plan;
 use aero_host::sweep::{cache_key, CaseResult, CaseRunner};
@@ -21,16 +23,6 @@ use std::path::{Path, PathBuf};
 
 fn cases_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../tables/horus-2b-thesis-cases/cases")
-}
-
-fn gmsh_available() -> bool {
-    let found = aero_host::mesh::gmsh::gmsh_available();
-    if !found && std::env::var("STAB_ALLOW_MISSING_GMSH").as_deref() != Ok("1") {
-        panic!(
-            "gmsh is not installed (apt-get install gmsh); set STAB_ALLOW_MISSING_GMSH=1 to skip"
-        );
-    }
-    found
 }
 
 fn recompute(label: &str) {
@@ -90,21 +82,21 @@ fn recompute(label: &str) {
 
 #[test]
 fn half_model_clean_case_is_reproduced() {
-    if gmsh_available() {
+    if !euler_common::gmsh_missing() {
         recompute("clean-m1.200-a+5.00-b+0.00");
     }
 }
 
 #[test]
 fn full_model_sideslip_case_is_reproduced() {
-    if gmsh_available() {
+    if !euler_common::gmsh_missing() {
         recompute("sideslip-m2.000-a+10.00-b+2.00");
     }
 }
 
 #[test]
 fn deflected_elevon_case_is_reproduced() {
-    if gmsh_available() {
+    if !euler_common::gmsh_missing() {
         recompute("elevon-m1.200-a+10.00-b+0.00-elevon_left-27.50");
     }
 }

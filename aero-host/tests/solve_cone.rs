@@ -4,24 +4,14 @@
 //! the exact Taylor-Maccoll surface pressure (`aero_host::exact`).
 //! The gmsh cases need gmsh; they fail unless STAB_ALLOW_MISSING_GMSH=1.
 
+mod euler_common;
+
 use aero_host::exact::taylor_maccoll;
 use serde_json::Value;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
 const GAMMA: f64 = 1.4;
-
-fn gmsh_available() -> bool {
-    if Command::new("gmsh").arg("--version").output().is_ok() {
-        return true;
-    }
-    assert_eq!(
-        std::env::var("STAB_ALLOW_MISSING_GMSH").as_deref(),
-        Ok("1"),
-        "gmsh missing (apt-get install gmsh)"
-    );
-    false
-}
 
 fn scratch(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("stab-solve-cone-{name}-{}", std::process::id()));
@@ -130,7 +120,7 @@ struct BodyPair {
 /// regression beyond them fails; they are not the 1 %.
 #[test]
 fn cone_body_coarse_converges_near_taylor_maccoll() {
-    if !gmsh_available() {
+    if euler_common::gmsh_missing() {
         return;
     }
     let pairs = [

@@ -18,6 +18,8 @@
 //!
 //! Needs gmsh; skipped only with STAB_ALLOW_MISSING_GMSH=1.
 
+mod euler_common;
+
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -149,18 +151,6 @@ directory = "out"
             c = self.chord,
         )
     }
-}
-
-fn gmsh_available() -> bool {
-    if Command::new("gmsh").arg("--version").output().is_ok() {
-        return true;
-    }
-    assert_eq!(
-        std::env::var("STAB_ALLOW_MISSING_GMSH").as_deref(),
-        Ok("1"),
-        "gmsh missing (apt-get install gmsh)"
-    );
-    false
 }
 
 /// One row of `boundary_layer.csv`.
@@ -345,7 +335,7 @@ fn scaled_plate(dir: &Path) -> String {
 
 #[test]
 fn flat_plate_solve_matches_plate_references() {
-    if !gmsh_available() {
+    if euler_common::gmsh_missing() {
         return;
     }
     let root = std::env::temp_dir().join(format!("stab-plate-{}", std::process::id()));
