@@ -175,7 +175,10 @@ pub fn find_stagnation_point(
         return None;
     }
     let node = highest_pressure_node(surface);
-    let (point, refined, gradient) = match critical_point_near(surface, node) {
+    let epsilon = settings
+        .epsilon_m
+        .unwrap_or(settings.epsilon_edge_lengths * surface.mean_edge_length(node));
+    let (point, refined, gradient) = match critical_point_near(surface, node, epsilon) {
         Some((point, gradient)) => (point, true, gradient),
         None => {
             let speed = surface.velocity[node].norm();
@@ -189,9 +192,6 @@ pub fn find_stagnation_point(
         }
     };
     let position = surface.position(&point);
-    let epsilon = settings
-        .epsilon_m
-        .unwrap_or(settings.epsilon_edge_lengths * surface.mean_edge_length(node));
     let (length, closed) = epsilon_curve(surface, &position, epsilon);
     let span = if closed {
         2.0 * std::f64::consts::PI
@@ -229,17 +229,16 @@ fn highest_pressure_node(surface: &InterpolatedSurface) -> usize {
         .unwrap_or(0)
 }
 
-/// A repelling-node critical point inside an element of the two element
-/// rings around `node`, with its velocity gradient (half the trace).
-fn critical_point_near(surface: &InterpolatedSurface, node: usize) -> Option<(SurfacePoint, f64)> {
-    let mut candidates: Vec<usize> = surface.node_triangles[node].clone();
-    for &t in &surface.node_triangles[node] {
-        candidates.extend(surface.neighbours[t].iter().flatten());
-    }
-    candidates.sort_unstable();
-    candidates.dedup();
+/// A repelling-node critical point inside an element near `node` (see
+/// [`search_triangles`]), the one closest to the node, with its velocity
+/// gradient (half the trace).
+fn critical_point_near(
+    surface: &InterpolatedSurface,
+    node: usize,
+    radius: f64,
+) -> Option<(SurfacePoint, f64)> {
     let node_position = surface.nodes[node];
-    candidates
+    search_triangles(surface, node, radius)
         .into_iter()
         .filter_map(|t| {
             let field = LinearField::fit(surface, t)?;
@@ -262,6 +261,30 @@ fn critical_point_near(surface: &InterpolatedSurface, node: usize) -> Option<(Su
         })
         .min_by(|a, b| a.2.total_cmp(&b.2))
         .map(|(point, gradient, _)| (point, gradient))
+}
+
+/// Elements searched for the stagnation point's critical point: the two
+/// element rings around `node` and every element with a vertex within
+/// `radius` (the epsilon radius) of it. The rings alone missed it at a
+/// pointed nose: on the full HORUS-2B model (coarse, Mach 2, alpha 10 deg)
+/// the highest-pressure node lies 0.13 m off the centre plane, across the
+/// fan of elements at the tip from the element holding the critical point,
+/// so no stagnation point was found and 1 764 backtraces circled that point
+/// until the step limit.
+fn search_triangles(surface: &InterpolatedSurface, node: usize, radius: f64) -> Vec<usize> {
+    let centre = surface.nodes[node];
+    let mut candidates: Vec<usize> = surface.node_triangles[node].clone();
+    for &t in &surface.node_triangles[node] {
+        candidates.extend(surface.neighbours[t].iter().flatten());
+    }
+    candidates.extend((0..surface.triangles.len()).filter(|&t| {
+        surface.triangles[t]
+            .iter()
+            .any(|&n| (surface.nodes[n] - centre).norm() <= radius)
+    }));
+    candidates.sort_unstable();
+    candidates.dedup();
+    candidates
 }
 
 /// Whether the flow in some element at `node` diverges in both directions
