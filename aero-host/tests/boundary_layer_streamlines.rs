@@ -295,3 +295,92 @@ fn jittered_mesh_keeps_blasius_and_streamline_accuracy() {
     // Thesis 5 %; on the jittered mesh 1 %.
     assert!(error < 0.01, "jittered direction error {error}");
 }
+
+/// The plate with a pressure bump of 1 % peaking at `peak` (Gaussian, 0.05 m
+/// wide): the highest-pressure node, as the Euler solution puts it at a
+/// pointed nose, need not hold the velocity's critical point.
+fn with_pressure_peak(
+    mut flow: aero_host::surface::SurfaceFlow,
+    peak: [f64; 2],
+) -> aero_host::surface::SurfaceFlow {
+    for (p, x) in flow.pressure.iter_mut().zip(&flow.nodes) {
+        let r2 = (x[0] - peak[0]).powi(2) + (x[1] - peak[1]).powi(2);
+        *p *= 1.0 + 0.01 * (-r2 / 0.05f64.powi(2)).exp();
+    }
+    flow
+}
+
+/// Index of the plate node at (x, y).
+fn node_at(flow: &aero_host::surface::SurfaceFlow, x: f64, y: f64) -> usize {
+    flow.nodes
+        .iter()
+        .position(|n| (n[0] - x).abs() < 1e-12 && (n[1] - y).abs() < 1e-12)
+        .expect("plate node")
+}
+
+#[test]
+fn stagnation_point_beyond_the_element_rings_of_the_pressure_peak_is_found() {
+    // V = a (x - x0, y - y0): a repelling node at (x0, y0), which linear
+    // elements reproduce exactly, so the critical point is exact. The
+    // pressure peaks at the node (0.575, 0), 2.96 cells from it: beyond the
+    // two element rings of that node (the HORUS-2B full-model nose, where the
+    // rings missed it and 1 764 backtraces circled it to the step limit), but
+    // inside epsilon (3 mean edge lengths = 3.41 cells).
+    let (a, x0, y0) = (200.0, 0.5013, 0.0071);
+    let plate = plate(40);
+    let flow = with_pressure_peak(
+        plate.surface_flow_with(move |p| [a * (p[0] - x0), a * (p[1] - y0), 0.0]),
+        [0.575, 0.0],
+    );
+    let peak = node_at(&flow, 0.575, 0.0);
+    let settings = BoundaryLayerSettings {
+        transition: TransitionModel::Laminar,
+        ..Default::default()
+    };
+    let bl = solve_boundary_layer(&flow, &settings).expect("boundary layer");
+    let stag = bl.stagnation.as_ref().expect("stagnation point found");
+    assert_eq!(stag.node, peak, "highest-pressure node");
+    assert!(stag.refined, "critical point inside an element");
+    let error = ((stag.position[0] - x0).powi(2) + (stag.position[1] - y0).powi(2)).sqrt();
+    println!(
+        "stagnation at {:?}, error {error:.2e} m, epsilon {:.4} m, origins {:?}",
+        stag.position, stag.epsilon, bl.statistics.origin_counts
+    );
+    // Exact critical point of the linear field; 1e-9 m is round-off.
+    assert!(error < 1e-9, "critical point off by {error} m");
+    // Velocity gradient of V = a r: half the divergence 2a, exactly.
+    assert!((stag.velocity_gradient - a).abs() < 1e-6 * a);
+    // Every backtrace ends on the epsilon curve or starts inside it: none
+    // at the step limit, none at a critical point.
+    assert!(
+        bl.origin.iter().all(|o| matches!(
+            o,
+            StreamlineOrigin::EpsilonCurve | StreamlineOrigin::InsideEpsilon
+        )),
+        "{:?}",
+        bl.statistics.origin_counts
+    );
+    assert!(bl.theta.iter().all(|t| t.is_finite() && *t >= 0.0));
+}
+
+#[test]
+fn parallel_flow_with_a_pressure_peak_has_no_stagnation_point() {
+    // Control for the widened search: a uniform stream has no critical point
+    // anywhere, so the same pressure peak gives no stagnation point, no
+    // attachment element, and every streamline starts at the leading edge.
+    let plate = plate(40);
+    let flow = with_pressure_peak(plate.surface_flow(), [0.575, 0.0]);
+    let settings = BoundaryLayerSettings {
+        transition: TransitionModel::Laminar,
+        ..Default::default()
+    };
+    let bl = solve_boundary_layer(&flow, &settings).expect("boundary layer");
+    println!("origins {:?}", bl.statistics.origin_counts);
+    assert!(bl.stagnation.is_none());
+    assert!(bl.attachment_triangles.is_empty());
+    assert!(
+        bl.origin.iter().all(|&o| o == StreamlineOrigin::OpenEdge),
+        "{:?}",
+        bl.statistics.origin_counts
+    );
+}
