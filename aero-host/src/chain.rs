@@ -29,7 +29,10 @@ use std::path::Path;
 /// Code version entering every cache key.
 /// Chain 2: no result accepted at the iteration limit on its coefficient
 /// spread; three-attempt retry policy ([`attempt_settings`]).
-pub const CHAIN_VERSION: &str = concat!("aero-host ", env!("CARGO_PKG_VERSION"), " chain 2");
+/// Chain 3: the stagnation point's critical point is also searched in the
+/// elements within epsilon of the highest-pressure node (full models: no
+/// boundary-layer backtraces at the step limit any more, issue #16).
+pub const CHAIN_VERSION: &str = concat!("aero-host ", env!("CARGO_PKG_VERSION"), " chain 3");
 
 /// Overlays `overrides` on the serialised `defaults` and deserialises;
 /// unknown keys are errors naming `section.key`.

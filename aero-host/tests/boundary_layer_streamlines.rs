@@ -384,3 +384,46 @@ fn parallel_flow_with_a_pressure_peak_has_no_stagnation_point() {
         bl.statistics.origin_counts
     );
 }
+
+#[test]
+fn backtraces_into_an_unrecognised_critical_point_end_there() {
+    // The radial outflow V = a (x - x0, y - y0) with the stagnation search
+    // off: every backward walk runs into the repelling node at (x0, y0),
+    // which is then no stagnation point. RK4 directions cancel around it, so
+    // the walk does not stall but shuffles in place (steps of about 3e-6 m
+    // against 1.4e-2 m nominal at the HORUS-2B nose); it must end as a
+    // critical-point origin, not at the step limit.
+    let (a, x0, y0) = (200.0, 0.5013, 0.0071);
+    let plate = plate(40);
+    let flow = plate.surface_flow_with(move |p| [a * (p[0] - x0), a * (p[1] - y0), 0.0]);
+    let settings = BoundaryLayerSettings {
+        transition: TransitionModel::Laminar,
+        stagnation: aero_host::boundary_layer::StagnationSearch::None,
+        ..Default::default()
+    };
+    let bl = solve_boundary_layer(&flow, &settings).expect("boundary layer");
+    println!(
+        "origins {:?}, steps max {} total {}",
+        bl.statistics.origin_counts, bl.statistics.max_steps, bl.statistics.total_steps
+    );
+    assert!(bl.stagnation.is_none());
+    assert!(
+        bl.origin
+            .iter()
+            .all(|&o| o == StreamlineOrigin::CriticalPoint),
+        "{:?}",
+        bl.statistics.origin_counts
+    );
+    // The walk ends near the point: within one element of (x0, y0).
+    let context = BoundaryLayerContext::new(&flow, &settings).expect("context");
+    let cell = plate.length / plate.cells_x as f64;
+    for node in [0, flow.nodes.len() / 2, flow.nodes.len() - 1] {
+        let streamline = context.trace_node(node);
+        let end = context.surface.position(&streamline.points[0]);
+        let miss = ((end[0] - x0).powi(2) + (end[1] - y0).powi(2)).sqrt();
+        assert!(
+            miss < cell,
+            "node {node} ends {miss} m from the critical point"
+        );
+    }
+}

@@ -244,23 +244,35 @@ fn critical_point_near(
             let field = LinearField::fit(surface, t)?;
             let repelling = field.trace() > 0.0 && field.determinant() > 0.0;
             let x = field.critical_point()?;
-            let bary = surface.bary_of(t, &x);
-            let inside = bary.iter().all(|&b| b >= -1e-9);
-            (repelling && inside).then(|| {
-                let bary = bary.map(|b| b.max(0.0));
-                let sum: f64 = bary.iter().sum();
-                (
-                    SurfacePoint {
-                        triangle: t,
-                        bary: bary.map(|b| b / sum),
-                    },
-                    0.5 * field.trace(),
-                    (x - node_position).norm(),
-                )
-            })
+            let point = point_inside(surface, t, &x)?;
+            repelling.then(|| (point, 0.5 * field.trace(), (x - node_position).norm()))
         })
         .min_by(|a, b| a.2.total_cmp(&b.2))
         .map(|(point, gradient, _)| (point, gradient))
+}
+
+/// `x` as a point of `triangle` if it lies inside (round-off tolerated).
+fn point_inside(surface: &InterpolatedSurface, triangle: usize, x: &Vec3) -> Option<SurfacePoint> {
+    let bary = surface.bary_of(triangle, x);
+    if bary.iter().any(|&b| b < -1e-9) {
+        return None;
+    }
+    let bary = bary.map(|b| b.max(0.0));
+    let sum: f64 = bary.iter().sum();
+    Some(SurfacePoint {
+        triangle,
+        bary: bary.map(|b| b / sum),
+    })
+}
+
+/// Where the linear velocity field of `triangle` vanishes, if inside it:
+/// a critical point of the interpolated surface flow, of any type.
+pub fn element_critical_point(
+    surface: &InterpolatedSurface,
+    triangle: usize,
+) -> Option<SurfacePoint> {
+    let field = LinearField::fit(surface, triangle)?;
+    point_inside(surface, triangle, &field.critical_point()?)
 }
 
 /// Elements searched for the stagnation point's critical point: the two

@@ -10,7 +10,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::stagnation::{AttachmentElement, StagnationPoint};
+use super::stagnation::{element_critical_point, AttachmentElement, StagnationPoint};
 use super::surface_interpolation::{InterpolatedSurface, SurfacePoint, Vec3, Walk};
 
 /// Where a streamline through a wall node comes from (why its backtrace stopped).
@@ -106,6 +106,14 @@ const DOUBLE_BACK_FRACTION: f64 = 0.25;
 /// downstream on the coarse plate).
 const MIN_EDGE_STEP_SCALE: f64 = 1.0 / 64.0;
 
+/// Steps between checks that the walk still makes headway: a walk whose
+/// net displacement over this many steps is below one step shuffles in place
+/// (RK4 stage directions cancel around a critical point of the interpolated
+/// flow; at the full HORUS-2B nose the steps shrank to 3e-6 m against 1.4e-2 m
+/// nominal, and 1 764 walks ran to the step limit there). A healthy walk
+/// covers about this many steps.
+const HEADWAY_WINDOW: usize = 64;
+
 /// Bisection steps used to place the epsilon-curve crossing.
 const CROSSING_BISECTIONS: usize = 40;
 
@@ -169,8 +177,9 @@ impl Tracer<'_> {
                     let moved =
                         (self.surface.position(&next) - self.surface.position(&current)).norm();
                     if moved <= STALL_FRACTION * h {
-                        // No progress: stuck in a corner of open edges.
-                        origin = StreamlineOrigin::OpenEdge;
+                        // No progress: at a critical point, or stuck in a
+                        // corner of open edges.
+                        origin = self.stuck_origin(&mut points, &mut lengths, current);
                         break;
                     }
                     push(&mut points, &mut lengths, next, length);
@@ -183,7 +192,9 @@ impl Tracer<'_> {
                         current = points[points.len() - 1];
                         step_scale *= 0.5;
                         if step_scale < MIN_EDGE_STEP_SCALE {
-                            origin = StreamlineOrigin::OpenEdge;
+                            // The upstream direction reverses across a sharp
+                            // edge, or around a critical point.
+                            origin = self.stuck_origin(&mut points, &mut lengths, current);
                             break;
                         }
                         continue;
@@ -194,6 +205,13 @@ impl Tracer<'_> {
                         break;
                     }
                     current = next;
+                    if steps % HEADWAY_WINDOW == 0 && self.lost_headway(&points, h) {
+                        if let Some(critical) = self.critical_point_around(&current) {
+                            self.push_to(&mut points, &mut lengths, critical);
+                            origin = StreamlineOrigin::CriticalPoint;
+                            break;
+                        }
+                    }
                 }
             }
         }
@@ -207,6 +225,63 @@ impl Tracer<'_> {
             origin_offset,
             steps,
         }
+    }
+
+    /// Origin of a walk that cannot go on from `current`: the critical point
+    /// of the interpolated flow next to it if there is one (appended as the
+    /// streamline's origin), else the open edge it is stuck at.
+    fn stuck_origin(
+        &self,
+        points: &mut Vec<SurfacePoint>,
+        lengths: &mut Vec<f64>,
+        current: SurfacePoint,
+    ) -> StreamlineOrigin {
+        match self.critical_point_around(&current) {
+            Some(critical) => {
+                self.push_to(points, lengths, critical);
+                StreamlineOrigin::CriticalPoint
+            }
+            None => StreamlineOrigin::OpenEdge,
+        }
+    }
+
+    /// The critical point nearest to `p` inside an element that shares a
+    /// vertex with p's element.
+    fn critical_point_around(&self, p: &SurfacePoint) -> Option<SurfacePoint> {
+        let surface = self.surface;
+        let mut elements: Vec<usize> = surface.triangles[p.triangle]
+            .iter()
+            .flat_map(|&n| surface.node_triangles[n].iter().copied())
+            .collect();
+        elements.sort_unstable();
+        elements.dedup();
+        let x = surface.position(p);
+        elements
+            .into_iter()
+            .filter_map(|t| element_critical_point(surface, t))
+            .min_by(|a, b| {
+                let da = (surface.position(a) - x).norm();
+                let db = (surface.position(b) - x).norm();
+                da.total_cmp(&db)
+            })
+    }
+
+    /// Append `p`, with the chord from the last point as its arc length.
+    fn push_to(&self, points: &mut Vec<SurfacePoint>, lengths: &mut Vec<f64>, p: SurfacePoint) {
+        let last = points[points.len() - 1];
+        let chord = (self.surface.position(&p) - self.surface.position(&last)).norm();
+        push(points, lengths, p, chord);
+    }
+
+    /// Whether the walk moved less than one step `h` over the last
+    /// [`HEADWAY_WINDOW`] points.
+    fn lost_headway(&self, points: &[SurfacePoint], h: f64) -> bool {
+        let n = points.len();
+        n > HEADWAY_WINDOW
+            && (self.surface.position(&points[n - 1])
+                - self.surface.position(&points[n - 1 - HEADWAY_WINDOW]))
+            .norm()
+                < h
     }
 
     /// Whether the last two steps turned back onto themselves.
