@@ -427,3 +427,46 @@ fn backtraces_into_an_unrecognised_critical_point_end_there() {
         );
     }
 }
+
+#[test]
+fn backtraces_from_both_sides_of_a_skewed_attachment_line_end_on_it() {
+    // V = U t + k d n with d = n.(x - x_l) the signed distance from a line
+    // through x_l along t, skewed 0.3 rad to the mesh: the flow diverges
+    // from the line at rate k on both sides and runs along it at U.
+    // Convergence number k L / U = 400 * 0.018 / 10 = 0.7 > 0.5.
+    let (u, k, angle) = (10.0, 400.0, 0.3f64);
+    let (t, n) = ([angle.cos(), angle.sin()], [-angle.sin(), angle.cos()]);
+    let x_l = [0.5, 0.0071];
+    let distance = move |p: [f64; 3]| n[0] * (p[0] - x_l[0]) + n[1] * (p[1] - x_l[1]);
+    let field = move |p: [f64; 3]| {
+        let d = distance(p);
+        [u * t[0] + k * d * n[0], u * t[1] + k * d * n[1], 0.0]
+    };
+    let plate = plate(40);
+    let flow = plate.surface_flow_with(field);
+    let settings = BoundaryLayerSettings {
+        transition: TransitionModel::Laminar,
+        ..Default::default()
+    };
+    let bl = solve_boundary_layer(&flow, &settings).expect("boundary layer");
+    println!("origins {:?}", bl.statistics.origin_counts);
+    assert!(bl.stagnation.is_none(), "no stagnation point on a line");
+    for side in [-1.0, 1.0] {
+        let nodes: Vec<usize> = (0..flow.nodes.len())
+            .filter(|&i| side * distance(flow.nodes[i]) > 0.0)
+            .collect();
+        let on_line = nodes
+            .iter()
+            .filter(|&&i| bl.origin[i] == StreamlineOrigin::AttachmentLine)
+            .count();
+        println!("side {side}: {on_line} of {} from the line", nodes.len());
+        // Exact line origins for every node whose backward walk reaches the
+        // line before the plate's upstream edges (those are open edges):
+        // at least 80 % on each side (measured 425 of 442 and 417 of 419).
+        assert!(on_line as f64 >= 0.8 * nodes.len() as f64, "side {side}");
+        assert!(nodes.iter().all(|&i| matches!(
+            bl.origin[i],
+            StreamlineOrigin::AttachmentLine | StreamlineOrigin::OpenEdge
+        )));
+    }
+}
