@@ -179,7 +179,7 @@ impl Tracer<'_> {
                     if moved <= STALL_FRACTION * h {
                         // No progress: at a critical point, or stuck in a
                         // corner of open edges.
-                        origin = self.stuck_origin(&mut points, &mut lengths, current);
+                        origin = self.stuck_origin(&current);
                         break;
                     }
                     push(&mut points, &mut lengths, next, length);
@@ -194,7 +194,7 @@ impl Tracer<'_> {
                         if step_scale < MIN_EDGE_STEP_SCALE {
                             // The upstream direction reverses across a sharp
                             // edge, or around a critical point.
-                            origin = self.stuck_origin(&mut points, &mut lengths, current);
+                            origin = self.stuck_origin(&current);
                             break;
                         }
                         continue;
@@ -205,12 +205,12 @@ impl Tracer<'_> {
                         break;
                     }
                     current = next;
-                    if steps % HEADWAY_WINDOW == 0 && self.lost_headway(&points, h) {
-                        if let Some(critical) = self.critical_point_around(&current) {
-                            self.push_to(&mut points, &mut lengths, critical);
-                            origin = StreamlineOrigin::CriticalPoint;
-                            break;
-                        }
+                    if steps % HEADWAY_WINDOW == 0
+                        && self.lost_headway(&points, h)
+                        && self.next_to_critical_point(&current)
+                    {
+                        origin = StreamlineOrigin::CriticalPoint;
+                        break;
                     }
                 }
             }
@@ -228,49 +228,28 @@ impl Tracer<'_> {
     }
 
     /// Origin of a walk that cannot go on from `current`: the critical point
-    /// of the interpolated flow next to it if there is one (appended as the
-    /// streamline's origin), else the open edge it is stuck at.
-    fn stuck_origin(
-        &self,
-        points: &mut Vec<SurfacePoint>,
-        lengths: &mut Vec<f64>,
-        current: SurfacePoint,
-    ) -> StreamlineOrigin {
-        match self.critical_point_around(&current) {
-            Some(critical) => {
-                self.push_to(points, lengths, critical);
-                StreamlineOrigin::CriticalPoint
-            }
-            None => StreamlineOrigin::OpenEdge,
+    /// of the interpolated flow if one lies next to it, else the open edge it
+    /// is stuck at. The streamline ends at `current`, not at the critical
+    /// point: there the speed vanishes and the Hamilton metric, which
+    /// integrates div(V)/V, overflows (1 231 non-finite nodes on the full
+    /// HORUS-2B model at alpha 5 deg, beta 2 deg).
+    fn stuck_origin(&self, current: &SurfacePoint) -> StreamlineOrigin {
+        if self.next_to_critical_point(current) {
+            StreamlineOrigin::CriticalPoint
+        } else {
+            StreamlineOrigin::OpenEdge
         }
     }
 
-    /// The critical point nearest to `p` inside an element that shares a
-    /// vertex with p's element.
-    fn critical_point_around(&self, p: &SurfacePoint) -> Option<SurfacePoint> {
+    /// Whether an element sharing a vertex with p's element holds a critical
+    /// point of the interpolated flow.
+    fn next_to_critical_point(&self, p: &SurfacePoint) -> bool {
         let surface = self.surface;
-        let mut elements: Vec<usize> = surface.triangles[p.triangle]
-            .iter()
-            .flat_map(|&n| surface.node_triangles[n].iter().copied())
-            .collect();
-        elements.sort_unstable();
-        elements.dedup();
-        let x = surface.position(p);
-        elements
-            .into_iter()
-            .filter_map(|t| element_critical_point(surface, t))
-            .min_by(|a, b| {
-                let da = (surface.position(a) - x).norm();
-                let db = (surface.position(b) - x).norm();
-                da.total_cmp(&db)
-            })
-    }
-
-    /// Append `p`, with the chord from the last point as its arc length.
-    fn push_to(&self, points: &mut Vec<SurfacePoint>, lengths: &mut Vec<f64>, p: SurfacePoint) {
-        let last = points[points.len() - 1];
-        let chord = (self.surface.position(&p) - self.surface.position(&last)).norm();
-        push(points, lengths, p, chord);
+        surface.triangles[p.triangle].iter().any(|&n| {
+            surface.node_triangles[n]
+                .iter()
+                .any(|&t| element_critical_point(surface, t).is_some())
+        })
     }
 
     /// Whether the walk moved less than one step `h` over the last
