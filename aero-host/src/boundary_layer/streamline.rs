@@ -10,7 +10,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::stagnation::{AttachmentElement, StagnationPoint};
+use super::stagnation::{element_critical_point, AttachmentElement, StagnationPoint};
 use super::surface_interpolation::{InterpolatedSurface, SurfacePoint, Vec3, Walk};
 
 /// Where a streamline through a wall node comes from (why its backtrace stopped).
@@ -106,6 +106,14 @@ const DOUBLE_BACK_FRACTION: f64 = 0.25;
 /// downstream on the coarse plate).
 const MIN_EDGE_STEP_SCALE: f64 = 1.0 / 64.0;
 
+/// Steps between checks that the walk still makes headway: a walk whose
+/// net displacement over this many steps is below one step shuffles in place
+/// (RK4 stage directions cancel around a critical point of the interpolated
+/// flow; at the full HORUS-2B nose the steps shrank to 3e-6 m against 1.4e-2 m
+/// nominal, and 1 764 walks ran to the step limit there). A healthy walk
+/// covers about this many steps.
+const HEADWAY_WINDOW: usize = 64;
+
 /// Bisection steps used to place the epsilon-curve crossing.
 const CROSSING_BISECTIONS: usize = 40;
 
@@ -169,8 +177,9 @@ impl Tracer<'_> {
                     let moved =
                         (self.surface.position(&next) - self.surface.position(&current)).norm();
                     if moved <= STALL_FRACTION * h {
-                        // No progress: stuck in a corner of open edges.
-                        origin = StreamlineOrigin::OpenEdge;
+                        // No progress: at a critical point, or stuck in a
+                        // corner of open edges.
+                        origin = self.stuck_origin(&current);
                         break;
                     }
                     push(&mut points, &mut lengths, next, length);
@@ -183,7 +192,9 @@ impl Tracer<'_> {
                         current = points[points.len() - 1];
                         step_scale *= 0.5;
                         if step_scale < MIN_EDGE_STEP_SCALE {
-                            origin = StreamlineOrigin::OpenEdge;
+                            // The upstream direction reverses across a sharp
+                            // edge, or around a critical point.
+                            origin = self.stuck_origin(&current);
                             break;
                         }
                         continue;
@@ -194,6 +205,13 @@ impl Tracer<'_> {
                         break;
                     }
                     current = next;
+                    if steps % HEADWAY_WINDOW == 0
+                        && self.lost_headway(&points, h)
+                        && self.next_to_critical_point(&current)
+                    {
+                        origin = StreamlineOrigin::CriticalPoint;
+                        break;
+                    }
                 }
             }
         }
@@ -207,6 +225,42 @@ impl Tracer<'_> {
             origin_offset,
             steps,
         }
+    }
+
+    /// Origin of a walk that cannot go on from `current`: the critical point
+    /// of the interpolated flow if one lies next to it, else the open edge it
+    /// is stuck at. The streamline ends at `current`, not at the critical
+    /// point: there the speed vanishes and the Hamilton metric, which
+    /// integrates div(V)/V, overflows (1 231 non-finite nodes on the full
+    /// HORUS-2B model at alpha 5 deg, beta 2 deg).
+    fn stuck_origin(&self, current: &SurfacePoint) -> StreamlineOrigin {
+        if self.next_to_critical_point(current) {
+            StreamlineOrigin::CriticalPoint
+        } else {
+            StreamlineOrigin::OpenEdge
+        }
+    }
+
+    /// Whether an element sharing a vertex with p's element holds a critical
+    /// point of the interpolated flow.
+    fn next_to_critical_point(&self, p: &SurfacePoint) -> bool {
+        let surface = self.surface;
+        surface.triangles[p.triangle].iter().any(|&n| {
+            surface.node_triangles[n]
+                .iter()
+                .any(|&t| element_critical_point(surface, t).is_some())
+        })
+    }
+
+    /// Whether the walk moved less than one step `h` over the last
+    /// [`HEADWAY_WINDOW`] points.
+    fn lost_headway(&self, points: &[SurfacePoint], h: f64) -> bool {
+        let n = points.len();
+        n > HEADWAY_WINDOW
+            && (self.surface.position(&points[n - 1])
+                - self.surface.position(&points[n - 1 - HEADWAY_WINDOW]))
+            .norm()
+                < h
     }
 
     /// Whether the last two steps turned back onto themselves.
