@@ -486,6 +486,23 @@ pub fn extrude_at(profile: &Profile2d, stations: &[f64], end: SpanEnd, part: &st
     mesh
 }
 
+/// The wall edges (node pairs, smaller id first, sorted) with both ends on
+/// the span station `y` (compared exactly: extrusions place a station's
+/// nodes at the station value itself), e.g. a wing's tip outline and cap.
+pub fn edges_on_station(mesh: &SurfaceMesh, y: f64) -> Vec<[u32; 2]> {
+    let on = |n: u32| mesh.nodes[n as usize][1] == y;
+    let mut edges = std::collections::BTreeSet::new();
+    for t in &mesh.triangles {
+        for k in 0..3 {
+            let (a, b) = (t[k], t[(k + 1) % 3]);
+            if a != b && on(a) && on(b) {
+                edges.insert([a.min(b), a.max(b)]);
+            }
+        }
+    }
+    edges.into_iter().collect()
+}
+
 /// The loop `lp` flattened onto z = 0 at span station `y`: each lower
 /// station shares the node of the upper station at the same x, so the upper
 /// and lower panels of the last bay meet in a closed knife edge.

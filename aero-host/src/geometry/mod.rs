@@ -135,6 +135,14 @@ pub enum BodySpec {
         /// Tip shape (default flat); serialized only when not flat.
         #[serde(default, skip_serializing_if = "bodies::TipShape::is_flat")]
         tip: bodies::TipShape,
+        /// Volume cell size at the tip edges at the coarse level, m (divided
+        /// by the level's wall resolution factor, 2 at medium and 3 at fine);
+        /// the cells grow away from the edges at the level's growth rate.
+        /// Default none: the volume follows the wall panels, whose chordwise
+        /// spacing leaves the cross-flow round the tip under-resolved.
+        /// Serialized only when given.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        tip_edge_size: Option<f64>,
     },
     /// 2-D symmetric wedge: a slab between symmetry planes y = 0 and y = width.
     Wedge {
@@ -347,6 +355,27 @@ fn body_reference(body: &BodySpec) -> ReferenceQuantities {
     }
 }
 
+/// Smallest `tip_edge_size` as a fraction of the chord: below it the
+/// refined region alone would need millions of cells per metre of edge.
+const MIN_TIP_EDGE_SIZE_CHORDS: f64 = 1e-3;
+
+/// A flat plate's `tip_edge_size`: finite, at least
+/// [`MIN_TIP_EDGE_SIZE_CHORDS`] chords and at most one chord (a coarser
+/// size would refine nothing).
+fn tip_edge_size_checked(size: f64, chord: f64) -> Result<f64, GeometryError> {
+    let smallest = MIN_TIP_EDGE_SIZE_CHORDS * chord;
+    if size.is_finite() && size >= smallest && size <= chord {
+        Ok(size)
+    } else {
+        Err(GeometryError::Invalid {
+            field: "tip_edge_size".into(),
+            reason: format!(
+                "{size} m must lie between {smallest} m ({MIN_TIP_EDGE_SIZE_CHORDS} chord) and the chord {chord} m"
+            ),
+        })
+    }
+}
+
 /// Surface resolution of the body generators: 1 = coarse, 2 = medium, 3 = fine.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Resolution(pub f64);
@@ -529,6 +558,7 @@ fn build_surface_unchecked(
                 thickness,
                 span_spacing,
                 tip,
+                tip_edge_size,
             } => {
                 let profile = bodies::Profile2d::flat_plate(
                     positive("chord", chord)?,
@@ -536,9 +566,17 @@ fn build_surface_unchecked(
                     0.05,
                     cells(16.0),
                 );
-                let stations = span_spacing.stations(positive("span", span)? / 2.0, cells(6.0));
-                let half =
+                let semispan = positive("span", span)? / 2.0;
+                let stations = span_spacing.stations(semispan, cells(6.0));
+                let mut half =
                     bodies::extrude_at(&profile, &stations, bodies::SpanEnd::Tip(tip), "plate");
+                if let Some(size) = tip_edge_size {
+                    let size = tip_edge_size_checked(size, chord)?;
+                    half.edge_refinements.push(surface::EdgeRefinement {
+                        edges: bodies::edges_on_station(&half, semispan),
+                        size: size / r,
+                    });
+                }
                 Ok(plain(match sym {
                     Symmetry::Half => half,
                     Symmetry::Full => half.mirrored_about_y0(str::to_owned),

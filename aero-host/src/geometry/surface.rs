@@ -20,6 +20,23 @@ pub struct SurfaceMesh {
     pub part_names: Vec<String>,
     /// Planes `y = value` on which the surface is deliberately open.
     pub symmetry_planes_y: Vec<f64>,
+    /// Wall edges around which the volume mesh is made finer than the wall
+    /// panels alone would make it (e.g. a wing's tip edges, where the
+    /// cross-flow turns round the edge). Left out of the serialized form
+    /// when empty.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub edge_refinements: Vec<EdgeRefinement>,
+}
+
+/// A volume cell size along a set of wall edges: the size is `size` at the
+/// edges and grows linearly with the distance from them (at the mesh level's
+/// growth rate) until it meets the size the mesh would have without it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct EdgeRefinement {
+    /// Wall edges as node pairs (each an edge of some triangle).
+    pub edges: Vec<[u32; 2]>,
+    /// Cell size at the edges, m.
+    pub size: f64,
 }
 
 impl SurfaceMesh {
@@ -140,6 +157,20 @@ impl SurfaceMesh {
             let m = tri.map(|n| mirror_of[n as usize]);
             full.push_triangle([m[0], m[2], m[1]], part);
         }
+        full.edge_refinements = self
+            .edge_refinements
+            .iter()
+            .map(|r| EdgeRefinement {
+                edges: r
+                    .edges
+                    .iter()
+                    .flat_map(|&e| [e, e.map(|n| mirror_of[n as usize])])
+                    .collect::<std::collections::BTreeSet<_>>()
+                    .into_iter()
+                    .collect(),
+                size: r.size,
+            })
+            .collect();
         full
     }
 }

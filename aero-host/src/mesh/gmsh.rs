@@ -477,12 +477,91 @@ pub fn write_geo(surface: &SurfaceMesh, sizing: &VolumeSizing) -> Result<String,
     );
     let _ = writeln!(w, "Field[2] = Threshold;\nField[2].InField = 1;\nField[2].SizeMin = {:.6e};\nField[2].SizeMax = {:.6e};", mean_wall, far_size);
     let dist_max = ((far_size - mean_wall) / sizing.growth.max(1e-3)).max(0.5 * length);
+    let _ = writeln!(w, "Field[2].DistMin = 0;\nField[2].DistMax = {:.6e};", dist_max);
+    let background = write_edge_refinements(w, surface, &edges, far_size, sizing.growth)?;
+    let _ = writeln!(w, "Background Field = {background};");
+    Ok(geo)
+}
+
+/// Field id of the wall-distance threshold field in [`write_geo`].
+const WALL_SIZE_FIELD: usize = 2;
+
+/// Writes a `Distance` + `Threshold` field pair per edge refinement of
+/// `surface` (size `size` at the edges, growing at `growth` per metre up to
+/// `far_size`) and a `Min` field over them and the wall field; returns the
+/// id of the field that sizes the volume ([`WALL_SIZE_FIELD`] when there is
+/// no refinement, so that such meshes keep their gmsh input to the byte).
+fn write_edge_refinements(
+    w: &mut String,
+    surface: &SurfaceMesh,
+    edges: &HashMap<(u32, u32), usize>,
+    far_size: f64,
+    growth: f64,
+) -> Result<usize, GmshError> {
+    let mut fields = vec![WALL_SIZE_FIELD];
+    for (k, refinement) in surface.edge_refinements.iter().enumerate() {
+        let curves = refinement_curves(refinement, edges)?;
+        let size = refinement.size;
+        if !(size.is_finite() && size > 0.0) {
+            return Err(GmshError::Surface(format!(
+                "edge refinement {k}: size {size} m is not a positive number"
+            )));
+        }
+        let distance = WALL_SIZE_FIELD + 1 + 2 * k;
+        let threshold = distance + 1;
+        let list: Vec<String> = curves.iter().map(usize::to_string).collect();
+        let _ = writeln!(
+            w,
+            "Field[{distance}] = Distance;\nField[{distance}].CurvesList = {{{}}};",
+            list.join(", ")
+        );
+        let dist_max = ((far_size - size) / growth.max(1e-3)).max(size);
+        let _ = writeln!(
+            w,
+            "Field[{threshold}] = Threshold;\nField[{threshold}].InField = {distance};\n\
+             Field[{threshold}].SizeMin = {size:.6e};\nField[{threshold}].SizeMax = {far_size:.6e};\n\
+             Field[{threshold}].DistMin = 0;\nField[{threshold}].DistMax = {dist_max:.6e};"
+        );
+        fields.push(threshold);
+    }
+    if fields.len() == 1 {
+        return Ok(WALL_SIZE_FIELD);
+    }
+    let min = WALL_SIZE_FIELD + 1 + 2 * surface.edge_refinements.len();
+    let list: Vec<String> = fields.iter().map(usize::to_string).collect();
     let _ = writeln!(
         w,
-        "Field[2].DistMin = 0;\nField[2].DistMax = {:.6e};\nBackground Field = 2;",
-        dist_max
+        "Field[{min}] = Min;\nField[{min}].FieldsList = {{{}}};",
+        list.join(", ")
     );
-    Ok(geo)
+    Ok(min)
+}
+
+/// The gmsh curve ids (sorted, without repeats) of a refinement's edges;
+/// an edge that is not a wall edge is an error.
+fn refinement_curves(
+    refinement: &crate::geometry::surface::EdgeRefinement,
+    edges: &HashMap<(u32, u32), usize>,
+) -> Result<Vec<usize>, GmshError> {
+    let mut curves = refinement
+        .edges
+        .iter()
+        .map(|&[a, b]| {
+            edges.get(&(a.min(b), a.max(b))).copied().ok_or_else(|| {
+                GmshError::Surface(format!(
+                    "edge refinement names nodes {a}-{b}, which are not joined by a wall edge"
+                ))
+            })
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    curves.sort_unstable();
+    curves.dedup();
+    if curves.is_empty() {
+        return Err(GmshError::Surface(
+            "edge refinement has no edges".to_string(),
+        ));
+    }
+    Ok(curves)
 }
 
 /// Patch name of an outer face kind.
