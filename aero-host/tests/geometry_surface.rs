@@ -120,6 +120,7 @@ fn verification_bodies_are_watertight_half_and_full() {
             thickness: 0.02,
             span_spacing: Default::default(),
             tip: Default::default(),
+            tip_edge_size: None,
         },
         BodySpec::Wedge {
             half_angle_deg: 10.0,
@@ -395,6 +396,7 @@ fn plate(span_spacing: bodies::SpanSpacing, tip: bodies::TipShape) -> BodySpec {
         thickness: 0.01,
         span_spacing,
         tip,
+        tip_edge_size: None,
     }
 }
 
@@ -449,6 +451,104 @@ fn flat_plate_default_options_stay_out_of_the_serialized_body() {
     );
     let set = serde_json::to_string(&plate(SpanSpacing::TipCosine, TipShape::Sharp)).unwrap();
     assert!(set.contains(r#""span_spacing":"tip_cosine""#) && set.contains(r#""tip":"sharp""#));
+    // Without tip_edge_size the surface carries no refinement either, so
+    // the gmsh input of existing plate cases is unchanged.
+    let s = body(plate(SpanSpacing::TipCosine, TipShape::Flat), Symmetry::Full, 1.0);
+    assert!(s.edge_refinements.is_empty());
+}
+
+fn refined_plate(tip: bodies::TipShape, size: f64) -> BodySpec {
+    BodySpec::FlatPlate {
+        chord: 1.0,
+        span: 2.0,
+        thickness: 0.01,
+        span_spacing: bodies::SpanSpacing::TipCosine,
+        tip,
+        tip_edge_size: Some(size),
+    }
+}
+
+#[test]
+fn flat_plate_tip_edge_size_marks_the_tip_outline_at_every_level() {
+    use bodies::TipShape;
+    // Coarse plate: 16 chordwise cells plus the two bevel stations, so 19
+    // stations per surface line. Flat tip: the closed outline (upper and
+    // lower lines, 2 x 18 edges) plus the cap's rungs and diagonals, all on
+    // y = +-s; sharp tip: the knife edge alone (18 edges).
+    for (tip, per_tip) in [(TipShape::Flat, None), (TipShape::Sharp, Some(18))] {
+        for (symmetry, tips) in [(Symmetry::Half, 1), (Symmetry::Full, 2)] {
+            for (r, level) in [(1.0, "coarse"), (2.0, "medium"), (3.0, "fine")] {
+                let name = format!("{tip:?} {symmetry:?} {level}");
+                let s = body(refined_plate(tip, 0.01), symmetry, r);
+                assert_clean(&name, &s);
+                assert_eq!(s.edge_refinements.len(), 1, "{name}");
+                let refinement = &s.edge_refinements[0];
+                // The size is the coarse size over the level's resolution factor.
+                assert!((refinement.size - 0.01 / r).abs() < 1e-15, "{name}");
+                for &[a, b] in &refinement.edges {
+                    let (pa, pb) = (s.nodes[a as usize], s.nodes[b as usize]);
+                    assert!(pa[1].abs() == 1.0 && pb[1] == pa[1], "{name}: {pa:?} {pb:?}");
+                    let joined = s.triangles.iter().any(|t| t.contains(&a) && t.contains(&b));
+                    assert!(joined, "{name}: {a}-{b} is not a wall edge");
+                }
+                let n = refinement.edges.len();
+                if r == 1.0 {
+                    match per_tip {
+                        Some(k) => assert_eq!(n, k * tips, "{name}"),
+                        None => assert!(n >= 2 * 18 * tips, "{name}: {n}"),
+                    }
+                }
+                // Both tips of a full model, equally.
+                let right = refinement
+                    .edges
+                    .iter()
+                    .filter(|e| s.nodes[e[0] as usize][1] > 0.0)
+                    .count();
+                assert_eq!(right * tips, n, "{name}");
+            }
+        }
+    }
+    // The option does not move a single wall node: the refinement is a
+    // volume-mesh matter.
+    let plain = body(plate(bodies::SpanSpacing::TipCosine, TipShape::Flat), Symmetry::Full, 1.0);
+    let refined = body(refined_plate(TipShape::Flat, 0.01), Symmetry::Full, 1.0);
+    assert_eq!(plain.nodes, refined.nodes);
+    assert_eq!(plain.triangles, refined.triangles);
+}
+
+#[test]
+fn flat_plate_bad_tip_edge_size_names_the_key_and_the_range() {
+    let base = "body = \"flat_plate\"\nchord = 2.0\nspan = 2.0\nthickness = 0.01\n";
+    for value in ["0.0", "-0.01", "2.5", "0.0001", "nan", "inf"] {
+        let err = GeometrySpec::from_toml(
+            &format!("{base}tip_edge_size = {value}\n"),
+            std::path::Path::new("w.toml"),
+            Symmetry::Full,
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(
+            err.contains("w.toml") && err.contains("tip_edge_size") && err.contains("0.002 m"),
+            "{value}: {err}"
+        );
+    }
+    let err = GeometrySpec::from_toml(
+        &format!("{base}tip_edge_size = \"fine\"\n"),
+        std::path::Path::new("w.toml"),
+        Symmetry::Full,
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(err.contains("tip_edge_size"), "{err}");
+    // The smallest and the largest allowed sizes are accepted.
+    for value in ["0.002", "2.0"] {
+        GeometrySpec::from_toml(
+            &format!("{base}tip_edge_size = {value}\n"),
+            std::path::Path::new("w.toml"),
+            Symmetry::Full,
+        )
+        .unwrap();
+    }
 }
 
 #[test]

@@ -271,9 +271,10 @@ impl GeometrySpec {
     }
 }
 
-/// The choice keys of a body file, each read on its own first: an error
-/// from the whole (internally tagged) body names neither the key nor its
-/// line, so a bad `tip = 3` would read "invalid type: integer `3`".
+/// The choice keys of a body file (and the flat plate's `tip_edge_size`),
+/// each read on its own first: an error from the whole (internally tagged)
+/// body names neither the key nor its line, so a bad `tip = 3` would read
+/// "invalid type: integer `3`".
 fn check_body_choices(table: &toml::Table) -> Result<(), String> {
     fn choice<T: serde::de::DeserializeOwned>(
         table: &toml::Table,
@@ -290,7 +291,13 @@ fn check_body_choices(table: &toml::Table) -> Result<(), String> {
         }
     }
     choice::<bodies::SpanSpacing>(table, "span_spacing")?;
-    choice::<bodies::TipShape>(table, "tip")
+    choice::<bodies::TipShape>(table, "tip")?;
+    match table.get("tip_edge_size") {
+        Some(v) if !(v.is_float() || v.is_integer()) => {
+            Err(format!("tip_edge_size = {v}: expected a length in metres"))
+        }
+        _ => Ok(()),
+    }
 }
 
 fn body_reference(body: &BodySpec) -> ReferenceQuantities {

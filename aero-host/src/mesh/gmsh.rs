@@ -930,3 +930,83 @@ pub(crate) fn orient_boundary_faces(mesh: &mut VolumeMesh, faces: Vec<([u32; 3],
         mesh.boundary_faces.push(BoundaryFace { nodes: f, patch });
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::bodies::{SpanSpacing, Symmetry, TipShape};
+    use crate::geometry::{build_surface, BodySpec, GeometryKind, GeometrySpec, Resolution};
+
+    fn plate(tip_edge_size: Option<f64>) -> SurfaceMesh {
+        let spec = GeometrySpec {
+            kind: GeometryKind::Body(BodySpec::FlatPlate {
+                chord: 1.0,
+                span: 2.0,
+                thickness: 0.01,
+                span_spacing: SpanSpacing::TipCosine,
+                tip: TipShape::Flat,
+                tip_edge_size,
+            }),
+            symmetry: Symmetry::Full,
+        };
+        build_surface(&spec, Resolution(1.0)).unwrap().surface
+    }
+
+    fn sizing() -> VolumeSizing {
+        VolumeSizing {
+            domain: Domain::Supersonic { mach: 2.0 },
+            far_size_fraction: 0.15,
+            growth: 0.3,
+        }
+    }
+
+    #[test]
+    fn a_surface_without_refinements_is_sized_by_the_wall_field_alone() {
+        let geo = write_geo(&plate(None), &sizing()).unwrap();
+        assert!(geo.ends_with("Background Field = 2;\n"), "{}", &geo[geo.len() - 200..]);
+        assert!(!geo.contains("Field[3]"));
+    }
+
+    #[test]
+    fn an_edge_refinement_adds_its_fields_and_changes_nothing_else() {
+        let plain = write_geo(&plate(None), &sizing()).unwrap();
+        let surface = plate(Some(0.01));
+        let refined = write_geo(&surface, &sizing()).unwrap();
+        // Same wall, box and wall field: the refined input is the plain one
+        // with the background line replaced by the new fields.
+        let head = plain.strip_suffix("Background Field = 2;\n").unwrap();
+        let tail = refined.strip_prefix(head).unwrap();
+        let curves = surface.edge_refinements[0].edges.len();
+        let distance = tail.lines().nth(1).unwrap();
+        assert!(distance.starts_with("Field[3].CurvesList = {"), "{tail}");
+        assert_eq!(distance.matches(',').count() + 1, curves, "{distance}");
+        // Size 0.01 at the edges, growing at 0.3 per metre to the far-field
+        // size 0.15 x 2 (the span is the body length): DistMax = (0.3 -
+        // 0.01) / 0.3.
+        for line in [
+            "Field[4] = Threshold;",
+            "Field[4].InField = 3;",
+            "Field[4].SizeMin = 1.000000e-2;",
+            "Field[4].SizeMax = 3.000000e-1;",
+            "Field[4].DistMin = 0;",
+            "Field[4].DistMax = 9.666667e-1;",
+            "Field[5] = Min;",
+            "Field[5].FieldsList = {2, 4};",
+        ] {
+            assert!(tail.lines().any(|l| l == line), "{line} missing in\n{tail}");
+        }
+        assert!(tail.ends_with("Background Field = 5;\n"), "{tail}");
+    }
+
+    #[test]
+    fn a_refinement_off_the_wall_edges_is_refused_with_its_nodes() {
+        let mut surface = plate(Some(0.01));
+        let far = surface.nodes.len() as u32 - 1;
+        surface.edge_refinements[0].edges.push([0, far]);
+        let err = write_geo(&surface, &sizing()).unwrap_err().to_string();
+        assert!(err.contains(&format!("nodes 0-{far}")), "{err}");
+        surface.edge_refinements[0].edges.clear();
+        let err = write_geo(&surface, &sizing()).unwrap_err().to_string();
+        assert!(err.contains("no edges"), "{err}");
+    }
+}
