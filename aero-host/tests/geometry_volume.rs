@@ -292,3 +292,72 @@ fn wedge_slab_between_two_symmetry_planes_meshes_with_exact_volume() {
         .count();
     assert!(symmetry_faces > 0);
 }
+
+/// Median edge length of the tetrahedra whose centroid lies within `radius`
+/// of the right tip edge (y = 1, z = 0) between 10 % and 90 % of the chord.
+fn median_edge_near_the_tip(mesh: &VolumeMesh, radius: f64) -> (f64, usize) {
+    let mut edges = Vec::new();
+    for t in &mesh.tetrahedra {
+        let p = t.map(|n| mesh.nodes[n as usize]);
+        let c: Vec<f64> = (0..3).map(|k| p.iter().map(|q| q[k]).sum::<f64>() / 4.0).collect();
+        if !(0.1..=0.9).contains(&c[0]) || (c[1] - 1.0).hypot(c[2]) > radius {
+            continue;
+        }
+        for a in 0..4 {
+            for b in a + 1..4 {
+                edges.push(aero_host::geometry::surface::dist(p[a], p[b]));
+            }
+        }
+    }
+    edges.sort_by(f64::total_cmp);
+    (edges.get(edges.len() / 2).copied().unwrap_or(f64::NAN), edges.len())
+}
+
+#[test]
+fn flat_plate_tip_edge_size_refines_the_volume_round_the_tip() {
+    if !gmsh_or_skip("flat_plate_tip_edge_size_refines_the_volume_round_the_tip") {
+        return;
+    }
+    let plate = |tip_edge_size| GeometrySpec {
+        kind: GeometryKind::Body(BodySpec::FlatPlate {
+            chord: 1.0,
+            span: 2.0,
+            thickness: 0.01,
+            span_spacing: aero_host::geometry::bodies::SpanSpacing::TipCosine,
+            tip: Default::default(),
+            tip_edge_size,
+        }),
+        symmetry: Symmetry::Full,
+    };
+    let mesh = |spec: &GeometrySpec| {
+        let m = generate_volume_mesh_in(
+            spec,
+            &Deflections::none(),
+            MeshLevel::Coarse,
+            Domain::Supersonic { mach: 2.0 },
+        )
+        .unwrap();
+        assert!(!check_volume(&m).fatal());
+        m
+    };
+    let (plain, refined) = (mesh(&plate(None)), mesh(&plate(Some(0.01))));
+    // Reference: the size field asked for, 0.01 m at the edge growing at the
+    // coarse rate 0.3 per metre, so at most 0.01 + 0.3 x 0.03 = 0.019 m
+    // within 3 cm of the edge. Tolerance: a factor 2, because the wall
+    // triangles stay as they are (1/16 m chordwise) and the tetrahedra on
+    // them keep those edges (measured 0.027 m). Without the field the cells
+    // there follow the wall spacing (measured 0.080 m).
+    let radius = 0.03;
+    let (h_plain, n_plain) = median_edge_near_the_tip(&plain, radius);
+    let (h_refined, n_refined) = median_edge_near_the_tip(&refined, radius);
+    println!(
+        "median edge within {radius} m of the tip edge: {h_plain:.4} m ({n_plain} edges) \
+         without, {h_refined:.4} m ({n_refined} edges) with tip_edge_size = 0.01; nodes {} -> {}",
+        plain.nodes.len(),
+        refined.nodes.len()
+    );
+    assert!(h_refined < 2.0 * 0.019, "{h_refined}");
+    assert!(h_plain > 2.0 * 0.019, "{h_plain}");
+    // The wall itself is untouched: same wall area to round-off.
+    assert!((wall_area(&plain) - wall_area(&refined)).abs() < 1e-9 * wall_area(&plain));
+}
