@@ -1,7 +1,8 @@
 //! The thin rectangular wing of supersonic linear theory through the binary
 //! (issue #22): the built-in `flat_plate` body (chord 1 m, span 2 m, aspect
-//! ratio A = 2, 1 % thick, 5 % bevels, `span_spacing = "tip_cosine"`, full
-//! model, coarse gmsh mesh) at Mach 2, pressure loads only.
+//! ratio A = 2, 1 % thick, 5 % bevels, `span_spacing = "tip_cosine"`,
+//! `tip_edge_size = 0.005` (volume cells of 5 mm round the tip edges), full
+//! model, coarse gmsh mesh, 18.2 k nodes) at Mach 2, pressure loads only.
 //!
 //! Reference: Evvard's tip-region rule (NACA TN 1382) for a rectangular wing
 //! with beta A >= 1, integrated in closed form:
@@ -13,11 +14,11 @@
 //!   (checked independently by a finite-difference solution of the linear
 //!   problem, docs/damping.md).
 //!
-//! Target of the issue: 10 %. The lift slope meets it (measured +7.8 %,
-//! 2.1307 against 1.9761); the roll damping does not yet (measured -0.2914
-//! against -0.2354, +23.8 %: the Euler solution misses most of the tip relief,
-//! docs/damping.md), so that test is ignored with its measured gap rather
-//! than passed with a wider tolerance.
+//! Target of the issue: 10 %, for both. Measured on this mesh: C_L_alpha
+//! 2.0336 against 1.9761 (+2.9 %), C_l_p -0.2535 against -0.2354 (+7.7 %).
+//! Without `tip_edge_size` (the volume cells at the tip following the 1/16 c
+//! chordwise wall spacing) the same plate gave +7.8 % and +23.8 %: the tip
+//! relief was under-resolved (docs/damping.md).
 //! Needs gmsh; skipped only with STAB_ALLOW_MISSING_GMSH=1.
 
 mod euler_common;
@@ -41,7 +42,7 @@ fn write_case(name: &str, alpha_deg: f64) -> PathBuf {
     std::fs::write(
         dir.join("wing.toml"),
         "body = \"flat_plate\"\nchord = 1.0\nspan = 2.0\nthickness = 0.01\n\
-         span_spacing = \"tip_cosine\"\n",
+         span_spacing = \"tip_cosine\"\ntip_edge_size = 0.005\n",
     )
     .unwrap();
     let case = dir.join("case.toml");
@@ -121,9 +122,6 @@ fn lift_slope_of_the_rectangular_wing_meets_the_tip_rule() {
 }
 
 #[test]
-#[ignore = "open (issue #22): measured C_l_p -0.2914 against -0.2354 (+23.8 %) on this \
-            coarse mesh, +15.0 % at medium, +13.4 % fine; the Euler tip relief is under-resolved \
-            (docs/damping.md)"]
 fn roll_damping_of_the_rectangular_wing_meets_linear_theory() {
     if gmsh_missing() {
         return;
