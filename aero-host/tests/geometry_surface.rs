@@ -453,7 +453,11 @@ fn flat_plate_default_options_stay_out_of_the_serialized_body() {
     assert!(set.contains(r#""span_spacing":"tip_cosine""#) && set.contains(r#""tip":"sharp""#));
     // Without tip_edge_size the surface carries no refinement either, so
     // the gmsh input of existing plate cases is unchanged.
-    let s = body(plate(SpanSpacing::TipCosine, TipShape::Flat), Symmetry::Full, 1.0);
+    let s = body(
+        plate(SpanSpacing::TipCosine, TipShape::Flat),
+        Symmetry::Full,
+        1.0,
+    );
     assert!(s.edge_refinements.is_empty());
 }
 
@@ -487,7 +491,10 @@ fn flat_plate_tip_edge_size_marks_the_tip_outline_at_every_level() {
                 assert!((refinement.size - 0.01 / r).abs() < 1e-15, "{name}");
                 for &[a, b] in &refinement.edges {
                     let (pa, pb) = (s.nodes[a as usize], s.nodes[b as usize]);
-                    assert!(pa[1].abs() == 1.0 && pb[1] == pa[1], "{name}: {pa:?} {pb:?}");
+                    assert!(
+                        pa[1].abs() == 1.0 && pb[1] == pa[1],
+                        "{name}: {pa:?} {pb:?}"
+                    );
                     let joined = s.triangles.iter().any(|t| t.contains(&a) && t.contains(&b));
                     assert!(joined, "{name}: {a}-{b} is not a wall edge");
                 }
@@ -510,7 +517,11 @@ fn flat_plate_tip_edge_size_marks_the_tip_outline_at_every_level() {
     }
     // The option does not move a single wall node: the refinement is a
     // volume-mesh matter.
-    let plain = body(plate(bodies::SpanSpacing::TipCosine, TipShape::Flat), Symmetry::Full, 1.0);
+    let plain = body(
+        plate(bodies::SpanSpacing::TipCosine, TipShape::Flat),
+        Symmetry::Full,
+        1.0,
+    );
     let refined = body(refined_plate(TipShape::Flat, 0.01), Symmetry::Full, 1.0);
     assert_eq!(plain.nodes, refined.nodes);
     assert_eq!(plain.triangles, refined.triangles);

@@ -299,7 +299,9 @@ fn median_edge_near_the_tip(mesh: &VolumeMesh, radius: f64) -> (f64, usize) {
     let mut edges = Vec::new();
     for t in &mesh.tetrahedra {
         let p = t.map(|n| mesh.nodes[n as usize]);
-        let c: Vec<f64> = (0..3).map(|k| p.iter().map(|q| q[k]).sum::<f64>() / 4.0).collect();
+        let c: Vec<f64> = (0..3)
+            .map(|k| p.iter().map(|q| q[k]).sum::<f64>() / 4.0)
+            .collect();
         if !(0.1..=0.9).contains(&c[0]) || (c[1] - 1.0).hypot(c[2]) > radius {
             continue;
         }
@@ -310,7 +312,10 @@ fn median_edge_near_the_tip(mesh: &VolumeMesh, radius: f64) -> (f64, usize) {
         }
     }
     edges.sort_by(f64::total_cmp);
-    (edges.get(edges.len() / 2).copied().unwrap_or(f64::NAN), edges.len())
+    (
+        edges.get(edges.len() / 2).copied().unwrap_or(f64::NAN),
+        edges.len(),
+    )
 }
 
 #[test]

@@ -477,7 +477,11 @@ pub fn write_geo(surface: &SurfaceMesh, sizing: &VolumeSizing) -> Result<String,
     );
     let _ = writeln!(w, "Field[2] = Threshold;\nField[2].InField = 1;\nField[2].SizeMin = {:.6e};\nField[2].SizeMax = {:.6e};", mean_wall, far_size);
     let dist_max = ((far_size - mean_wall) / sizing.growth.max(1e-3)).max(0.5 * length);
-    let _ = writeln!(w, "Field[2].DistMin = 0;\nField[2].DistMax = {:.6e};", dist_max);
+    let _ = writeln!(
+        w,
+        "Field[2].DistMin = 0;\nField[2].DistMax = {:.6e};",
+        dist_max
+    );
     let background = write_edge_refinements(w, surface, &edges, far_size, sizing.growth)?;
     let _ = writeln!(w, "Background Field = {background};");
     Ok(geo)
@@ -963,7 +967,11 @@ mod tests {
     #[test]
     fn a_surface_without_refinements_is_sized_by_the_wall_field_alone() {
         let geo = write_geo(&plate(None), &sizing()).unwrap();
-        assert!(geo.ends_with("Background Field = 2;\n"), "{}", &geo[geo.len() - 200..]);
+        assert!(
+            geo.ends_with("Background Field = 2;\n"),
+            "{}",
+            &geo[geo.len() - 200..]
+        );
         assert!(!geo.contains("Field[3]"));
     }
 
