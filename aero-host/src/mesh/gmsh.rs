@@ -479,10 +479,93 @@ pub fn write_geo(surface: &SurfaceMesh, sizing: &VolumeSizing) -> Result<String,
     let dist_max = ((far_size - mean_wall) / sizing.growth.max(1e-3)).max(0.5 * length);
     let _ = writeln!(
         w,
-        "Field[2].DistMin = 0;\nField[2].DistMax = {:.6e};\nBackground Field = 2;",
+        "Field[2].DistMin = 0;\nField[2].DistMax = {:.6e};",
         dist_max
     );
+    let background = write_edge_refinements(w, surface, &edges, far_size, sizing.growth)?;
+    let _ = writeln!(w, "Background Field = {background};");
     Ok(geo)
+}
+
+/// Field id of the wall-distance threshold field in [`write_geo`].
+const WALL_SIZE_FIELD: usize = 2;
+
+/// Writes a `Distance` + `Threshold` field pair per edge refinement of
+/// `surface` (size `size` at the edges, growing at `growth` per metre up to
+/// `far_size`) and a `Min` field over them and the wall field; returns the
+/// id of the field that sizes the volume ([`WALL_SIZE_FIELD`] when there is
+/// no refinement, so that such meshes keep their gmsh input to the byte).
+fn write_edge_refinements(
+    w: &mut String,
+    surface: &SurfaceMesh,
+    edges: &HashMap<(u32, u32), usize>,
+    far_size: f64,
+    growth: f64,
+) -> Result<usize, GmshError> {
+    let mut fields = vec![WALL_SIZE_FIELD];
+    for (k, refinement) in surface.edge_refinements.iter().enumerate() {
+        let curves = refinement_curves(refinement, edges)?;
+        let size = refinement.size;
+        if !(size.is_finite() && size > 0.0) {
+            return Err(GmshError::Surface(format!(
+                "edge refinement {k}: size {size} m is not a positive number"
+            )));
+        }
+        let distance = WALL_SIZE_FIELD + 1 + 2 * k;
+        let threshold = distance + 1;
+        let list: Vec<String> = curves.iter().map(usize::to_string).collect();
+        let _ = writeln!(
+            w,
+            "Field[{distance}] = Distance;\nField[{distance}].CurvesList = {{{}}};",
+            list.join(", ")
+        );
+        let dist_max = ((far_size - size) / growth.max(1e-3)).max(size);
+        let _ = writeln!(
+            w,
+            "Field[{threshold}] = Threshold;\nField[{threshold}].InField = {distance};\n\
+             Field[{threshold}].SizeMin = {size:.6e};\nField[{threshold}].SizeMax = {far_size:.6e};\n\
+             Field[{threshold}].DistMin = 0;\nField[{threshold}].DistMax = {dist_max:.6e};"
+        );
+        fields.push(threshold);
+    }
+    if fields.len() == 1 {
+        return Ok(WALL_SIZE_FIELD);
+    }
+    let min = WALL_SIZE_FIELD + 1 + 2 * surface.edge_refinements.len();
+    let list: Vec<String> = fields.iter().map(usize::to_string).collect();
+    let _ = writeln!(
+        w,
+        "Field[{min}] = Min;\nField[{min}].FieldsList = {{{}}};",
+        list.join(", ")
+    );
+    Ok(min)
+}
+
+/// The gmsh curve ids (sorted, without repeats) of a refinement's edges;
+/// an edge that is not a wall edge is an error.
+fn refinement_curves(
+    refinement: &crate::geometry::surface::EdgeRefinement,
+    edges: &HashMap<(u32, u32), usize>,
+) -> Result<Vec<usize>, GmshError> {
+    let mut curves = refinement
+        .edges
+        .iter()
+        .map(|&[a, b]| {
+            edges.get(&(a.min(b), a.max(b))).copied().ok_or_else(|| {
+                GmshError::Surface(format!(
+                    "edge refinement names nodes {a}-{b}, which are not joined by a wall edge"
+                ))
+            })
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    curves.sort_unstable();
+    curves.dedup();
+    if curves.is_empty() {
+        return Err(GmshError::Surface(
+            "edge refinement has no edges".to_string(),
+        ));
+    }
+    Ok(curves)
 }
 
 /// Patch name of an outer face kind.
@@ -849,5 +932,89 @@ pub(crate) fn orient_boundary_faces(mesh: &mut VolumeMesh, faces: Vec<([u32; 3],
             }
         }
         mesh.boundary_faces.push(BoundaryFace { nodes: f, patch });
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::bodies::{SpanSpacing, Symmetry, TipShape};
+    use crate::geometry::{build_surface, BodySpec, GeometryKind, GeometrySpec, Resolution};
+
+    fn plate(tip_edge_size: Option<f64>) -> SurfaceMesh {
+        let spec = GeometrySpec {
+            kind: GeometryKind::Body(BodySpec::FlatPlate {
+                chord: 1.0,
+                span: 2.0,
+                thickness: 0.01,
+                span_spacing: SpanSpacing::TipCosine,
+                tip: TipShape::Flat,
+                tip_edge_size,
+            }),
+            symmetry: Symmetry::Full,
+        };
+        build_surface(&spec, Resolution(1.0)).unwrap().surface
+    }
+
+    fn sizing() -> VolumeSizing {
+        VolumeSizing {
+            domain: Domain::Supersonic { mach: 2.0 },
+            far_size_fraction: 0.15,
+            growth: 0.3,
+        }
+    }
+
+    #[test]
+    fn a_surface_without_refinements_is_sized_by_the_wall_field_alone() {
+        let geo = write_geo(&plate(None), &sizing()).unwrap();
+        assert!(
+            geo.ends_with("Background Field = 2;\n"),
+            "{}",
+            &geo[geo.len() - 200..]
+        );
+        assert!(!geo.contains("Field[3]"));
+    }
+
+    #[test]
+    fn an_edge_refinement_adds_its_fields_and_changes_nothing_else() {
+        let plain = write_geo(&plate(None), &sizing()).unwrap();
+        let surface = plate(Some(0.01));
+        let refined = write_geo(&surface, &sizing()).unwrap();
+        // Same wall, box and wall field: the refined input is the plain one
+        // with the background line replaced by the new fields.
+        let head = plain.strip_suffix("Background Field = 2;\n").unwrap();
+        let tail = refined.strip_prefix(head).unwrap();
+        let curves = surface.edge_refinements[0].edges.len();
+        let distance = tail.lines().nth(1).unwrap();
+        assert!(distance.starts_with("Field[3].CurvesList = {"), "{tail}");
+        assert_eq!(distance.matches(',').count() + 1, curves, "{distance}");
+        // Size 0.01 at the edges, growing at 0.3 per metre to the far-field
+        // size 0.15 x 2 (the span is the body length): DistMax = (0.3 -
+        // 0.01) / 0.3.
+        for line in [
+            "Field[4] = Threshold;",
+            "Field[4].InField = 3;",
+            "Field[4].SizeMin = 1.000000e-2;",
+            "Field[4].SizeMax = 3.000000e-1;",
+            "Field[4].DistMin = 0;",
+            "Field[4].DistMax = 9.666667e-1;",
+            "Field[5] = Min;",
+            "Field[5].FieldsList = {2, 4};",
+        ] {
+            assert!(tail.lines().any(|l| l == line), "{line} missing in\n{tail}");
+        }
+        assert!(tail.ends_with("Background Field = 5;\n"), "{tail}");
+    }
+
+    #[test]
+    fn a_refinement_off_the_wall_edges_is_refused_with_its_nodes() {
+        let mut surface = plate(Some(0.01));
+        let far = surface.nodes.len() as u32 - 1;
+        surface.edge_refinements[0].edges.push([0, far]);
+        let err = write_geo(&surface, &sizing()).unwrap_err().to_string();
+        assert!(err.contains(&format!("nodes 0-{far}")), "{err}");
+        surface.edge_refinements[0].edges.clear();
+        let err = write_geo(&surface, &sizing()).unwrap_err().to_string();
+        assert!(err.contains("no edges"), "{err}");
     }
 }
