@@ -489,3 +489,111 @@ fn uniform_flat_tip_plate_is_the_plain_extrusion_to_the_bit() {
     assert_eq!(built.nodes, plain.nodes);
     assert_eq!(built.triangles, plain.triangles);
 }
+
+fn finner(diameter: f64) -> BodySpec {
+    BodySpec::BasicFinner {
+        diameter,
+        fin_chord: None,
+        fin_span: None,
+        trailing_edge_thickness: None,
+    }
+}
+
+/// The Basic Finner wall is watertight where the fins meet the cylinder, at
+/// every resolution, half and full. References: the definition's
+/// dimensions (docs/validation.md): length 10 d, tip-to-tip span 3 d; the
+/// volume of the fins' wedges (4 x chord x span x TE / 2 = 0.16 d^3 for the
+/// standard fins, exact: plane faces) plus the inscribed polyhedron of the
+/// cone-cylinder, which is below the analytic pi d^2/4 (L - 2/3 L_cone) by
+/// the inscribed-polygon deficit 1 - sin(2 pi/n)/(2 pi/n) of its smallest
+/// azimuth count n (12 cells over 180 deg at coarse) and above it with the
+/// deficit of the fin root strips (segments under the fins, < 0.1 %).
+#[test]
+fn basic_finner_is_watertight_with_the_definition_s_dimensions() {
+    let d = 0.02;
+    let cone_cal = 0.5 / 10f64.to_radians().tan();
+    let body_volume = PI * d * d / 4.0 * (10.0 - 2.0 * cone_cal / 3.0) * d;
+    // Fin volume outside the cylinder: the wedge over the exposed span.
+    let fin_volume = 4.0 * 0.5 * d * d * 0.08 * d;
+    for r in [1.0, 2.0] {
+        for (symmetry, factor) in [(Symmetry::Half, 0.5), (Symmetry::Full, 1.0)] {
+            let s = body(finner(d), symmetry, r);
+            assert_clean(&format!("finner {symmetry:?} r={r}"), &s);
+            let (lo, hi) = s.bounding_box();
+            assert!((hi[0] - lo[0] - 10.0 * d).abs() < 1e-12 * d);
+            // Tip plane 1.5 d from the axis (3 d tip to tip); its farthest
+            // corner is the trailing edge's, 0.04 d off the fin plane.
+            let reach = s
+                .nodes
+                .iter()
+                .map(|p| p[1].hypot(p[2]))
+                .fold(0.0, f64::max);
+            assert!((reach - 1.5f64.hypot(0.04) * d).abs() < 1e-9 * d, "{reach}");
+            let n = 12.0 * r * 2.0;
+            let deficit = 1.0 - (2.0 * PI / n).sin() / (2.0 * PI / n);
+            let expected = factor * (body_volume + fin_volume);
+            let v = s.enclosed_volume();
+            let rel = (v - expected) / expected;
+            assert!(
+                rel < 1e-3 && rel > -deficit,
+                "{symmetry:?} r={r}: volume {v:e} vs {expected:e} ({rel:e}, deficit {deficit:e})"
+            );
+            for part in ["cone", "cylinder", "fins", "base"] {
+                assert!(s.part_area(part) > 0.0, "{part}");
+            }
+        }
+    }
+}
+
+#[test]
+fn basic_finner_rejects_bad_dimensions_naming_the_field() {
+    let bad = [
+        (finner(-1.0), "diameter"),
+        (
+            BodySpec::BasicFinner {
+                diameter: 0.02,
+                fin_chord: Some(0.2),
+                fin_span: None,
+                trailing_edge_thickness: None,
+            },
+            "fin_chord",
+        ),
+        (
+            BodySpec::BasicFinner {
+                diameter: 0.02,
+                fin_chord: None,
+                fin_span: Some(0.0),
+                trailing_edge_thickness: None,
+            },
+            "fin_span",
+        ),
+        (
+            BodySpec::BasicFinner {
+                diameter: 0.02,
+                fin_chord: None,
+                fin_span: None,
+                trailing_edge_thickness: Some(0.01),
+            },
+            "trailing_edge_thickness",
+        ),
+    ];
+    for (spec, field) in bad {
+        let err = build_surface(
+            &GeometrySpec {
+                kind: GeometryKind::Body(spec),
+                symmetry: Symmetry::Half,
+            },
+            Resolution(1.0),
+        )
+        .err()
+        .expect("rejected")
+        .to_string();
+        assert!(err.contains(field), "{err}");
+    }
+    let text = "body = \"basic_finner\"\ndiameter = 0.02\nfin_cord = 0.02\n";
+    let err = GeometrySpec::from_toml(text, std::path::Path::new("f.toml"), Symmetry::Half)
+        .err()
+        .expect("unknown key")
+        .to_string();
+    assert!(err.contains("fin_cord"), "{err}");
+}

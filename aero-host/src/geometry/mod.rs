@@ -5,6 +5,7 @@
 
 pub mod bodies;
 pub mod deflection;
+pub mod finner;
 pub mod horus;
 pub mod render;
 pub mod surface;
@@ -157,6 +158,25 @@ pub enum BodySpec {
         thickness: f64,
         /// Slab width, m.
         width: f64,
+    },
+    /// The Army-Navy Basic Finner (docs/validation.md): 10 d body with a
+    /// sharp 10 deg cone nose, cylinder and flat base, four rectangular
+    /// single-wedge fins (chord 1 d, exposed span 1 d, blunt trailing edge
+    /// 0.08 d, flush with the base) at 45 deg to the pitch plane. Parts
+    /// `cone`, `cylinder`, `fins`, `base`. Reference: pi d^2/4, d, moment
+    /// about 5.5 d from the nose.
+    BasicFinner {
+        /// Body diameter d, m.
+        diameter: f64,
+        /// Fin chord, m (default 1 d).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        fin_chord: Option<f64>,
+        /// Exposed fin span from the body surface to the tip, m (default 1 d).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        fin_span: Option<f64>,
+        /// Trailing-edge thickness of the wedge section, m (default 0.08 d).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        trailing_edge_thickness: Option<f64>,
     },
     /// A user surface: STL (ASCII `solid <part>` blocks name parts) or a gmsh
     /// MSH 4.1 surface mesh whose physical surface groups name the parts.
@@ -336,6 +356,15 @@ fn body_reference(body: &BodySpec) -> ReferenceQuantities {
             plate_length + ramp_length,
             width,
         ),
+        BodySpec::BasicFinner { diameter, .. } => {
+            return ReferenceQuantities {
+                area: PI * diameter * diameter / 4.0,
+                length: diameter,
+                span: diameter,
+                moment_x: finner::MOMENT_REFERENCE_CAL * diameter,
+                moment_z: 0.0,
+            }
+        }
         BodySpec::User { .. } => (1.0, 1.0, 1.0),
     };
     ReferenceQuantities {
@@ -585,6 +614,20 @@ fn build_surface_unchecked(
                     true,
                     "ramp",
                 )))
+            }
+            BodySpec::BasicFinner {
+                diameter,
+                fin_chord,
+                fin_span,
+                trailing_edge_thickness,
+            } => {
+                let dims = finner::FinnerDimensions::resolve(
+                    diameter,
+                    fin_chord,
+                    fin_span,
+                    trailing_edge_thickness,
+                )?;
+                Ok(plain(finner::build_basic_finner(&dims, r, sym)))
             }
             BodySpec::User { ref path } => Ok(plain(user::read_user_surface(path)?)),
         },
