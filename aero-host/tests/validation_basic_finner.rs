@@ -1,0 +1,305 @@
+//! The Army-Navy Basic Finner against measured data through the user route:
+//! `aero-host solve --case` on the committed example cases
+//! (`examples/cases/basic-finner-m*-a+-2.toml`: the built-in
+//! `body = "basic_finner"` half model of `examples/geometry/basic-finner.toml`,
+//! coarse, Euler plus the default boundary-layer friction, range air).
+//!
+//! C_N_alpha (per rad on pi d^2/4) is the odd part of the +-2 deg pair
+//! (C_N(+2) - C_N(-2)) / (2 x 2 deg): the tetrahedral mesh is not mirror
+//! symmetric about z = 0, so it alone gives a C_N at alpha 0 (measured
+//! 0.0125 at Mach 1.58, 0.002 at Mach 2, 0.004 at Mach 2.42, coarse), which
+//! a one-sided slope would count. x_cp (calibres from the nose) follows from
+//! the odd parts of C_N and of C_m about 5.5 d: x_cp = 5.5 - C_m / C_N.
+//!
+//! References (`tests/data/validation/`, read at run time, see its README):
+//! - BRL 934 (MacAllister 1955) free-flight rounds within 0.065 of the case's
+//!   Mach number whose C_N_alpha probable error is at most 5 %: each with its
+//!   printed probable error; x_cp of a round is the file's computed value
+//!   with the error propagated from the C_N_alpha and C_M_alpha errors
+//!   through the lever x_cp - x_cg.
+//! - NAVORD 4516 (Shantz and Groves 1960) tunnel values read by eye, with the
+//!   file's reading-error estimate (+-5 %, +-0.2 d).
+//!
+//! Acceptance (issue #18 as the brief words it: the measured scatter
+//! combined with the issue's tolerance): the computed value must lie in the
+//! envelope of the reference rows' value +- uncertainty, widened by the
+//! issue's 5 % of the envelope's mean on C_N_alpha and 0.05 d on x_cp.
+//!
+//! Measured on this commit (coarse, 31 000 to 52 000 tetrahedra per half
+//! model, 200 to 500 iterations, 12 to 20 s per solve on 2 shared cores):
+//!
+//! | Mach | C_N_alpha | reference | x_cp (d) | reference |
+//! |---|---|---|---|---|
+//! | 1.58 | 12.79 | NAVORD 13.2 +- 0.7 | 7.76 | NAVORD 8.2 +- 0.2 |
+//! | 2.0  | 10.38 | BRL 10.3 +- 1.3 %, 11.2 +- 1.4 % | 7.36 | BRL 7.73, 7.66 (+- 0.02) |
+//! | 2.42 | 9.00  | BRL 9.7 +- 1.3 %; NAVORD 9.7 +- 0.5 (2.48) | 7.01 | BRL 7.37; NAVORD 7.2 +- 0.2 |
+//!
+//! C_N_alpha meets the band at Mach 1.58 and 2.0 and falls short at 2.42
+//! (-7.2 % against BRL 934). x_cp is forward of the data at every Mach
+//! number, by 0.3 to 0.45 d on the coarse mesh: the method falls short
+//! there on this mesh. It is a resolution gap: at Mach 2 the medium mesh
+//! (239 000 tetrahedra) gives C_N_alpha 10.53 and x_cp 7.59 d (+0.23 d;
+//! the fins' share of C_N_alpha grows from 6.17 to 7.06), 0.01 d short of
+//! the band's lower edge 7.60 d. docs/validation.md has the table.
+//! The CI test runs Mach 2.0 coarse (the measured rounds with the smallest
+//! probable errors); `cargo test --release -p aero-host --test
+//! validation_basic_finner -- --ignored` runs Mach 1.58 and 2.42 coarse and
+//! Mach 2.0 medium.
+
+mod euler_common;
+
+use serde_json::Value;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// Incidence of the pair, deg (the example case files').
+const ALPHA_DEG: f64 = 2.0;
+/// Moment reference of the case files, calibres from the nose.
+const MOMENT_REFERENCE_CAL: f64 = 5.5;
+/// Issue #18's tolerances where no scatter is published.
+const CN_ALPHA_TOLERANCE: f64 = 0.05;
+const X_CP_TOLERANCE_CAL: f64 = 0.05;
+/// Largest Mach distance of a reference row from the case.
+const MACH_WINDOW: f64 = 0.065;
+
+fn repo() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
+}
+
+/// Rows of a validation CSV (`#` lines skipped) as header -> text maps.
+fn csv_rows(name: &str) -> Vec<std::collections::HashMap<String, String>> {
+    let path = repo().join("tests/data/validation").join(name);
+    let text = std::fs::read_to_string(&path).unwrap();
+    let mut lines = text.lines().filter(|l| !l.starts_with('#'));
+    let header: Vec<String> = lines
+        .next()
+        .unwrap()
+        .split(',')
+        .map(str::to_owned)
+        .collect();
+    lines
+        .map(|l| header.iter().cloned().zip(l.split(',').map(str::to_owned)).collect())
+        .collect()
+}
+
+fn number(row: &std::collections::HashMap<String, String>, key: &str) -> Option<f64> {
+    row.get(key).and_then(|v| v.trim().parse().ok())
+}
+
+/// One measured value with its uncertainty, and where it comes from.
+#[derive(Debug)]
+struct Measured {
+    source: String,
+    c_n_alpha: (f64, f64),
+    x_cp: Option<(f64, f64)>,
+}
+
+/// Reference rows near `mach` (see the module comment).
+fn references(mach: f64) -> Vec<Measured> {
+    let mut out = Vec::new();
+    for row in csv_rows("basic_finner_brl934_range.csv") {
+        let (Some(m), Some(cn), Some(pe)) = (
+            number(&row, "mach"),
+            number(&row, "c_n_alpha_per_rad"),
+            number(&row, "c_n_alpha_pe_pct"),
+        ) else {
+            continue;
+        };
+        if (m - mach).abs() > MACH_WINDOW || pe > 5.0 {
+            continue;
+        }
+        let x_cp = match (
+            number(&row, "x_cp_cal_from_nose"),
+            number(&row, "minus_c_m_alpha_per_rad"),
+            number(&row, "c_m_alpha_pe_pct"),
+        ) {
+            (Some(x), Some(cm), Some(pe_m)) => {
+                let lever = cm / cn;
+                let rel = ((pe / 100.0).powi(2) + (pe_m / 100.0).powi(2)).sqrt();
+                Some((x, lever * rel))
+            }
+            _ => None,
+        };
+        out.push(Measured {
+            source: format!("BRL 934 round {} (M {m})", row["round"]),
+            c_n_alpha: (cn, cn * pe / 100.0),
+            x_cp,
+        });
+    }
+    for row in csv_rows("basic_finner_navord4516_static.csv") {
+        let m = number(&row, "mach").unwrap();
+        if (m - mach).abs() > MACH_WINDOW {
+            continue;
+        }
+        out.push(Measured {
+            source: format!("NAVORD 4516 (M {m})"),
+            c_n_alpha: (
+                number(&row, "c_n_alpha_per_rad").unwrap(),
+                number(&row, "c_n_alpha_uncertainty").unwrap(),
+            ),
+            x_cp: Some((
+                number(&row, "x_cp_cal_from_nose").unwrap(),
+                number(&row, "x_cp_uncertainty_cal").unwrap(),
+            )),
+        });
+    }
+    out
+}
+
+/// Whole-body C_N (up) and C_m about 5.5 d of one example case, solved
+/// through the binary with its output sent to a scratch directory.
+fn solve_example(mach: &str, alpha: &str, level: &str) -> (f64, f64) {
+    let name = format!("basic-finner-m{mach}-a{alpha}.toml");
+    let case_path = repo().join("examples/cases").join(&name);
+    let text = std::fs::read_to_string(&case_path).unwrap();
+    let dir = std::env::temp_dir().join(format!(
+        "stab-finner-{mach}-{alpha}-{level}-{}",
+        std::process::id()
+    ));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let geometry = repo().join("examples/geometry/basic-finner.toml");
+    let mut rewritten = String::new();
+    for line in text.lines() {
+        let line = if line.starts_with("geometry = ") {
+            format!("geometry = {:?}", geometry.display().to_string())
+        } else if line.starts_with("level = ") {
+            format!("level = {level:?}")
+        } else if line.starts_with("directory = ") {
+            "directory = \"out\"".to_owned()
+        } else {
+            line.to_owned()
+        };
+        rewritten.push_str(&line);
+        rewritten.push('\n');
+    }
+    let path = dir.join(&name);
+    std::fs::write(&path, rewritten).unwrap();
+    let output = Command::new(env!("CARGO_BIN_EXE_aero-host"))
+        .args(["solve", "--quiet", "--case"])
+        .arg(&path)
+        .output()
+        .expect("aero-host starts");
+    assert!(
+        output.status.success(),
+        "{name}: {}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let forces: Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("out/forces.json")).unwrap())
+            .unwrap();
+    assert_eq!(forces["convergence"]["converged"], Value::Bool(true));
+    let total = &forces["total"];
+    let _ = std::fs::remove_dir_all(&dir);
+    // Body z points down; the normal force of positive alpha is up.
+    (
+        -total["c_z"].as_f64().unwrap(),
+        total["c_m"].as_f64().unwrap(),
+    )
+}
+
+/// The band of the references' values +- uncertainties, widened by `widen`.
+fn band(values: &[(f64, f64)], widen: f64) -> (f64, f64) {
+    let lo = values.iter().map(|(v, u)| v - u).fold(f64::INFINITY, f64::min);
+    let hi = values
+        .iter()
+        .map(|(v, u)| v + u)
+        .fold(f64::NEG_INFINITY, f64::max);
+    (lo - widen, hi + widen)
+}
+
+/// What one Mach number and mesh level gave against the references.
+struct Comparison {
+    slope_in_band: bool,
+    x_cp_in_band: bool,
+    text: String,
+}
+
+/// Computed C_N_alpha and x_cp at `mach` on `level` against the references.
+fn compare(mach: &str, level: &str) -> Comparison {
+    let (cn_up, cm_up) = solve_example(mach, "2", level);
+    let (cn_down, cm_down) = solve_example(mach, "-2", level);
+    let c_n = 0.5 * (cn_up - cn_down);
+    let c_m = 0.5 * (cm_up - cm_down);
+    let slope = c_n / ALPHA_DEG.to_radians();
+    let x_cp = MOMENT_REFERENCE_CAL - c_m / c_n;
+    let refs = references(mach.parse().unwrap());
+    assert!(!refs.is_empty(), "no reference near Mach {mach}");
+    let slopes: Vec<(f64, f64)> = refs.iter().map(|r| r.c_n_alpha).collect();
+    let mean = slopes.iter().map(|s| s.0).sum::<f64>() / slopes.len() as f64;
+    let (s_lo, s_hi) = band(&slopes, CN_ALPHA_TOLERANCE * mean);
+    let centres: Vec<(f64, f64)> = refs.iter().filter_map(|r| r.x_cp).collect();
+    let (x_lo, x_hi) = band(&centres, X_CP_TOLERANCE_CAL);
+    let sources: Vec<&str> = refs.iter().map(|r| r.source.as_str()).collect();
+    let text = format!(
+        "Mach {mach} {level}: C_N_alpha {slope:.3} per rad (band {s_lo:.3} to {s_hi:.3}), \
+         x_cp {x_cp:.3} d (band {x_lo:.3} to {x_hi:.3}); C_N(0) {:.4}; references {sources:?}",
+        0.5 * (cn_up + cn_down)
+    );
+    println!("{text}");
+    Comparison {
+        slope_in_band: (s_lo..=s_hi).contains(&slope),
+        x_cp_in_band: (x_lo..=x_hi).contains(&x_cp),
+        text,
+    }
+}
+
+/// Asserts the quantities `meets` says the method meets at `mach` and
+/// `level` ([C_N_alpha, x_cp]); a known gap (false) is printed, not asserted.
+fn check(mach: &str, level: &str, meets: [bool; 2]) -> Vec<String> {
+    let c = compare(mach, level);
+    let mut failures = Vec::new();
+    for (name, ok, expected) in [
+        ("C_N_alpha", c.slope_in_band, meets[0]),
+        ("x_cp", c.x_cp_in_band, meets[1]),
+    ] {
+        if expected && !ok {
+            failures.push(format!("{name} outside its band: {}", c.text));
+        } else if !expected && ok {
+            println!("{name} now inside its band (known gap closed: update this test and docs)");
+        }
+    }
+    failures
+}
+
+/// Mach 2.0, coarse, against BRL 934 rounds 3249 (M 2.050) and 3256
+/// (M 1.993): C_N_alpha asserted; x_cp is the known coarse-mesh gap
+/// (7.36 d against the band 7.60 to 7.80 d; 7.59 d on the medium mesh,
+/// see the ignored test below).
+#[test]
+fn basic_finner_at_mach_2_matches_free_flight_normal_force_slope() {
+    if euler_common::gmsh_missing() {
+        return;
+    }
+    let failures = check("2.0", "coarse", [true, false]);
+    assert!(failures.is_empty(), "{failures:#?}");
+}
+
+/// Mach 1.58 (NAVORD 4516) and 2.42 (BRL 934 round 3263, NAVORD 4516 at
+/// 2.48), coarse: C_N_alpha asserted at 1.58; the gaps (C_N_alpha -7.2 %
+/// at 2.42, x_cp 0.3 to 0.45 d forward at both) are printed. Not in CI
+/// (four more solves, about 1 min).
+#[test]
+#[ignore = "four more solves; run with --ignored"]
+fn basic_finner_at_mach_1_58_and_2_42_coarse() {
+    if euler_common::gmsh_missing() {
+        return;
+    }
+    let mut failures = check("1.58", "coarse", [true, false]);
+    failures.extend(check("2.42", "coarse", [false, false]));
+    assert!(failures.is_empty(), "{failures:#?}");
+}
+
+/// Mach 2.0 on the medium mesh (239 000 tetrahedra, 3 to 6 min per solve
+/// on 2 shared cores): C_N_alpha asserted against BRL 934; x_cp (7.588 d
+/// measured on this commit) is 0.009 d short of the band's lower edge, a
+/// known gap, printed.
+#[test]
+#[ignore = "medium mesh, about 10 min; run with --ignored"]
+fn basic_finner_at_mach_2_medium_matches_free_flight() {
+    if euler_common::gmsh_missing() {
+        return;
+    }
+    let failures = check("2.0", "medium", [true, false]);
+    assert!(failures.is_empty(), "{failures:#?}");
+}
