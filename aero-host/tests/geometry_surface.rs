@@ -523,11 +523,7 @@ fn basic_finner_is_watertight_with_the_definition_s_dimensions() {
             assert!((hi[0] - lo[0] - 10.0 * d).abs() < 1e-12 * d);
             // Tip plane 1.5 d from the axis (3 d tip to tip); its farthest
             // corner is the trailing edge's, 0.04 d off the fin plane.
-            let reach = s
-                .nodes
-                .iter()
-                .map(|p| p[1].hypot(p[2]))
-                .fold(0.0, f64::max);
+            let reach = s.nodes.iter().map(|p| p[1].hypot(p[2])).fold(0.0, f64::max);
             assert!((reach - 1.5f64.hypot(0.04) * d).abs() < 1e-9 * d, "{reach}");
             let n = 12.0 * r * 2.0;
             let deficit = 1.0 - (2.0 * PI / n).sin() / (2.0 * PI / n);
@@ -578,22 +574,21 @@ fn basic_finner_rejects_bad_dimensions_naming_the_field() {
         ),
     ];
     for (spec, field) in bad {
-        let err = build_surface(
+        let built = build_surface(
             &GeometrySpec {
                 kind: GeometryKind::Body(spec),
                 symmetry: Symmetry::Half,
             },
             Resolution(1.0),
-        )
-        .err()
-        .expect("rejected")
-        .to_string();
-        assert!(err.contains(field), "{err}");
+        );
+        let Err(err) = built else {
+            panic!("{field}: accepted")
+        };
+        assert!(err.to_string().contains(field), "{err}");
     }
     let text = "body = \"basic_finner\"\ndiameter = 0.02\nfin_cord = 0.02\n";
     let err = GeometrySpec::from_toml(text, std::path::Path::new("f.toml"), Symmetry::Half)
-        .err()
-        .expect("unknown key")
+        .expect_err("unknown key")
         .to_string();
     assert!(err.contains("fin_cord"), "{err}");
 }

@@ -25,26 +25,33 @@
 //! envelope of the reference rows' value +- uncertainty, widened by the
 //! issue's 5 % of the envelope's mean on C_N_alpha and 0.05 d on x_cp.
 //!
-//! Measured on this commit (coarse, 31 000 to 52 000 tetrahedra per half
-//! model, 200 to 500 iterations, 12 to 20 s per solve on 2 shared cores):
+//! Measured on this commit (coarse: 31 000 to 52 000 tetrahedra per half
+//! model, 12 to 20 s per solve; medium: 199 000 to 318 000, 3 to 6 min per
+//! solve; 2 cores shared with other jobs):
 //!
-//! | Mach | C_N_alpha | reference | x_cp (d) | reference |
-//! |---|---|---|---|---|
-//! | 1.58 | 12.79 | NAVORD 13.2 +- 0.7 | 7.76 | NAVORD 8.2 +- 0.2 |
-//! | 2.0  | 10.38 | BRL 10.3 +- 1.3 %, 11.2 +- 1.4 % | 7.36 | BRL 7.73, 7.66 (+- 0.02) |
-//! | 2.42 | 9.00  | BRL 9.7 +- 1.3 %; NAVORD 9.7 +- 0.5 (2.48) | 7.01 | BRL 7.37; NAVORD 7.2 +- 0.2 |
+//! | Mach | mesh | C_N_alpha | x_cp (d) | reference C_N_alpha | reference x_cp (d) |
+//! |---|---|---|---|---|---|
+//! | 1.58 | coarse | 12.79 | 7.76 | NAVORD 13.2 +- 0.7 | NAVORD 8.2 +- 0.2 |
+//! | 1.58 | medium | 13.20 | 8.04 | | |
+//! | 2.0  | coarse | 10.38 | 7.36 | BRL 10.3 +- 1.3 % (M 2.050), 11.2 +- 1.4 % (M 1.993) | BRL 7.73, 7.66 (+- 0.02) |
+//! | 2.0  | medium | 10.53 | 7.59 | | |
+//! | 2.42 | coarse | 9.00  | 7.01 | BRL 9.7 +- 1.3 %; NAVORD 9.7 +- 0.5 (M 2.48) | BRL 7.37; NAVORD 7.2 +- 0.2 |
+//! | 2.42 | medium | 9.38  | 7.30 | | |
 //!
-//! C_N_alpha meets the band at Mach 1.58 and 2.0 and falls short at 2.42
-//! (-7.2 % against BRL 934). x_cp is forward of the data at every Mach
-//! number, by 0.3 to 0.45 d on the coarse mesh: the method falls short
-//! there on this mesh. It is a resolution gap: at Mach 2 the medium mesh
-//! (239 000 tetrahedra) gives C_N_alpha 10.53 and x_cp 7.59 d (+0.23 d;
-//! the fins' share of C_N_alpha grows from 6.17 to 7.06), 0.01 d short of
-//! the band's lower edge 7.60 d. docs/validation.md has the table.
+//! C_N_alpha is inside its band everywhere. x_cp is outside its band on
+//! the coarse mesh at Mach 1.58 (0.19 d short of the band's lower edge) and
+//! 2.0 (0.24 d short), and inside at Mach 2.42. At 2.42 that is only because
+//! NAVORD's by-eye reading widens the band: against BRL 934 round 3263
+//! alone the coarse mesh is -7.2 % in C_N_alpha and -0.36 d in x_cp (medium
+//! -3.3 % and -0.07 d). The gap closes with the mesh: on the medium mesh
+//! x_cp moves aft by 0.23 to 0.29 d and is inside its band at 1.58 and 2.42,
+//! and 0.009 d short of it at 2.0 (7.588 d against the edge 7.597 d). So the
+//! method falls short of the x_cp criterion on the coarse mesh.
+//! docs/validation.md has the table and the component split.
 //! The CI test runs Mach 2.0 coarse (the measured rounds with the smallest
 //! probable errors); `cargo test --release -p aero-host --test
 //! validation_basic_finner -- --ignored` runs Mach 1.58 and 2.42 coarse and
-//! Mach 2.0 medium.
+//! all three on the medium mesh.
 
 mod euler_common;
 
@@ -78,7 +85,13 @@ fn csv_rows(name: &str) -> Vec<std::collections::HashMap<String, String>> {
         .map(str::to_owned)
         .collect();
     lines
-        .map(|l| header.iter().cloned().zip(l.split(',').map(str::to_owned)).collect())
+        .map(|l| {
+            header
+                .iter()
+                .cloned()
+                .zip(l.split(',').map(str::to_owned))
+                .collect()
+        })
         .collect()
 }
 
@@ -200,7 +213,10 @@ fn solve_example(mach: &str, alpha: &str, level: &str) -> (f64, f64) {
 
 /// The band of the references' values +- uncertainties, widened by `widen`.
 fn band(values: &[(f64, f64)], widen: f64) -> (f64, f64) {
-    let lo = values.iter().map(|(v, u)| v - u).fold(f64::INFINITY, f64::min);
+    let lo = values
+        .iter()
+        .map(|(v, u)| v - u)
+        .fold(f64::INFINITY, f64::min);
     let hi = values
         .iter()
         .map(|(v, u)| v + u)
@@ -265,7 +281,7 @@ fn check(mach: &str, level: &str, meets: [bool; 2]) -> Vec<String> {
 /// Mach 2.0, coarse, against BRL 934 rounds 3249 (M 2.050) and 3256
 /// (M 1.993): C_N_alpha asserted; x_cp is the known coarse-mesh gap
 /// (7.36 d against the band 7.60 to 7.80 d; 7.59 d on the medium mesh,
-/// see the ignored test below).
+/// see the ignored tests below).
 #[test]
 fn basic_finner_at_mach_2_matches_free_flight_normal_force_slope() {
     if euler_common::gmsh_missing() {
@@ -276,8 +292,8 @@ fn basic_finner_at_mach_2_matches_free_flight_normal_force_slope() {
 }
 
 /// Mach 1.58 (NAVORD 4516) and 2.42 (BRL 934 round 3263, NAVORD 4516 at
-/// 2.48), coarse: C_N_alpha asserted at 1.58; the gaps (C_N_alpha -7.2 %
-/// at 2.42, x_cp 0.3 to 0.45 d forward at both) are printed. Not in CI
+/// 2.48), coarse: both asserted at 2.42, C_N_alpha at 1.58; the x_cp gap
+/// at 1.58 (7.76 d against the band 7.95 to 8.45 d) is printed. Not in CI
 /// (four more solves, about 1 min).
 #[test]
 #[ignore = "four more solves; run with --ignored"]
@@ -286,20 +302,22 @@ fn basic_finner_at_mach_1_58_and_2_42_coarse() {
         return;
     }
     let mut failures = check("1.58", "coarse", [true, false]);
-    failures.extend(check("2.42", "coarse", [false, false]));
+    failures.extend(check("2.42", "coarse", [true, true]));
     assert!(failures.is_empty(), "{failures:#?}");
 }
 
-/// Mach 2.0 on the medium mesh (239 000 tetrahedra, 3 to 6 min per solve
-/// on 2 shared cores): C_N_alpha asserted against BRL 934; x_cp (7.588 d
-/// measured on this commit) is 0.009 d short of the band's lower edge, a
+/// All three Mach numbers on the medium mesh (six solves of 3 to 6 min on
+/// 2 shared cores): everything asserted except x_cp at Mach 2.0, which
+/// (7.588 d on this commit) is 0.009 d short of the band's lower edge, a
 /// known gap, printed.
 #[test]
-#[ignore = "medium mesh, about 10 min; run with --ignored"]
-fn basic_finner_at_mach_2_medium_matches_free_flight() {
+#[ignore = "medium mesh, about 30 min; run with --ignored"]
+fn basic_finner_on_the_medium_mesh() {
     if euler_common::gmsh_missing() {
         return;
     }
-    let failures = check("2.0", "medium", [true, false]);
+    let mut failures = check("1.58", "medium", [true, true]);
+    failures.extend(check("2.0", "medium", [true, false]));
+    failures.extend(check("2.42", "medium", [true, true]));
     assert!(failures.is_empty(), "{failures:#?}");
 }

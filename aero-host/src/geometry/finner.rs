@@ -95,11 +95,7 @@ impl FinnerDimensions {
             fin_chord.unwrap_or(FIN_CHORD_CAL * d),
             cylinder_cal,
         )?;
-        let fin_span = within(
-            "fin_span",
-            fin_span.unwrap_or(FIN_SPAN_CAL * d),
-            LENGTH_CAL,
-        )?;
+        let fin_span = within("fin_span", fin_span.unwrap_or(FIN_SPAN_CAL * d), LENGTH_CAL)?;
         let trailing_edge_thickness = within(
             "trailing_edge_thickness",
             trailing_edge_thickness.unwrap_or(TRAILING_EDGE_CAL * d),
@@ -383,13 +379,7 @@ fn fin(
     let e_s = [0.0, root.phi.sin(), root.phi.cos()];
     let e_n = [0.0, root.phi.cos(), -root.phi.sin()];
     let tip = dims.radius() + dims.fin_span;
-    let point = |x: f64, s: f64, n: f64| {
-        [
-            x,
-            s * e_s[1] + n * e_n[1],
-            s * e_s[2] + n * e_n[2],
-        ]
-    };
+    let point = |x: f64, s: f64, n: f64| [x, s * e_s[1] + n * e_n[1], s * e_s[2] + n * e_n[2]];
     let stations = root.xs.len();
     // grid[side][i][k]: side 0 the lower face (n = -h), 1 the upper (n = +h).
     let mut grid: [Vec<Vec<u32>>; 2] = [Vec::new(), Vec::new()];
