@@ -41,6 +41,9 @@ pub const FIN_CHORD_CAL: f64 = 1.0;
 pub const FIN_SPAN_CAL: f64 = 1.0;
 /// Standard trailing-edge thickness of the single-wedge section, calibres.
 pub const TRAILING_EDGE_CAL: f64 = 0.08;
+/// Longest fin chord, calibres: the fins stand on the cylinder with
+/// more than 2 d of it ahead of their leading edge.
+pub const MAX_FIN_CHORD_CAL: f64 = 5.0;
 /// Largest trailing-edge thickness, calibres: each wedge face then makes
 /// atan(0.125 / chord) with the fin plane, and the root strip keeps well
 /// clear of the neighbouring fin.
@@ -76,7 +79,6 @@ impl FinnerDimensions {
             return Err(invalid("diameter", "must be a positive number".into()));
         }
         let d = diameter;
-        let cylinder_cal = LENGTH_CAL - cone_length_cal();
         let within = |field: &str, value: f64, max_cal: f64| {
             if value.is_finite() && value > 0.0 && value <= max_cal * d {
                 Ok(value)
@@ -93,7 +95,7 @@ impl FinnerDimensions {
         let fin_chord = within(
             "fin_chord",
             fin_chord.unwrap_or(FIN_CHORD_CAL * d),
-            cylinder_cal,
+            MAX_FIN_CHORD_CAL,
         )?;
         let fin_span = within("fin_span", fin_span.unwrap_or(FIN_SPAN_CAL * d), LENGTH_CAL)?;
         let trailing_edge_thickness = within(
