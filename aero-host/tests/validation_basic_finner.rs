@@ -45,7 +45,9 @@
 //! alone the coarse mesh is -7.2 % in C_N_alpha and -0.36 d in x_cp (medium
 //! -3.3 % and -0.07 d). The gap closes with the mesh: on the medium mesh
 //! x_cp moves aft by 0.23 to 0.29 d and is inside its band at 1.58 and 2.42,
-//! and 0.009 d short of it at 2.0 (7.588 d against the edge 7.597 d). So the
+//! and 0.009 d short of it at 2.0 (7.588 d against the edge 7.597 d). The
+//! fine mesh (865 000 tetrahedra, +2 deg only, 19 min) gives 7.665 d
+//! one-sided at Mach 2 (one-sided coarse 7.431, medium 7.595). So the
 //! method falls short of the x_cp criterion on the coarse mesh.
 //! docs/validation.md has the table and the component split.
 //! The CI test runs Mach 2.0 coarse (the measured rounds with the smallest
