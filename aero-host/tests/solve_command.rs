@@ -4,9 +4,10 @@
 //! the total, as the thesis's HORUS results and the sweep show).
 //! Needs gmsh; fails unless STAB_ALLOW_MISSING_GMSH=1.
 
+mod euler_common;
+
 use aero_host::case::solve_case_file;
 use std::path::PathBuf;
-use std::process::Command;
 
 fn case_file(dir: &std::path::Path, extra: &str) -> PathBuf {
     let text = format!(
@@ -34,12 +35,7 @@ directory = "out"
 
 #[test]
 fn horus_case_writes_consistent_forces() {
-    if Command::new("gmsh").arg("--version").output().is_err() {
-        assert_eq!(
-            std::env::var("STAB_ALLOW_MISSING_GMSH").as_deref(),
-            Ok("1"),
-            "gmsh missing (apt-get install gmsh)"
-        );
+    if euler_common::gmsh_missing() {
         return;
     }
     let dir = std::env::temp_dir().join(format!("stab-solve-{}", std::process::id()));

@@ -6,6 +6,8 @@
 //! of them on the left half) circled the nose's critical point until the step
 //! limit. Needs gmsh; fails unless STAB_ALLOW_MISSING_GMSH=1.
 
+mod euler_common;
+
 use std::path::Path;
 use std::process::Command;
 
@@ -141,12 +143,7 @@ fn relative_difference(left: f64, right: f64) -> f64 {
 
 #[test]
 fn full_model_backtraces_reach_an_origin_and_halves_agree() {
-    if Command::new("gmsh").arg("--version").output().is_err() {
-        assert_eq!(
-            std::env::var("STAB_ALLOW_MISSING_GMSH").as_deref(),
-            Ok("1"),
-            "gmsh missing (apt-get install gmsh)"
-        );
+    if euler_common::gmsh_missing() {
         return;
     }
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("solve-full-model-bl");

@@ -6,6 +6,8 @@
 //! A 5-iteration inviscid run keeps it short (it exits unconverged but
 //! writes every output). Needs gmsh; fails unless STAB_ALLOW_MISSING_GMSH=1.
 
+mod euler_common;
+
 use std::path::Path;
 use std::process::Command;
 
@@ -39,12 +41,7 @@ fn field_strings(xml: &roxmltree::Document<'_>, name: &str) -> Vec<String> {
 
 #[test]
 fn half_model_solve_writes_a_mirrored_full_vehicle() {
-    if Command::new("gmsh").arg("--version").output().is_err() {
-        assert_eq!(
-            std::env::var("STAB_ALLOW_MISSING_GMSH").as_deref(),
-            Ok("1"),
-            "gmsh missing (apt-get install gmsh)"
-        );
+    if euler_common::gmsh_missing() {
         return;
     }
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("solve-full-vtu");
