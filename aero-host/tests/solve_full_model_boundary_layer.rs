@@ -94,39 +94,28 @@ fn csv_columns(path: &Path, names: &[&str]) -> Vec<Vec<f64>> {
     columns
 }
 
-/// Drag (along the free stream) of the left (y < 0) and right (y > 0)
-/// halves from per-node force densities, nodal-mean quadrature per triangle
-/// (triangles touching a node without a value are left out).
-fn drag_per_half(
+/// Sums `drag_of(triangle, area vector)` over the left (y < 0) and right
+/// (y > 0) halves by triangle centroid; the area vector is half the cross
+/// product of the right-handed triangle's edges (outward normal times area).
+/// A `None` leaves the triangle out.
+fn per_half(
     nodes: &[[f64; 3]],
     triangles: &[[usize; 3]],
-    traction: &[[f64; 3]],
-    drag_direction: [f64; 3],
+    drag_of: impl Fn(&[usize; 3], [f64; 3]) -> Option<f64>,
 ) -> (f64, f64) {
     let (mut left, mut right) = (0.0, 0.0);
     for tri in triangles {
         let [a, b, c] = tri.map(|n| nodes[n]);
         let e1 = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
         let e2 = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
-        let cross = [
-            e1[1] * e2[2] - e1[2] * e2[1],
-            e1[2] * e2[0] - e1[0] * e2[2],
-            e1[0] * e2[1] - e1[1] * e2[0],
+        let area_vector = [
+            0.5 * (e1[1] * e2[2] - e1[2] * e2[1]),
+            0.5 * (e1[2] * e2[0] - e1[0] * e2[2]),
+            0.5 * (e1[0] * e2[1] - e1[1] * e2[0]),
         ];
-        let area = 0.5 * cross.iter().map(|v| v * v).sum::<f64>().sqrt();
-        let drag: f64 = tri
-            .iter()
-            .map(|&n| {
-                (0..3)
-                    .map(|k| traction[n][k] * drag_direction[k])
-                    .sum::<f64>()
-            })
-            .sum::<f64>()
-            * area
-            / 3.0;
-        if !drag.is_finite() {
+        let Some(drag) = drag_of(tri, area_vector) else {
             continue;
-        }
+        };
         let y = (a[1] + b[1] + c[1]) / 3.0;
         if y < -1e-9 {
             left += drag;
@@ -135,6 +124,31 @@ fn drag_per_half(
         }
     }
     (left, right)
+}
+
+fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+/// Drag (along the free stream) of the two halves from per-node force
+/// densities, nodal-mean quadrature per triangle (triangles touching a node
+/// without a value are left out).
+fn drag_per_half(
+    nodes: &[[f64; 3]],
+    triangles: &[[usize; 3]],
+    traction: &[[f64; 3]],
+    drag_direction: [f64; 3],
+) -> (f64, f64) {
+    per_half(nodes, triangles, |tri, area_vector| {
+        let area = dot(area_vector, area_vector).sqrt();
+        let drag = tri
+            .iter()
+            .map(|&n| dot(traction[n], drag_direction))
+            .sum::<f64>()
+            * area
+            / 3.0;
+        drag.is_finite().then_some(drag)
+    })
 }
 
 fn relative_difference(left: f64, right: f64) -> f64 {
@@ -256,27 +270,8 @@ fn pressure_drag_per_half(
     pressure: &[f64],
     drag_direction: [f64; 3],
 ) -> (f64, f64) {
-    let (mut left, mut right) = (0.0, 0.0);
-    for tri in triangles {
-        let [a, b, c] = tri.map(|n| nodes[n]);
-        let e1 = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
-        let e2 = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
-        let half_cross = [
-            0.5 * (e1[1] * e2[2] - e1[2] * e2[1]),
-            0.5 * (e1[2] * e2[0] - e1[0] * e2[2]),
-            0.5 * (e1[0] * e2[1] - e1[1] * e2[0]),
-        ];
+    per_half(nodes, triangles, |tri, area_vector| {
         let p = tri.iter().map(|&n| pressure[n]).sum::<f64>() / 3.0;
-        let drag = -p
-            * (0..3)
-                .map(|k| half_cross[k] * drag_direction[k])
-                .sum::<f64>();
-        let y = (a[1] + b[1] + c[1]) / 3.0;
-        if y < -1e-9 {
-            left += drag;
-        } else if y > 1e-9 {
-            right += drag;
-        }
-    }
-    (left, right)
+        Some(-p * dot(area_vector, drag_direction))
+    })
 }

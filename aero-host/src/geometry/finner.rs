@@ -389,22 +389,21 @@ fn fin(
         let x = root.xs[i];
         let h = dims.half_thickness(x);
         let s_root = (dims.radius().powi(2) - h * h).sqrt();
-        let lower: Vec<u32> = std::iter::once(root.lower[i])
-            .chain((1..=span_cells).map(|k| {
-                let s = s_root + (tip - s_root) * k as f64 / span_cells as f64;
-                mesh.push_node(point(x, s, -h))
-            }))
-            .collect();
-        // At the sharp leading edge both faces share the edge nodes.
-        let upper: Vec<u32> = if h == 0.0 {
-            lower.clone()
-        } else {
-            std::iter::once(root.upper[i])
+        // The root node, then new nodes out to the tip, on the face at n.
+        let mut face = |root_node: u32, n: f64| -> Vec<u32> {
+            std::iter::once(root_node)
                 .chain((1..=span_cells).map(|k| {
                     let s = s_root + (tip - s_root) * k as f64 / span_cells as f64;
-                    mesh.push_node(point(x, s, h))
+                    mesh.push_node(point(x, s, n))
                 }))
                 .collect()
+        };
+        let lower = face(root.lower[i], -h);
+        // At the sharp leading edge both faces share the edge nodes.
+        let upper = if h == 0.0 {
+            lower.clone()
+        } else {
+            face(root.upper[i], h)
         };
         grid[0].push(lower);
         grid[1].push(upper);
