@@ -47,6 +47,80 @@ pub enum Command {
     /// Write the exports of an existing table (CSV, JSON, JSBSim aerodynamics
     /// and aircraft, Tudat files) from the table and its provenance JSON.
     Export(ExportArgs),
+    /// Geometry-sensitivity study of a parametric vehicle (default: the
+    /// built-in HORUS-2B study): each estimated parameter moved by its sigma,
+    /// the change of the coefficients and derivatives, and optionally a copy
+    /// of a table carrying the geometry sigma for `montecarlo --node-sigma`.
+    GeometrySensitivity(GeometrySensitivityArgs),
+    /// Compare a table's clean coefficients with measured data (a CSV of
+    /// tests/data/validation): points, differences and plots.
+    Compare(CompareArgs),
+}
+
+/// `aero-host compare`.
+#[derive(Debug, Args)]
+pub struct CompareArgs {
+    /// stab-core coefficient table.
+    #[arg(long)]
+    pub table: PathBuf,
+    /// Measured CSV: columns mach, alpha_deg and any of c_l, c_d, c_m, c_n, c_a.
+    #[arg(long)]
+    pub measured: PathBuf,
+    /// Half width of a quantity's measured band, e.g. `c_l=0.01`; repeatable.
+    #[arg(long = "band", value_parser = parse_band)]
+    pub bands: Vec<(crate::analysis::measured_comparison::Quantity, f64)>,
+    /// Largest distance between a measured Mach number and the table's Mach node used.
+    #[arg(long, default_value_t = 0.05)]
+    pub mach_tolerance: f64,
+    /// Output directory: comparison.md, comparison.json, one PNG per quantity and Mach.
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Name of the computed data in titles (default: the table's file stem).
+    #[arg(long)]
+    pub label: Option<String>,
+}
+
+fn parse_band(text: &str) -> Result<(crate::analysis::measured_comparison::Quantity, f64), String> {
+    use crate::analysis::measured_comparison::Quantity;
+    let (name, value) = text
+        .split_once('=')
+        .ok_or_else(|| format!("{text:?}: expected quantity=half-width, e.g. c_l=0.01"))?;
+    let quantity = Quantity::from_column(name.trim())
+        .ok_or_else(|| format!("{name:?}: the quantity must be one of c_l, c_d, c_m, c_n, c_a"))?;
+    let band: f64 = value
+        .trim()
+        .parse()
+        .ok()
+        .filter(|b: &f64| b.is_finite() && *b >= 0.0)
+        .ok_or_else(|| format!("{value:?}: the band must be a finite number >= 0"))?;
+    Ok((quantity, band))
+}
+
+/// `aero-host geometry-sensitivity`.
+#[derive(Debug, Args)]
+pub struct GeometrySensitivityArgs {
+    /// Study TOML (default: the built-in HORUS-2B study).
+    #[arg(long)]
+    pub study: Option<PathBuf>,
+    /// Output directory: cache/, variants/, geometry-sensitivity.{md,json}.
+    #[arg(long, default_value = "out-geometry")]
+    pub out: PathBuf,
+    /// Cases computed at the same time.
+    #[arg(long, default_value_t = 2)]
+    pub jobs: usize,
+    /// Also reuse finished cases from this read-only case cache
+    /// (e.g. tables/horus-2b-thesis-cases for the baseline); repeatable.
+    #[arg(long = "seed-cache")]
+    pub seed_caches: Vec<PathBuf>,
+    /// Table whose clean grid gets the geometry sigma (with --write-sigma).
+    #[arg(long, requires = "write_sigma")]
+    pub table: Option<PathBuf>,
+    /// Where to write the copy of --table carrying the geometry sigma.
+    #[arg(long, requires = "table")]
+    pub write_sigma: Option<PathBuf>,
+    /// No progress bars.
+    #[arg(long)]
+    pub quiet: bool,
 }
 
 /// `aero-host export`.
@@ -1279,5 +1353,114 @@ pub fn run(cli: &Cli) -> Result<String, CliError> {
         Command::CheckTable(args) => run_check_table(args),
         Command::Rates(args) => run_rates(args),
         Command::Export(args) => run_export(args),
+        Command::GeometrySensitivity(args) => run_geometry_sensitivity(args),
+        Command::Compare(args) => run_compare(args),
     }
+}
+
+/// Runs `compare` and returns the summary to print.
+pub fn run_compare(args: &CompareArgs) -> Result<String, CliError> {
+    use crate::analysis::measured_comparison::{
+        compare, read_measured, table_curves, write_comparison,
+    };
+    let table_name = args.table.display().to_string();
+    let measured_name = args.measured.display().to_string();
+    let bytes = read_bytes(&args.table)?;
+    let table = stab_core::table::Table::parse(&bytes)
+        .map_err(|e| analysis(&table_name, format!("table rejected: {e}")))?;
+    let text = crate::input_file::read_text(&args.measured).map_err(|source| PointError::Io {
+        path: measured_name.clone(),
+        source,
+    })?;
+    let measured = read_measured(&text, &measured_name)
+        .map_err(|e| analysis(&measured_name, e.to_string()))?;
+    let curves = table_curves(&table).map_err(|e| analysis(&table_name, e.to_string()))?;
+    let compared = compare(&curves, &measured, &args.bands, args.mach_tolerance);
+    let stem = |p: &Path| {
+        p.file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_default()
+    };
+    let label = args.label.clone().unwrap_or_else(|| stem(&args.table));
+    let written = write_comparison(&args.out, &curves, &compared, &label, &stem(&args.measured))
+        .map_err(|e| analysis(&args.out.display().to_string(), e.to_string()))?;
+    let outside = measured.len() - compared.len();
+    let off_band = compared
+        .iter()
+        .filter(|c| c.inside_band() == Some(false))
+        .count();
+    let mut out = format!(
+        "{} measured points compared ({} outside the Mach tolerance {}, {} outside the table's alpha range); {} outside their band\n",
+        compared.len(),
+        outside,
+        args.mach_tolerance,
+        compared.iter().filter(|c| c.computed.is_none()).count(),
+        off_band
+    );
+    for path in written {
+        out.push_str(&format!("wrote {}\n", path.display()));
+    }
+    Ok(out)
+}
+
+/// Runs `geometry-sensitivity` and returns the summary to print.
+pub fn run_geometry_sensitivity(args: &GeometrySensitivityArgs) -> Result<String, CliError> {
+    use crate::analysis::geometry_sensitivity::{
+        geometry_sigma_table, report_markdown, run_study, Study, StudyOptions, BUILTIN_HORUS_STUDY,
+    };
+    let (study_text, study_name, study_dir) = match &args.study {
+        Some(path) => (
+            crate::input_file::read_text(path).map_err(|source| PointError::Io {
+                path: path.display().to_string(),
+                source,
+            })?,
+            path.display().to_string(),
+            path.parent().map(Path::to_path_buf).unwrap_or_default(),
+        ),
+        None => (
+            BUILTIN_HORUS_STUDY.to_string(),
+            "builtin:horus-2b-geometry".to_string(),
+            PathBuf::new(),
+        ),
+    };
+    let study =
+        Study::parse(&study_text, &study_name).map_err(|e| analysis(&study_name, e.to_string()))?;
+    let plan_path = study.plan.as_ref().map(|p| study_dir.join(p));
+    let (plan, _, _) = load_plan(plan_path.as_deref(), None)?;
+    if let Some(missing) = args.seed_caches.iter().find(|d| !d.is_dir()) {
+        return Err(analysis(
+            "--seed-cache",
+            format!("{} is not a directory", missing.display()),
+        ));
+    }
+    let options = StudyOptions {
+        out_dir: args.out.clone(),
+        jobs: args.jobs,
+        seed_caches: args.seed_caches.clone(),
+        show_progress: !args.quiet,
+    };
+    let result =
+        run_study(&study, &plan, &options).map_err(|e| analysis(&study_name, e.to_string()))?;
+    let mut out = report_markdown(&result);
+    if let (Some(table_path), Some(sigma_path)) = (&args.table, &args.write_sigma) {
+        let table_name = table_path.display().to_string();
+        let bytes = read_bytes(table_path)?;
+        let table = stab_core::table::Table::parse(&bytes)
+            .map_err(|e| analysis(&table_name, format!("table rejected: {e}")))?;
+        let encoded = geometry_sigma_table(&table, &result)
+            .map_err(|e| analysis(&table_name, e.to_string()))?
+            .encode()
+            .map_err(|e| analysis(&table_name, format!("table with sigma: {e}")))?;
+        crate::sweep::write_atomic(sigma_path, &encoded)
+            .map_err(|e| analysis(&sigma_path.display().to_string(), e.to_string()))?;
+        out.push_str(&format!(
+            "\ntable with the geometry sigma: {}\n",
+            sigma_path.display()
+        ));
+    }
+    out.push_str(&format!(
+        "\nreport: {}\n",
+        args.out.join("geometry-sensitivity.md").display()
+    ));
+    Ok(out)
 }

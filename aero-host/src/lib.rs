@@ -9,6 +9,7 @@
 //! geometry -> mesh -> euler -> boundary_layer -> forces -> derivatives -> tables.
 //! The CLI (`main.rs`, `cli`) is a thin layer over these modules.
 
+pub mod analysis;
 pub mod boundary_layer;
 pub mod case;
 pub mod chain;

@@ -184,6 +184,31 @@ pub struct LineChart {
     pub y_range: Option<(f64, f64)>,
 }
 
+/// Measured points with a band: (x, y, half width of the band).
+#[derive(Debug, Clone, PartialEq)]
+pub struct MeasuredSeries {
+    /// Legend entry.
+    pub label: String,
+    /// (x, y, half band); a zero band draws the point alone.
+    pub points: Vec<(f64, f64, f64)>,
+}
+
+/// Computed curves (lines) against measured points with vertical error
+/// bars for their band.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ComparisonChart {
+    /// Caption.
+    pub title: String,
+    /// x-axis description.
+    pub x_label: String,
+    /// y-axis description.
+    pub y_label: String,
+    /// Computed curves.
+    pub computed: Vec<Series>,
+    /// Measured points.
+    pub measured: Vec<MeasuredSeries>,
+}
+
 /// Markers only, a distinct marker and colour per series.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ScatterChart {
@@ -378,6 +403,89 @@ impl Plot for LineChart {
             true,
             self.y_range,
         )
+    }
+}
+
+impl Plot for ComparisonChart {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult
+    where
+        DB::ErrorType: 'static,
+    {
+        let bars = self
+            .measured
+            .iter()
+            .flat_map(|m| m.points.iter())
+            .filter(|(x, y, e)| x.is_finite() && y.is_finite() && e.is_finite());
+        let ends: Vec<(f64, f64)> = bars
+            .clone()
+            .flat_map(|&(x, y, e)| [(x, y - e.abs()), (x, y + e.abs())])
+            .chain(finite_points(&self.computed))
+            .collect();
+        let (x0, x1) = padded_range(ends.iter().map(|p| p.0), false);
+        let (y0, y1) = padded_range(ends.iter().map(|p| p.1), false);
+        let mut chart = ChartBuilder::on(root)
+            .caption(&self.title, (FAMILY, 22))
+            .margin(12)
+            .x_label_area_size(45)
+            .y_label_area_size(70)
+            .build_cartesian_2d(x0..x1, y0..y1)
+            .map_err(text)?;
+        chart
+            .configure_mesh()
+            .x_desc(self.x_label.as_str())
+            .y_desc(self.y_label.as_str())
+            .label_style((FAMILY, 14))
+            .draw()
+            .map_err(text)?;
+        for (index, s) in self.computed.iter().enumerate() {
+            let c = color(index);
+            let points: Vec<(f64, f64)> = s
+                .points
+                .iter()
+                .copied()
+                .filter(|(x, y)| x.is_finite() && y.is_finite())
+                .collect();
+            chart
+                .draw_series(LineSeries::new(points.clone(), c.stroke_width(2)))
+                .map_err(text)?
+                .label(s.label.clone())
+                .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], c.stroke_width(2)));
+            chart
+                .draw_series(points.iter().map(|&p| Circle::new(p, 3, c.filled())))
+                .map_err(text)?;
+        }
+        for (index, m) in self.measured.iter().enumerate() {
+            let c = color(self.computed.len() + index);
+            let points: Vec<(f64, f64, f64)> = m
+                .points
+                .iter()
+                .copied()
+                .filter(|(x, y, e)| x.is_finite() && y.is_finite() && e.is_finite())
+                .collect();
+            chart
+                .draw_series(points.iter().map(|&(x, y, e)| {
+                    ErrorBar::new_vertical(x, y - e.abs(), y, y + e.abs(), c.stroke_width(2), 8)
+                }))
+                .map_err(text)?
+                .label(m.label.clone())
+                .legend(move |(x, y)| Cross::new((x + 10, y), 5, c.stroke_width(2)));
+            chart
+                .draw_series(
+                    points
+                        .iter()
+                        .map(|&(x, y, _)| Cross::new((x, y), 5, c.stroke_width(2))),
+                )
+                .map_err(text)?;
+        }
+        chart
+            .configure_series_labels()
+            .label_font((FAMILY, 14))
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .position(SeriesLabelPosition::UpperLeft)
+            .draw()
+            .map_err(text)?;
+        Ok(())
     }
 }
 

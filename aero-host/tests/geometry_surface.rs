@@ -904,3 +904,66 @@ fn agard_b_rejects_bad_dimensions_naming_the_field() {
         .to_string();
     assert!(err.contains("wing_spn"), "{err}");
 }
+
+/// Exact construction (geometry/horus.rs, `fins.cant_deg`): the fin is
+/// sheared outboard, every fin node moving by (z - root z) tan(cant) in y
+/// and nowhere else; the fin top at z = top_z moves by (top_z - root) tan(cant).
+#[test]
+fn fin_cant_leans_the_fin_outboard_by_its_height_times_tan_cant_and_stays_watertight() {
+    let (p, vertical) = horus(Symmetry::Full);
+    let mut canted = p.clone();
+    canted.fins.cant_deg = 10.0;
+    let spec = GeometrySpec {
+        kind: GeometryKind::Horus(Box::new(canted)),
+        symmetry: Symmetry::Full,
+    };
+    let leaned = build_surface(&spec, Resolution(1.0)).unwrap();
+    let (a, b) = (&vertical.surface, &leaned.surface);
+    assert_eq!(a.nodes.len(), b.nodes.len());
+    // Quads are split along their shorter diagonal, so only the count is kept.
+    assert_eq!(a.triangles.len(), b.triangles.len());
+    let fin = a.find_part("fin_right").unwrap();
+    let fin_nodes = part_nodes(a, fin);
+    let root_z = fin_nodes
+        .iter()
+        .map(|&n| a.nodes[n as usize][2])
+        .fold(f64::INFINITY, f64::min);
+    let tan = 10f64.to_radians().tan();
+    let mut top_shift: f64 = 0.0;
+    for (n, (before, after)) in a.nodes.iter().zip(&b.nodes).enumerate() {
+        let dy = after[1] - before[1];
+        assert_eq!(
+            (before[0], before[2]),
+            (after[0], after[2]),
+            "node {n}: only y moves"
+        );
+        if dy != 0.0 {
+            // Outboard: +y on the right fin, -y on its mirror image.
+            assert!(
+                before[2] > root_z - 1e-9,
+                "node {n} below the fin root moved"
+            );
+            // Each ring sits at a fraction of the height above its own root
+            // node, which lies at or above the lowest root.
+            let most = (before[2] - root_z) * tan;
+            assert!(
+                dy.abs() <= most + 1e-9,
+                "node {n}: moved {dy}, at most {most}"
+            );
+            assert_eq!(dy.signum(), before[1].signum(), "node {n} leans inboard");
+            if (before[2] - p.fins.top_z).abs() < 1e-9 {
+                top_shift = top_shift.max(dy.abs());
+            }
+        }
+    }
+    assert!(
+        top_shift >= 0.5 * (p.fins.top_z - root_z) * tan,
+        "the fin top moved only {top_shift}"
+    );
+    assert!(top_shift <= (p.fins.top_z - root_z) * tan + 1e-9);
+    assert_clean("fins canted 10 deg", b);
+    assert_eq!(
+        vertical.control_surfaces.len(),
+        leaned.control_surfaces.len()
+    );
+}

@@ -109,6 +109,11 @@ pub struct FinParams {
     pub top_z: f64,
     pub tip_chord: f64,
     pub inset: f64,
+    /// Outward lean of the fin, deg (the top moves outboard by
+    /// `(top_z - root z) tan(cant)`; the fin is sheared, not rotated, so its
+    /// height and footprint stay). 0 (vertical) when absent.
+    #[serde(default)]
+    pub cant_deg: f64,
 }
 
 /// Body-flap parameters, m.
@@ -337,6 +342,12 @@ impl HorusParams {
                 "need 0 < lower < upper < 1",
             );
         }
+        if self.fins.cant_deg.is_nan() || self.fins.cant_deg.abs() > MAX_FIN_CANT_DEG {
+            return bad(
+                "fins.cant_deg",
+                &format!("must lie within +-{MAX_FIN_CANT_DEG} deg"),
+            );
+        }
         if !(self.fins.inset > 0.0 && self.fins.top_z > self.wing.plane_z + 0.5) {
             return bad(
                 "fins.inset/top_z",
@@ -541,6 +552,9 @@ pub const MAX_FUSELAGE_LENGTH_M: f64 = 500.0;
 pub const MAX_THICKNESS_RATIO: f64 = 0.3;
 /// Largest fin tip/root thickness ratio.
 pub const MAX_FIN_TAPER: f64 = 10.0;
+
+/// Largest fin cant, deg: beyond it the sheared fin's cells flatten.
+pub const MAX_FIN_CANT_DEG: f64 = 45.0;
 /// Largest superellipse exponent of the fuselage section.
 pub const MAX_SECTION_EXPONENT: f64 = 20.0;
 
@@ -968,6 +982,7 @@ fn build_fin(
     }
     loop_nodes.push((upper[fin.i0][j + 1], fin.i0, 0, true));
 
+    let lean = p.fins.cant_deg.to_radians().tan();
     let rows = ((6.0 * res.refinement).ceil() as usize).max(4);
     let m_r0 = ((p.rudders.lower_fraction * rows as f64).round() as usize).clamp(1, rows - 2);
     let m_r1 =
@@ -989,7 +1004,7 @@ fn build_fin(
                 } else {
                     x_le + (x_i - x0) / (x_rud - x0) * (x_rud - x_le)
                 };
-                let y = y_c + side as f64 * half_t;
+                let y = y_c + side as f64 * half_t + (z - root_p[2]) * lean;
                 let x = if is_front { x - half_t } else { x };
                 mesh.push_node([x, y, z])
             })
