@@ -118,6 +118,10 @@ pub struct GeometrySensitivityArgs {
     /// Where to write the copy of --table carrying the geometry sigma.
     #[arg(long, requires = "table")]
     pub write_sigma: Option<PathBuf>,
+    /// Compute nothing: every case must be in the caches (reproduces a
+    /// committed study; fails naming the missing cases).
+    #[arg(long)]
+    pub cached_only: bool,
     /// No progress bars.
     #[arg(long)]
     pub quiet: bool,
@@ -1438,6 +1442,7 @@ pub fn run_geometry_sensitivity(args: &GeometrySensitivityArgs) -> Result<String
         jobs: args.jobs,
         seed_caches: args.seed_caches.clone(),
         show_progress: !args.quiet,
+        cached_only: args.cached_only,
     };
     let result =
         run_study(&study, &plan, &options).map_err(|e| analysis(&study_name, e.to_string()))?;

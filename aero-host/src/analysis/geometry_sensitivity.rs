@@ -152,6 +152,9 @@ pub struct StudyOptions {
     pub seed_caches: Vec<PathBuf>,
     /// Show progress bars.
     pub show_progress: bool,
+    /// Compute nothing: fail, naming the cases, when a case is in none of
+    /// the caches (a reproduction of a committed study).
+    pub cached_only: bool,
 }
 
 /// The derivatives of one variant at one Mach number.
@@ -363,6 +366,18 @@ fn run_variant(
         show_progress: options.show_progress,
         cancel: Arc::new(AtomicBool::new(false)),
     };
+    if options.cached_only {
+        let missing = crate::sweep::missing_cases(&cases, &runner, &sweep_options)
+            .map_err(|e| sweep_error(e.to_string()))?;
+        if !missing.is_empty() {
+            let labels: Vec<String> = missing.into_iter().map(|m| m.label).collect();
+            return Err(sweep_error(format!(
+                "{} case(s) in no cache (cached-only run): {}",
+                labels.len(),
+                labels.join(", ")
+            )));
+        }
+    }
     let (outcomes, _) =
         run_sweep(&cases, &runner, &sweep_options).map_err(|e| sweep_error(e.to_string()))?;
     let case_seconds = outcomes
