@@ -261,6 +261,11 @@ pub struct MonteCarloArgs {
     /// Perturb every table node with the table's own per-node sigma.
     #[arg(long, conflicts_with = "relative_band")]
     pub node_sigma: bool,
+    /// Move the clean grid by the correlated modes of a geometry-sensitivity
+    /// study (its geometry-sensitivity.json): one N(0, 1) weight per
+    /// parameter and sample.
+    #[arg(long, conflicts_with_all = ["reference", "node_sigma", "relative_band"])]
+    pub geometry_study: Option<PathBuf>,
     /// Sample every derivative uniformly within +-this fraction of its value.
     #[arg(long)]
     pub relative_band: Option<f64>,
@@ -1259,14 +1264,31 @@ pub fn run_monte_carlo_command(args: &MonteCarloArgs) -> Result<String, CliError
         ));
     }
     let reference = args.reference.as_deref().map(read_bytes).transpose()?;
+    let modes = match &args.geometry_study {
+        Some(path) => {
+            let name = path.display().to_string();
+            let text = crate::input_file::read_text(path).map_err(|source| PointError::Io {
+                path: name.clone(),
+                source,
+            })?;
+            let study: crate::analysis::geometry_sensitivity::StudyResult =
+                serde_json::from_str(&text).map_err(|e| fail(&name, e.to_string()))?;
+            Some(
+                crate::analysis::geometry_sensitivity::clean_node_changes(&table, &study)
+                    .map_err(|e| fail(&name, e.to_string()))?,
+            )
+        }
+        None => None,
+    };
     let model = match (&reference, args.node_sigma, args.relative_band) {
+        _ if modes.is_some() => SamplingModel::CleanModes(modes.as_deref().unwrap_or(&[])),
         (Some(other), _, _) => SamplingModel::BetweenTables(other),
         (None, true, _) => SamplingModel::NodeSigma,
         (None, false, Some(band)) => SamplingModel::RelativeBand(band),
         (None, false, None) => {
             return Err(fail(
                 "montecarlo",
-                "choose a sampling model: --reference FILE, --node-sigma or --relative-band F"
+                "choose a sampling model: --reference FILE, --node-sigma, --geometry-study FILE or --relative-band F"
                     .into(),
             ))
         }

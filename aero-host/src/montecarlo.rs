@@ -15,6 +15,12 @@
 //!   from its interpolant (so a derivative's spread reflects the node
 //!   spacing as well as the sigma).
 //!
+//! * [`SamplingModel::CleanModes`]: correlated perturbations of the clean
+//!   grid: each sample draws one N(0, 1) weight per mode and adds the
+//!   weighted modes (one per-node change each, e.g. one geometry parameter
+//!   moved by its sigma) to every node together, so the derivatives keep
+//!   the correlation between nodes that independent node noise loses.
+//!
 //! Each sample runs [`analyse_point`]; the modes are aggregated per
 //! [`ModeLabel`]: share of samples in which the mode is unstable, mean/std
 //! and histograms of the signed half-amplitude time (positive: half time,
@@ -312,6 +318,39 @@ pub fn perturb_nodes(table: &mut OwnedTable, rng: &mut SampleRng) -> Result<(), 
     }
 }
 
+/// Adds `sum_i w_i mode_i` to every valid clean node, one N(0, 1) weight
+/// `w_i` per mode; errors if a mode's length is not the clean grid's.
+pub fn perturb_clean_modes(
+    table: &mut OwnedTable,
+    modes: &[Vec<[f64; 6]>],
+    rng: &mut SampleRng,
+) -> Result<(), MonteCarloError> {
+    let grid = &mut table.clean;
+    if let Some(bad) = modes.iter().find(|m| m.len() != grid.values.len()) {
+        return Err(MonteCarloError::ShapeMismatch(format!(
+            "a mode has {} nodes, the clean grid {}",
+            bad.len(),
+            grid.values.len()
+        )));
+    }
+    let weights: Vec<f64> = modes.iter().map(|_| rng.normal()).collect();
+    for (node, (value, &valid)) in grid.values.iter_mut().zip(&grid.valid).enumerate() {
+        if !valid {
+            continue;
+        }
+        let mut v = value.to_array().map(f64::from);
+        for (mode, w) in modes.iter().zip(&weights) {
+            if let Some(change) = mode.get(node) {
+                for (x, c) in v.iter_mut().zip(change) {
+                    *x += w * c;
+                }
+            }
+        }
+        *value = CoefficientSet::from_array(v.map(|x| x as f32));
+    }
+    Ok(())
+}
+
 /// Per-node standard deviation of the uniform-between-two-tables model,
 /// `|a - b| / sqrt(12)`, written as the sigma block of a copy of `a`
 /// (values of `a` kept). Both tables must have the same grids and axes; a
@@ -381,6 +420,9 @@ pub enum SamplingModel<'a> {
     /// Each derivative uniform within `value * (1 -+ band)`: an assumed
     /// relative uncertainty, for when no reference data or sigma exists.
     RelativeBand(f64),
+    /// Clean-grid modes, each a change per node in storage order (six
+    /// coefficients), weighted by independent N(0, 1) draws per sample.
+    CleanModes(&'a [Vec<[f64; 6]>]),
 }
 
 impl SamplingModel<'_> {
@@ -397,6 +439,10 @@ impl SamplingModel<'_> {
             Self::RelativeBand(band) => format!(
                 "every model derivative uniform within +-{:.0} % of its value (assumed band)",
                 100.0 * band
+            ),
+            Self::CleanModes(modes) => format!(
+                "the clean grid moved by {} correlated modes, each weighted by an N(0, 1) draw per sample",
+                modes.len()
             ),
         }
     }
@@ -742,6 +788,10 @@ pub fn run(
             }
             Some(owned)
         }
+        SamplingModel::CleanModes(_) => {
+            let parsed = Table::parse(table).map_err(table_error("table"))?;
+            Some(OwnedTable::from_table(&parsed).map_err(table_error("table"))?)
+        }
         SamplingModel::BetweenTables(_) => None,
         SamplingModel::RelativeBand(band) => {
             if !(band.is_finite() && band >= 0.0) {
@@ -771,7 +821,7 @@ pub fn run(
                     scaled(&nominal_aero, 1.0 - band),
                     scaled(&nominal_aero, 1.0 + band),
                 )),
-                SamplingModel::NodeSigma => None,
+                SamplingModel::NodeSigma | SamplingModel::CleanModes(_) => None,
             };
             let condition_seed = settings
                 .seed
@@ -784,7 +834,12 @@ pub fn run(
                         (Some((low, high)), _) => sample_between(low, high, &mut rng),
                         (None, Some(owned)) => {
                             let mut perturbed = owned.clone();
-                            perturb_nodes(&mut perturbed, &mut rng).ok()?;
+                            match model {
+                                SamplingModel::CleanModes(modes) => {
+                                    perturb_clean_modes(&mut perturbed, modes, &mut rng).ok()?
+                                }
+                                _ => perturb_nodes(&mut perturbed, &mut rng).ok()?,
+                            }
                             let bytes = perturbed.encode().ok()?;
                             derivatives_at(&bytes, condition, settings.policy, "sample").ok()?
                         }

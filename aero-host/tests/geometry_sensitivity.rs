@@ -184,3 +184,58 @@ fn a_committed_variant_case_is_what_todays_chain_computes() {
         }
     }
 }
+
+/// The committed correlated Monte Carlo (`montecarlo --geometry-study`) is
+/// what the command computes from the committed study and table: the same
+/// seed gives the same samples on any thread count, so the summary JSON
+/// must be identical. Physics check: one geometry sigma cannot change the
+/// verdict of the fast longitudinal mode, the Mach 1.2 short period stays
+/// stable in every sample.
+#[test]
+fn the_committed_correlated_monte_carlo_is_reproduced_by_the_command() {
+    let out = std::env::temp_dir().join(format!("stab-geometry-mc-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    let status = Command::new(env!("CARGO_BIN_EXE_aero-host"))
+        .current_dir(repo())
+        .args([
+            "montecarlo",
+            "--table",
+            "tables/horus-2b-thesis.stab",
+            "--geometry-study",
+            "tables/horus-2b-geometry-sensitivity/geometry-sensitivity.json",
+            "--samples",
+            "1000",
+            "--seed",
+            "1",
+            "--out",
+        ])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(
+        status.status.success(),
+        "{}",
+        String::from_utf8_lossy(&status.stderr)
+    );
+    let read = |p: PathBuf| -> Value {
+        serde_json::from_str(&std::fs::read_to_string(p).unwrap()).unwrap()
+    };
+    let fresh = read(out.join("montecarlo.json"));
+    let committed =
+        read(repo().join("tables/horus-2b-thesis-geometry-modes-montecarlo/montecarlo.json"));
+    assert_eq!(fresh, committed);
+    let _ = std::fs::remove_dir_all(&out);
+    let m12 = committed
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|c| c["condition"] == "M1.20")
+        .unwrap();
+    let spo = m12["modes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|m| m["label"] == "SPO")
+        .unwrap();
+    assert_eq!(spo["unstable_share"].as_f64().unwrap(), 0.0, "{spo}");
+}

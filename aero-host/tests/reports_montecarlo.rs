@@ -6,8 +6,8 @@
 mod reports_fixture;
 
 use aero_host::montecarlo::{
-    derivative_fields, mean_std, perturb_nodes, run, sample_between, sigma_between_tables,
-    MonteCarloSettings, OwnedTable, SampleRng, SamplingModel,
+    derivative_fields, mean_std, perturb_clean_modes, perturb_nodes, run, sample_between,
+    sigma_between_tables, MonteCarloSettings, OwnedTable, SampleRng, SamplingModel,
 };
 use reports_fixture::{condition, table, Options};
 use stab_core::model::{AeroDerivatives, Vehicle};
@@ -175,6 +175,60 @@ fn node_sigma_perturbation_matches_the_gaussian_model() {
         "mean {mean} vs {stored}"
     );
     assert!((std / s - 1.0).abs() < 0.05, "std {std} vs {s}");
+}
+
+/// Correlated modes: one N(0, 1) weight per mode and sample moves every
+/// clean node together, so (perturbed - stored) / mode is the same at every
+/// node (the weight); over many samples that weight has mean 0 and standard
+/// deviation 1 (Gaussian model, 4000 samples: 5 % on the deviation).
+#[test]
+fn clean_modes_move_every_node_by_one_weight_per_sample() {
+    let bytes = table(&Options::default());
+    let parsed = Table::parse(&bytes).unwrap();
+    let owned = OwnedTable::from_table(&parsed).unwrap();
+    let nodes = owned.clean.values.len();
+    let mode: Vec<[f64; 6]> = (0..nodes)
+        .map(|n| {
+            [
+                0.0,
+                0.01 * (1.0 + n as f64 / nodes as f64),
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+            ]
+        })
+        .collect();
+    let modes = vec![mode.clone()];
+    let weights: Vec<f64> = (0..4000)
+        .map(|i| {
+            let mut copy = owned.clone();
+            perturb_clean_modes(&mut copy, &modes, &mut SampleRng::for_sample(9, i)).unwrap();
+            let ratios: Vec<f64> = (0..nodes)
+                .filter(|&n| owned.clean.valid[n])
+                .map(|n| {
+                    let change = f64::from(copy.clean.values[n].lift)
+                        - f64::from(owned.clean.values[n].lift);
+                    change / mode[n][1]
+                })
+                .collect();
+            let first = ratios[0];
+            // f32 storage: the ratio agrees to the f32 resolution of the values.
+            assert!(
+                ratios
+                    .iter()
+                    .all(|r| (r - first).abs() < 1e-3 * first.abs().max(1.0)),
+                "sample {i}: nodes moved by different weights"
+            );
+            first
+        })
+        .collect();
+    let (mean, std, _) = mean_std(&weights);
+    assert!(mean.abs() < 4.0 / (4000f64).sqrt(), "mean weight {mean}");
+    assert!((std - 1.0).abs() < 0.05, "weight deviation {std}");
+    let wrong = vec![vec![[0.0; 6]; nodes - 1]];
+    let mut copy = owned.clone();
+    assert!(perturb_clean_modes(&mut copy, &wrong, &mut SampleRng::for_sample(9, 0)).is_err());
 }
 
 /// The node-sigma run works end to end and spreads the modes.
@@ -405,6 +459,7 @@ fn monte_carlo_args(
         table: table.to_path_buf(),
         reference: None,
         node_sigma: false,
+        geometry_study: None,
         relative_band: None,
         trajectory: None,
         mach: vec![2.0, 1.2],

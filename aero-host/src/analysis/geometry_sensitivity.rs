@@ -617,55 +617,72 @@ pub fn report_markdown(result: &StudyResult) -> String {
     out
 }
 
-/// A copy of `table` whose clean grid carries the geometry sigma of
-/// `result` (combined in quadrature with a sigma the table already has).
+/// Each variant's change at every clean node of `table`, in storage order
+/// (the modes of a correlated Monte Carlo, see
+/// [`crate::montecarlo::SamplingModel::CleanModes`]).
 ///
 /// Each node takes the study Mach number nearest its own and the linear
 /// model of each variant's change there: the change of the coefficients at
 /// the reference angle of attack, plus the change of the alpha derivative
 /// times the node's distance from it, plus the change of the beta
-/// derivative times the node's sideslip. The control-surface increments and
-/// the rate derivatives get no geometry sigma (the study does not deflect or
-/// rotate the variants).
+/// derivative times the node's sideslip. Nodes below (above) the study's
+/// Mach range take its lowest (highest) Mach number: an extrapolation.
+pub fn clean_node_changes(
+    table: &Table<'_>,
+    result: &StudyResult,
+) -> Result<Vec<Vec<[f64; 6]>>, StudyError> {
+    let changes = (0..result.mach.len())
+        .map(|m| result.changes_at(m))
+        .collect::<Result<Vec<_>, _>>()?;
+    let alpha_reference = result.alpha_reference_deg.to_radians();
+    let [mach, alpha, beta] = crate::exports::axis_values(&table.axes().clean);
+    let mut nodes = Vec::with_capacity(mach.len() * alpha.len() * beta.len());
+    for &m in &mach {
+        for &a in &alpha {
+            nodes.extend(beta.iter().map(|&b| (m, a, b)));
+        }
+    }
+    Ok((0..result.variants.len())
+        .map(|variant| {
+            nodes
+                .iter()
+                .map(|&(m, a, b)| {
+                    let nearest = result
+                        .mach
+                        .iter()
+                        .enumerate()
+                        .min_by(|x, y| (x.1 - m).abs().total_cmp(&(y.1 - m).abs()))
+                        .map_or(0, |(i, _)| i);
+                    changes
+                        .get(nearest)
+                        .and_then(|c| c.get(variant))
+                        .map_or([0.0; 6], |c| c.at(a - alpha_reference, b))
+                })
+                .collect()
+        })
+        .collect())
+}
+
+/// A copy of `table` whose clean grid carries the geometry sigma of
+/// `result`: the root sum of squares of [`clean_node_changes`] at each node,
+/// combined in quadrature with a sigma the table already has. The
+/// control-surface increments and the rate derivatives get no geometry
+/// sigma (the study does not deflect or rotate the variants).
 pub fn geometry_sigma_table(
     table: &Table<'_>,
     result: &StudyResult,
 ) -> Result<OwnedTable, StudyError> {
     let mut out = OwnedTable::from_table(table).map_err(|e| StudyError::Table(e.to_string()))?;
-    let changes = (0..result.mach.len())
-        .map(|m| result.changes_at(m))
-        .collect::<Result<Vec<_>, _>>()?;
-    let alpha_reference = result.alpha_reference_deg.to_radians();
+    let modes = clean_node_changes(table, result)?;
     let grid = &mut out.clean;
-    let (n_alpha, n_third) = (grid.alpha.len(), grid.third.len());
     let mut sigma = grid
         .sigma
         .clone()
         .unwrap_or_else(|| vec![CoefficientSet::default(); grid.values.len()]);
     for (node, slot) in sigma.iter_mut().enumerate() {
-        let (i, j, k) = (
-            node / (n_alpha * n_third),
-            (node / n_third) % n_alpha,
-            node % n_third,
-        );
-        let (Some(&mach), Some(&alpha), Some(&beta)) =
-            (grid.mach.get(i), grid.alpha.get(j), grid.third.get(k))
-        else {
-            continue;
-        };
-        let nearest = result
-            .mach
-            .iter()
-            .enumerate()
-            .min_by(|a, b| (a.1 - mach).abs().total_cmp(&(b.1 - mach).abs()))
-            .map(|(m, _)| m)
-            .unwrap_or(0);
         let mut squares = slot.to_array().map(|s| f64::from(s).powi(2));
-        for change in changes.get(nearest).map(Vec::as_slice).unwrap_or(&[]) {
-            for (s, x) in squares
-                .iter_mut()
-                .zip(change.at(alpha - alpha_reference, beta))
-            {
+        for change in modes.iter().filter_map(|m| m.get(node)) {
+            for (s, x) in squares.iter_mut().zip(change) {
                 *s += x * x;
             }
         }
