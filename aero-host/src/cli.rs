@@ -979,10 +979,7 @@ fn load_plan(
     let (mut plan, text, name) = match plan {
         Some(path) => {
             let name = path.display().to_string();
-            let text = crate::input_file::read_text(path).map_err(|source| PointError::Io {
-                path: name.clone(),
-                source,
-            })?;
+            let text = read_text_file(path)?;
             (
                 Plan::read(path).map_err(|e| analysis(&name, e.to_string()))?,
                 text,
@@ -1211,6 +1208,16 @@ pub fn parse_mach(text: &str) -> Result<f64, String> {
     }
 }
 
+/// A text input file, its I/O error naming the path.
+fn read_text_file(path: &std::path::Path) -> Result<String, CliError> {
+    crate::input_file::read_text(path).map_err(|source| {
+        CliError::Point(PointError::Io {
+            path: path.display().to_string(),
+            source,
+        })
+    })
+}
+
 fn read_bytes(path: &std::path::Path) -> Result<Vec<u8>, CliError> {
     crate::input_file::read_bounded(path, crate::input_file::MAX_BINARY_INPUT_BYTES).map_err(
         |source| {
@@ -1227,13 +1234,7 @@ fn read_trajectory(
 ) -> Result<Vec<crate::trajectory::TrajectoryPoint>, CliError> {
     use crate::trajectory::{parse_trajectory, BUILTIN_TAEM};
     let (text, file) = match path {
-        Some(path) => (
-            crate::input_file::read_text(path).map_err(|source| PointError::Io {
-                path: path.display().to_string(),
-                source,
-            })?,
-            path.display().to_string(),
-        ),
+        Some(path) => (read_text_file(path)?, path.display().to_string()),
         None => (
             BUILTIN_TAEM.to_string(),
             "builtin:taem-trajectory.csv".to_string(),
@@ -1267,10 +1268,7 @@ pub fn run_monte_carlo_command(args: &MonteCarloArgs) -> Result<String, CliError
     let modes = match &args.geometry_study {
         Some(path) => {
             let name = path.display().to_string();
-            let text = crate::input_file::read_text(path).map_err(|source| PointError::Io {
-                path: name.clone(),
-                source,
-            })?;
+            let text = read_text_file(path)?;
             let study: crate::analysis::geometry_sensitivity::StudyResult =
                 serde_json::from_str(&text).map_err(|e| fail(&name, e.to_string()))?;
             Some(
@@ -1394,10 +1392,7 @@ pub fn run_compare(args: &CompareArgs) -> Result<String, CliError> {
     let bytes = read_bytes(&args.table)?;
     let table = stab_core::table::Table::parse(&bytes)
         .map_err(|e| analysis(&table_name, format!("table rejected: {e}")))?;
-    let text = crate::input_file::read_text(&args.measured).map_err(|source| PointError::Io {
-        path: measured_name.clone(),
-        source,
-    })?;
+    let text = read_text_file(&args.measured)?;
     let measured = read_measured(&text, &measured_name)
         .map_err(|e| analysis(&measured_name, e.to_string()))?;
     let curves = table_curves(&table).map_err(|e| analysis(&table_name, e.to_string()))?;
@@ -1436,10 +1431,7 @@ pub fn run_geometry_sensitivity(args: &GeometrySensitivityArgs) -> Result<String
     };
     let (study_text, study_name, study_dir) = match &args.study {
         Some(path) => (
-            crate::input_file::read_text(path).map_err(|source| PointError::Io {
-                path: path.display().to_string(),
-                source,
-            })?,
+            read_text_file(path)?,
             path.display().to_string(),
             path.parent().map(Path::to_path_buf).unwrap_or_default(),
         ),

@@ -27,6 +27,20 @@ fn repo() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
 }
 
+/// Runs `aero-host` from the repository root; fails the test with its stderr.
+fn run_aero_host(command: &mut Command) {
+    let output = command.current_dir(repo()).output().unwrap();
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+}
+
+fn read_json(path: PathBuf) -> Value {
+    serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap()
+}
+
 fn study_dir() -> PathBuf {
     repo().join("tables/horus-2b-geometry-sensitivity")
 }
@@ -90,25 +104,16 @@ fn the_committed_study_is_reproduced_from_its_cases_by_the_command() {
     let out = std::env::temp_dir().join(format!("stab-geometry-study-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&out);
     let sigma = out.join("sigma.stab");
-    let status = Command::new(env!("CARGO_BIN_EXE_aero-host"))
-        .current_dir(repo())
-        .args(["geometry-sensitivity", "--quiet", "--cached-only", "--out"])
-        .arg(&out)
-        .arg("--seed-cache")
-        .arg(study_dir().join("cache"))
-        .args(["--seed-cache", "tables/horus-2b-thesis-cases"])
-        .args(["--table", "tables/horus-2b-thesis.stab", "--write-sigma"])
-        .arg(&sigma)
-        .output()
-        .unwrap();
-    assert!(
-        status.status.success(),
-        "{}",
-        String::from_utf8_lossy(&status.stderr)
+    run_aero_host(
+        Command::new(env!("CARGO_BIN_EXE_aero-host"))
+            .args(["geometry-sensitivity", "--quiet", "--cached-only", "--out"])
+            .arg(&out)
+            .arg("--seed-cache")
+            .arg(study_dir().join("cache"))
+            .args(["--seed-cache", "tables/horus-2b-thesis-cases"])
+            .args(["--table", "tables/horus-2b-thesis.stab", "--write-sigma"])
+            .arg(&sigma),
     );
-    let read_json = |p: PathBuf| -> Value {
-        serde_json::from_str(&std::fs::read_to_string(&p).unwrap()).unwrap()
-    };
     let fresh = read_json(out.join("geometry-sensitivity.json"));
     let committed = read_json(study_dir().join("geometry-sensitivity.json"));
     assert_close(&fresh, &committed, "geometry-sensitivity.json");
@@ -195,34 +200,25 @@ fn a_committed_variant_case_is_what_todays_chain_computes() {
 fn the_committed_correlated_monte_carlo_is_reproduced_by_the_command() {
     let out = std::env::temp_dir().join(format!("stab-geometry-mc-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&out);
-    let status = Command::new(env!("CARGO_BIN_EXE_aero-host"))
-        .current_dir(repo())
-        .args([
-            "montecarlo",
-            "--table",
-            "tables/horus-2b-thesis.stab",
-            "--geometry-study",
-            "tables/horus-2b-geometry-sensitivity/geometry-sensitivity.json",
-            "--samples",
-            "1000",
-            "--seed",
-            "1",
-            "--out",
-        ])
-        .arg(&out)
-        .output()
-        .unwrap();
-    assert!(
-        status.status.success(),
-        "{}",
-        String::from_utf8_lossy(&status.stderr)
+    run_aero_host(
+        Command::new(env!("CARGO_BIN_EXE_aero-host"))
+            .args([
+                "montecarlo",
+                "--table",
+                "tables/horus-2b-thesis.stab",
+                "--geometry-study",
+                "tables/horus-2b-geometry-sensitivity/geometry-sensitivity.json",
+                "--samples",
+                "1000",
+                "--seed",
+                "1",
+                "--out",
+            ])
+            .arg(&out),
     );
-    let read = |p: PathBuf| -> Value {
-        serde_json::from_str(&std::fs::read_to_string(p).unwrap()).unwrap()
-    };
-    let fresh = read(out.join("montecarlo.json"));
+    let fresh = read_json(out.join("montecarlo.json"));
     let committed =
-        read(repo().join("tables/horus-2b-thesis-geometry-modes-montecarlo/montecarlo.json"));
+        read_json(repo().join("tables/horus-2b-thesis-geometry-modes-montecarlo/montecarlo.json"));
     assert_eq!(fresh, committed);
     let _ = std::fs::remove_dir_all(&out);
     let m12 = committed
