@@ -1393,8 +1393,10 @@ pub fn run_compare(args: &CompareArgs) -> Result<String, CliError> {
     let table = stab_core::table::Table::parse(&bytes)
         .map_err(|e| analysis(&table_name, format!("table rejected: {e}")))?;
     let text = read_text_file(&args.measured)?;
-    let measured = read_measured(&text, &measured_name)
-        .map_err(|e| analysis(&measured_name, e.to_string()))?;
+    let measured = read_measured(&text, &measured_name).map_err(|e| CliError::Analysis {
+        path: "--measured".into(),
+        message: e.to_string(),
+    })?;
     let curves = table_curves(&table).map_err(|e| analysis(&table_name, e.to_string()))?;
     let compared = compare(&curves, &measured, &args.bands, args.mach_tolerance);
     let stem = |p: &Path| {

@@ -6,7 +6,8 @@
 //! Measured files are the CSVs of `tests/data/validation/`: `#` comment
 //! lines (source, units, uncertainty), one header row, then numbers. The
 //! columns read are `mach`, `alpha_deg` and any of `c_l`, `c_d`, `c_m`,
-//! `c_n` (normal force), `c_a` (axial force); the others are ignored. The
+//! `c_n` (normal force), `c_a` (axial force); the others are ignored, and
+//! an empty cell is a value the source does not give. The
 //! file's stated uncertainty is given per quantity by the caller, since the
 //! files state it in prose.
 
@@ -164,6 +165,10 @@ pub fn read_measured(text: &str, file: &str) -> Result<Vec<MeasuredPoint>, Compa
         };
         let (mach, alpha_deg) = (number(mach_column)?, number(alpha_column)?);
         for &(i, quantity) in &quantities {
+            // An empty cell is a value the source does not give.
+            if fields.get(i).is_some_and(|f| f.is_empty()) {
+                continue;
+            }
             points.push(MeasuredPoint {
                 quantity,
                 mach,
@@ -413,6 +418,9 @@ mod tests {
         assert_eq!(points.len(), 4);
         assert_eq!(points[3].quantity, Quantity::Pitch);
         assert_eq!((points[3].alpha_deg, points[3].value), (4.0, -0.02));
+        let gap = read_measured("mach,alpha_deg,c_l,c_d\n1.6,12.0,,0.155\n", "t.csv").unwrap();
+        assert_eq!(gap.len(), 1, "the empty c_l cell is skipped");
+        assert_eq!(gap[0].quantity, Quantity::Drag);
         let e = read_measured("mach,alpha_deg,c_l\n1.6,2.0,nan\n", "t.csv").unwrap_err();
         assert!(e.to_string().starts_with("t.csv:2:"), "{e}");
         assert!(e.to_string().contains("c_l"), "{e}");

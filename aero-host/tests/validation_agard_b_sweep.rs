@@ -1,0 +1,116 @@
+//! The AGARD-B plan run through the sweep (`aero-host sweep --plan
+//! examples/plans/agard-b.toml`, coarse, committed in
+//! `tables/validation/agard-b/`) against measured data, through the
+//! commands a user runs: `compare` and `check-table`.
+//!
+//! Reference: `tests/data/validation/agard_b_vidanovic2014_vti_t38_coefficients.csv`
+//! (Vidanovic et al. 2014, VTI T-38 tunnel, Mach 1.602, hand-read by a
+//! secondary source; stated reading error +-0.01 in C_L, +-0.005 in C_m,
+//! +-0.003 in C_D). The table's nearest Mach node is 1.62.
+//!
+//! Asserted: C_m inside the +-0.005 band at every compared alpha (-4 to
+//! 8 deg). Measured gaps, printed and not asserted (docs/validation.md,
+//! "AGARD-B through the sweep"): C_L 20 to 25 % below the series at
+//! |alpha| >= 4 deg (the series' own slope, about 0.050 /deg, is 14 % above
+//! NACA TN 3300's 0.044 at Mach 1.62, which the coarse mesh misses by 9 %),
+//! and C_D outside its band at 6 of 7 angles.
+
+mod validation_common;
+
+use serde_json::Value;
+use std::process::Command;
+use validation_common::{csv_rows, repo};
+
+fn aero_host(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_aero-host"))
+        .current_dir(repo())
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+#[test]
+fn the_committed_agard_b_sweep_matches_the_measured_pitching_moment_through_compare() {
+    let out = std::env::temp_dir().join(format!("stab-agard-b-compare-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    let output = aero_host(&[
+        "compare",
+        "--table",
+        "tables/validation/agard-b/agard-b.stab",
+        "--measured",
+        "tests/data/validation/agard_b_vidanovic2014_vti_t38_coefficients.csv",
+        "--band",
+        "c_l=0.01",
+        "--band",
+        "c_m=0.005",
+        "--band",
+        "c_d=0.003",
+        "--label",
+        "AGARD-B coarse",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let read = |p: std::path::PathBuf| -> Value {
+        serde_json::from_str(&std::fs::read_to_string(p).unwrap()).unwrap()
+    };
+    let fresh = read(out.join("comparison.json"));
+    assert_eq!(
+        fresh,
+        read(repo().join("docs/figures/agard-b-m1.6/comparison.json")),
+        "the committed comparison is not what compare makes of the committed table"
+    );
+    for plot in ["c_l-M1.602.png", "c_m-M1.602.png", "c_d-M1.602.png"] {
+        assert!(out.join(plot).is_file(), "{plot} missing");
+    }
+    let _ = std::fs::remove_dir_all(&out);
+    let points = fresh.as_array().unwrap();
+    let compared: Vec<&Value> = points.iter().filter(|p| !p["computed"].is_null()).collect();
+    // Every measured value at Mach 1.602 inside the table's alpha range
+    // (-4 to 8 deg) is compared.
+    let expected: usize = csv_rows("agard_b_vidanovic2014_vti_t38_coefficients.csv")
+        .iter()
+        .filter(|r| r["mach"] == "1.602")
+        .filter(|r| (-4.0..=8.0).contains(&r["alpha_deg"].parse::<f64>().unwrap()))
+        .map(|r| {
+            ["c_l", "c_m", "c_d"]
+                .iter()
+                .filter(|q| !r[**q].is_empty())
+                .count()
+        })
+        .sum();
+    assert_eq!(compared.len(), expected, "points compared");
+    for p in &compared {
+        let quantity = p["measured"]["quantity"].as_str().unwrap();
+        let alpha = p["measured"]["alpha_deg"].as_f64().unwrap();
+        let difference = p["computed"].as_f64().unwrap() - p["measured"]["value"].as_f64().unwrap();
+        println!("{quantity} at alpha {alpha:+}: computed - measured = {difference:+.4}");
+        if quantity == "Pitch" {
+            assert!(
+                difference.abs() <= 0.005,
+                "C_m at alpha {alpha}: {difference:+.4} outside the +-0.005 band"
+            );
+        }
+    }
+}
+
+/// Every invalid node of the committed AGARD-B table is explained (they are
+/// the Mach 1.62 full-model nodes: three cases whose boundary layer left
+/// more than 1 % of the wall without friction, five that did not converge
+/// under the retry policy), and no valid node fails a sanity check.
+#[test]
+fn the_committed_agard_b_table_has_no_unexplained_node() {
+    let output = aero_host(&["check-table", "tables/validation/agard-b/agard-b.stab"]);
+    let text = String::from_utf8_lossy(&output.stdout);
+    assert!(
+        output.status.success(),
+        "{text}{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    assert!(text.contains("42 of 54 nodes valid"), "{text}");
+    assert!(text.contains("0 unexplained"), "{text}");
+}
