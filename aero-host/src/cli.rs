@@ -78,6 +78,10 @@ pub struct CompareArgs {
     /// Name of the computed data in titles (default: the table's file stem).
     #[arg(long)]
     pub label: Option<String>,
+    /// Length unit of a slope file's centre of pressure, m (the body
+    /// diameter or calibre); needed when it has an x_cp column.
+    #[arg(long)]
+    pub length_m: Option<f64>,
 }
 
 fn parse_band(text: &str) -> Result<(crate::analysis::measured_comparison::Quantity, f64), String> {
@@ -1393,6 +1397,9 @@ pub fn run_compare(args: &CompareArgs) -> Result<String, CliError> {
     let table = stab_core::table::Table::parse(&bytes)
         .map_err(|e| analysis(&table_name, format!("table rejected: {e}")))?;
     let text = read_text_file(&args.measured)?;
+    if crate::analysis::measured_comparison::is_slope_file(&text) {
+        return run_compare_slopes(args, &table, &text);
+    }
     let measured = read_measured(&text, &measured_name).map_err(|e| CliError::Analysis {
         path: "--measured".into(),
         message: e.to_string(),
@@ -1420,6 +1427,57 @@ pub fn run_compare(args: &CompareArgs) -> Result<String, CliError> {
         compared.iter().filter(|c| c.computed.is_none()).count(),
         off_band
     );
+    for path in written {
+        out.push_str(&format!("wrote {}\n", path.display()));
+    }
+    Ok(out)
+}
+
+/// `compare` on a slope file: slopes and centre of pressure against Mach.
+fn run_compare_slopes(
+    args: &CompareArgs,
+    table: &stab_core::table::Table<'_>,
+    text: &str,
+) -> Result<String, CliError> {
+    use crate::analysis::measured_comparison::{
+        compare_slopes, read_measured_slopes, table_curves, table_slopes, write_slope_comparison,
+        Slope,
+    };
+    let table_name = args.table.display().to_string();
+    let measured_name = args.measured.display().to_string();
+    let measured = read_measured_slopes(text, &measured_name).map_err(|e| CliError::Analysis {
+        path: "--measured".into(),
+        message: e.to_string(),
+    })?;
+    let wants_length = measured.iter().any(|m| {
+        matches!(
+            m.slope,
+            Slope::CentreOfPressureD | Slope::CentreOfPressureCal
+        )
+    });
+    let length_m = match args.length_m {
+        Some(l) if l.is_finite() && l > 0.0 => l,
+        Some(l) => return Err(analysis("--length-m", format!("{l}: must be a positive length"))),
+        None if wants_length => {
+            return Err(analysis(
+                "--length-m",
+                format!("{measured_name} has a centre of pressure: give its length unit (body diameter) in m"),
+            ))
+        }
+        None => 1.0,
+    };
+    let curves = table_curves(table).map_err(|e| analysis(&table_name, e.to_string()))?;
+    let slopes = table_slopes(table, &curves, length_m);
+    let stem = |p: &Path| {
+        p.file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_default()
+    };
+    let label = args.label.clone().unwrap_or_else(|| stem(&args.table));
+    let (markdown, charts) = compare_slopes(&slopes, &measured, &label, &stem(&args.measured));
+    let written = write_slope_comparison(&args.out, &markdown, &charts)
+        .map_err(|e| analysis(&args.out.display().to_string(), e.to_string()))?;
+    let mut out = markdown;
     for path in written {
         out.push_str(&format!("wrote {}\n", path.display()));
     }

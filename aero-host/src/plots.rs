@@ -491,7 +491,19 @@ impl Plot for ComparisonChart {
                 )
                 .map_err(text)?;
         }
-        draw_legend(&mut chart, SeriesLabelPosition::UpperLeft)
+        // The legend goes into the upper corner with fewer points.
+        let (x_mid, y_mid) = (0.5 * (x0 + x1), 0.5 * (y0 + y1));
+        let upper = |left: bool| {
+            ends.iter()
+                .filter(|(x, y)| *y > y_mid && ((*x < x_mid) == left))
+                .count()
+        };
+        let corner = if upper(true) <= upper(false) {
+            SeriesLabelPosition::UpperLeft
+        } else {
+            SeriesLabelPosition::UpperRight
+        };
+        draw_legend(&mut chart, corner)
     }
 }
 

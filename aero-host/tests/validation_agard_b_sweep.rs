@@ -114,3 +114,53 @@ fn the_committed_agard_b_table_has_no_unexplained_node() {
     assert!(text.contains("42 of 54 nodes valid"), "{text}");
     assert!(text.contains("0 unexplained"), "{text}");
 }
+
+/// The slopes of the committed sweep against NACA TN 3300 through
+/// `compare` (a slope file: C_L_alpha per deg and x_cp in D, D = 0.05 m):
+/// the committed `slopes.md` is what the command makes, and the centre of
+/// pressure is inside TN 3300's reading error widened by issue #18's
+/// 0.05 D at all three Mach numbers. The coarse C_L_alpha gap (-9.3 % at
+/// Mach 1.62) is printed; `validation_agard_b.rs` has the slope bands.
+#[test]
+fn the_committed_agard_b_slopes_through_compare() {
+    let out = std::env::temp_dir().join(format!("stab-agard-b-slopes-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    let output = aero_host(&[
+        "compare",
+        "--table",
+        "tables/validation/agard-b/agard-b.stab",
+        "--measured",
+        "tests/data/validation/agard_b_naca_tn3300_lift_slope_cp.csv",
+        "--length-m",
+        "0.05",
+        "--label",
+        "AGARD-B coarse",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let fresh = std::fs::read_to_string(out.join("slopes.md")).unwrap();
+    assert_eq!(
+        fresh,
+        std::fs::read_to_string(repo().join("docs/figures/agard-b-slopes/slopes.md")).unwrap()
+    );
+    let _ = std::fs::remove_dir_all(&out);
+    let mut x_cp_rows = 0;
+    for line in fresh
+        .lines()
+        .filter(|l| l.starts_with("| x_cp") || l.starts_with("| C_L_alpha"))
+    {
+        let cells: Vec<&str> = line.split('|').map(str::trim).collect();
+        let (band, difference): (f64, f64) = (cells[4].parse().unwrap(), cells[6].parse().unwrap());
+        println!("{line}");
+        if line.starts_with("| x_cp") {
+            x_cp_rows += 1;
+            assert!(difference.abs() <= band + 0.05, "{line}");
+        }
+    }
+    assert_eq!(x_cp_rows, 3);
+}

@@ -378,6 +378,27 @@ pub fn comparison_markdown(compared: &[ComparedPoint], label: &str, source: &str
     out
 }
 
+/// Writes the slope comparison (`slopes.md`) and its plots into `out_dir`;
+/// returns the written paths.
+pub fn write_slope_comparison(
+    out_dir: &Path,
+    markdown: &str,
+    charts: &[(String, ComparisonChart)],
+) -> Result<Vec<PathBuf>, ComparisonError> {
+    let output = |e: String| ComparisonError::Output(e);
+    let md = out_dir.join("slopes.md");
+    crate::sweep::write_atomic(&md, markdown.as_bytes())
+        .map_err(|e| output(format!("{}: {e}", md.display())))?;
+    let mut written = vec![md];
+    for (name, chart) in charts {
+        let path = out_dir.join(name);
+        crate::plots::save(chart, &path, crate::plots::DEFAULT_SIZE)
+            .map_err(|e| output(e.to_string()))?;
+        written.push(path);
+    }
+    Ok(written)
+}
+
 /// Writes `comparison.md`, `comparison.json` and the plots into `out_dir`;
 /// returns the written paths.
 pub fn write_comparison(
@@ -405,6 +426,270 @@ pub fn write_comparison(
         written.push(path);
     }
     Ok(written)
+}
+
+/// A slope quantity of a measured slope file (`mach` plus one of these
+/// columns, with its uncertainty column when the file has one).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub enum Slope {
+    /// Lift-curve slope at alpha 0, per deg (`c_l_alpha_per_deg`).
+    LiftPerDeg,
+    /// Normal-force slope at alpha 0, per rad (`c_n_alpha_per_rad`).
+    NormalPerRad,
+    /// Centre of pressure from the nose in body diameters (`x_cp_over_d`).
+    CentreOfPressureD,
+    /// Centre of pressure from the nose in calibres (`x_cp_cal_from_nose`).
+    CentreOfPressureCal,
+}
+
+impl Slope {
+    /// Every slope quantity with its value and uncertainty columns.
+    pub const COLUMNS: [(Self, &'static str, &'static str); 4] = [
+        (
+            Self::LiftPerDeg,
+            "c_l_alpha_per_deg",
+            "c_l_alpha_uncertainty_per_deg",
+        ),
+        (
+            Self::NormalPerRad,
+            "c_n_alpha_per_rad",
+            "c_n_alpha_uncertainty",
+        ),
+        (Self::CentreOfPressureD, "x_cp_over_d", "x_cp_uncertainty_d"),
+        (
+            Self::CentreOfPressureCal,
+            "x_cp_cal_from_nose",
+            "x_cp_uncertainty_cal",
+        ),
+    ];
+
+    fn symbol(self) -> &'static str {
+        match self {
+            Self::LiftPerDeg => "C_L_alpha [1/deg]",
+            Self::NormalPerRad => "C_N_alpha [1/rad]",
+            Self::CentreOfPressureD => "x_cp [D from the nose]",
+            Self::CentreOfPressureCal => "x_cp [calibres from the nose]",
+        }
+    }
+
+    fn file_stem(self) -> &'static str {
+        Self::COLUMNS
+            .iter()
+            .find(|c| c.0 == self)
+            .map_or("slope", |c| c.1)
+    }
+}
+
+/// One measured slope with its band (absent: the file states none).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct MeasuredSlope {
+    /// Quantity.
+    pub slope: Slope,
+    /// Mach number.
+    pub mach: f64,
+    /// Value.
+    pub value: f64,
+    /// Half width of the band.
+    pub band: Option<f64>,
+}
+
+/// Whether a measured file is a slope file (its header has a slope
+/// column), rather than one of coefficients against alpha.
+pub fn is_slope_file(text: &str) -> bool {
+    text.lines()
+        .map(str::trim)
+        .find(|l| !l.is_empty() && !l.starts_with('#'))
+        .is_some_and(|header| {
+            header
+                .split(',')
+                .any(|name| Slope::COLUMNS.iter().any(|c| c.1 == name.trim()))
+        })
+}
+
+/// Reads a slope file: `mach` and any of [`Slope::COLUMNS`]; an empty
+/// cell is a value the source does not give.
+pub fn read_measured_slopes(text: &str, file: &str) -> Result<Vec<MeasuredSlope>, ComparisonError> {
+    let error = |line: usize, message: String| ComparisonError::Measured {
+        file: file.to_owned(),
+        line,
+        message,
+    };
+    let mut lines = text
+        .lines()
+        .enumerate()
+        .map(|(i, l)| (i + 1, l.trim()))
+        .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
+    let (header_line, header) = lines
+        .next()
+        .ok_or_else(|| error(1, "no header row".into()))?;
+    let names: Vec<&str> = header.split(',').map(str::trim).collect();
+    let column = |name: &str| names.iter().position(|n| *n == name);
+    let mach_column = column("mach")
+        .ok_or_else(|| error(header_line, "the header needs the column mach".into()))?;
+    let slopes: Vec<(Slope, usize, Option<usize>)> = Slope::COLUMNS
+        .iter()
+        .filter_map(|&(slope, value, band)| column(value).map(|v| (slope, v, column(band))))
+        .collect();
+    if slopes.is_empty() {
+        return Err(error(header_line, "no slope column to compare".into()));
+    }
+    let mut out = Vec::new();
+    for (line, row) in lines {
+        let fields: Vec<&str> = row.split(',').map(str::trim).collect();
+        let cell = |i: usize| -> Result<Option<f64>, ComparisonError> {
+            match fields.get(i).copied() {
+                None | Some("") => Ok(None),
+                Some(text) => text
+                    .parse::<f64>()
+                    .ok()
+                    .filter(|v| v.is_finite())
+                    .map(Some)
+                    .ok_or_else(|| {
+                        error(
+                            line,
+                            format!(
+                                "{} = {text:?} is not a finite number",
+                                names.get(i).copied().unwrap_or("?")
+                            ),
+                        )
+                    }),
+            }
+        };
+        let mach = cell(mach_column)?.ok_or_else(|| error(line, "mach missing".into()))?;
+        for &(slope, value_column, band_column) in &slopes {
+            let Some(value) = cell(value_column)? else {
+                continue;
+            };
+            let band = band_column.map(cell).transpose()?.flatten();
+            out.push(MeasuredSlope {
+                slope,
+                mach,
+                value,
+                band,
+            });
+        }
+    }
+    Ok(out)
+}
+
+/// The table's slopes at alpha 0 per Mach node: the odd parts
+/// (C(+a) - C(-a)) / 2a over the smallest alpha node pair +-a with valid
+/// values (the odd part removes a mesh's zero-alpha offset); x_cp from the
+/// odd parts of C_N and C_m about the table's moment reference,
+/// x_cp = x_ref - (C_m / C_N) c_ref, in units of `length_m`.
+pub fn table_slopes(
+    table: &Table<'_>,
+    curves: &[TableCurve],
+    length_m: f64,
+) -> Vec<(f64, [Option<f64>; 4])> {
+    let reference = table.reference();
+    let slot = |q: Quantity| Quantity::ALL.iter().position(|x| *x == q).unwrap_or(0);
+    curves
+        .iter()
+        .map(|curve| {
+            let value_at = |q: Quantity, alpha: f64| {
+                curve.points.get(slot(q)).and_then(|points| {
+                    points
+                        .iter()
+                        .find(|(a, _)| (a - alpha).abs() < 1e-9)
+                        .map(|p| p.1)
+                })
+            };
+            let pair = curve.points.get(slot(Quantity::Lift)).and_then(|points| {
+                points
+                    .iter()
+                    .map(|p| p.0)
+                    .filter(|&a| a > 0.0 && value_at(Quantity::Lift, -a).is_some())
+                    .min_by(f64::total_cmp)
+            });
+            let odd = |q: Quantity| {
+                pair.and_then(|a| {
+                    Some((value_at(q, a)? - value_at(q, -a)?) / (2.0 * a.to_radians()))
+                })
+            };
+            let (lift, normal, pitch) = (
+                odd(Quantity::Lift),
+                odd(Quantity::Normal),
+                odd(Quantity::Pitch),
+            );
+            let x_cp = normal
+                .zip(pitch)
+                .map(|(n, m)| (reference.moment_reference[0] - m / n * reference.c_ref) / length_m);
+            (
+                curve.mach,
+                [lift.map(|l| l.to_radians()), normal, x_cp, x_cp],
+            )
+        })
+        .collect()
+}
+
+/// Measured slopes against the table's (per Mach node, linear in Mach
+/// between nodes; absent outside the table's Mach range): rows for the
+/// report, and one plot per slope quantity against Mach.
+pub fn compare_slopes(
+    slopes: &[(f64, [Option<f64>; 4])],
+    measured: &[MeasuredSlope],
+    label: &str,
+    source: &str,
+) -> (String, Vec<(String, ComparisonChart)>) {
+    let index = |s: Slope| Slope::COLUMNS.iter().position(|c| c.0 == s).unwrap_or(0);
+    let computed_curve = |s: Slope| -> Vec<(f64, f64)> {
+        slopes
+            .iter()
+            .filter_map(|(m, v)| v.get(index(s)).copied().flatten().map(|x| (*m, x)))
+            .collect()
+    };
+    let mut md = format!(
+        "# {label}: slopes against {source}\n\nComputed: odd parts at alpha 0 of the table's clean grid (beta 0), linear in Mach between nodes.\n\n\
+         | quantity | Mach | measured | band | computed | computed - measured | inside band |\n|---|---|---|---|---|---|---|\n"
+    );
+    let mut charts = Vec::new();
+    for (slope, _, _) in Slope::COLUMNS {
+        let rows: Vec<&MeasuredSlope> = measured.iter().filter(|m| m.slope == slope).collect();
+        if rows.is_empty() {
+            continue;
+        }
+        let curve = computed_curve(slope);
+        for m in &rows {
+            let computed = interpolate(&curve, m.mach);
+            let difference = computed.map(|c| c - m.value);
+            let _ = writeln!(
+                md,
+                "| {} | {} | {:.4} | {} | {} | {} | {} |",
+                slope.symbol(),
+                m.mach,
+                m.value,
+                m.band.map_or("-".into(), |b| format!("{b}")),
+                computed.map_or("-".into(), |c| format!("{c:.4}")),
+                difference.map_or("-".into(), |d| format!("{d:+.4}")),
+                match difference.zip(m.band).map(|(d, b)| d.abs() <= b) {
+                    Some(true) => "yes",
+                    Some(false) => "**no**",
+                    None => "-",
+                }
+            );
+        }
+        charts.push((
+            format!("{}-vs-mach.png", slope.file_stem()),
+            ComparisonChart {
+                title: format!("{label}: {}", slope.symbol()),
+                x_label: "Mach".into(),
+                y_label: slope.symbol().into(),
+                computed: vec![Series {
+                    label: format!("computed ({label})"),
+                    points: curve,
+                }],
+                measured: vec![MeasuredSeries {
+                    label: format!("measured ({source})"),
+                    points: rows
+                        .iter()
+                        .map(|m| (m.mach, m.value, m.band.unwrap_or(0.0)))
+                        .collect(),
+                }],
+            },
+        ));
+    }
+    (md, charts)
 }
 
 #[cfg(test)]
@@ -453,6 +738,23 @@ mod tests {
         assert!((compared[0].computed.unwrap() - 0.15).abs() < 1e-15);
         assert_eq!(compared[0].inside_band(), Some(false));
         assert_eq!(compared[1].computed, None);
+    }
+
+    #[test]
+    fn slope_files_are_read_with_their_uncertainty_columns() {
+        let text = "# x\nmach,c_l_alpha_per_deg,c_l_alpha_uncertainty_per_deg,x_cp_over_d,x_cp_uncertainty_d\n1.62,0.044,0.001,5.7,\n";
+        let slopes = read_measured_slopes(text, "s.csv").unwrap();
+        assert_eq!(slopes.len(), 2);
+        assert_eq!(
+            (slopes[0].slope, slopes[0].band),
+            (Slope::LiftPerDeg, Some(0.001))
+        );
+        assert_eq!(
+            (slopes[1].slope, slopes[1].band),
+            (Slope::CentreOfPressureD, None)
+        );
+        let e = read_measured_slopes("mach,c_n_alpha_per_rad\n2.0,abc\n", "s.csv").unwrap_err();
+        assert!(e.to_string().starts_with("s.csv:2:"), "{e}");
     }
 
     #[test]
