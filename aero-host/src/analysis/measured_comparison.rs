@@ -443,23 +443,32 @@ pub enum Slope {
 }
 
 impl Slope {
-    /// Every slope quantity with its value and uncertainty columns.
-    pub const COLUMNS: [(Self, &'static str, &'static str); 4] = [
+    /// Every slope quantity with its value column, its absolute
+    /// uncertainty column and its percentage (probable-error) column.
+    pub const COLUMNS: [(Self, &'static str, &'static str, &'static str); 4] = [
         (
             Self::LiftPerDeg,
             "c_l_alpha_per_deg",
             "c_l_alpha_uncertainty_per_deg",
+            "c_l_alpha_pe_pct",
         ),
         (
             Self::NormalPerRad,
             "c_n_alpha_per_rad",
             "c_n_alpha_uncertainty",
+            "c_n_alpha_pe_pct",
         ),
-        (Self::CentreOfPressureD, "x_cp_over_d", "x_cp_uncertainty_d"),
+        (
+            Self::CentreOfPressureD,
+            "x_cp_over_d",
+            "x_cp_uncertainty_d",
+            "x_cp_pe_pct",
+        ),
         (
             Self::CentreOfPressureCal,
             "x_cp_cal_from_nose",
             "x_cp_uncertainty_cal",
+            "x_cp_pe_pct",
         ),
     ];
 
@@ -507,7 +516,9 @@ pub fn is_slope_file(text: &str) -> bool {
 }
 
 /// Reads a slope file: `mach` and any of [`Slope::COLUMNS`]; an empty
-/// cell is a value the source does not give.
+/// cell is a value the source does not give. The band is the absolute
+/// uncertainty column, else the percentage column (a range report's
+/// probable error) times the value.
 pub fn read_measured_slopes(text: &str, file: &str) -> Result<Vec<MeasuredSlope>, ComparisonError> {
     let error = |line: usize, message: String| ComparisonError::Measured {
         file: file.to_owned(),
@@ -526,9 +537,11 @@ pub fn read_measured_slopes(text: &str, file: &str) -> Result<Vec<MeasuredSlope>
     let column = |name: &str| names.iter().position(|n| *n == name);
     let mach_column = column("mach")
         .ok_or_else(|| error(header_line, "the header needs the column mach".into()))?;
-    let slopes: Vec<(Slope, usize, Option<usize>)> = Slope::COLUMNS
+    let slopes: Vec<(Slope, usize, Option<usize>, Option<usize>)> = Slope::COLUMNS
         .iter()
-        .filter_map(|&(slope, value, band)| column(value).map(|v| (slope, v, column(band))))
+        .filter_map(|&(slope, value, band, percent)| {
+            column(value).map(|v| (slope, v, column(band), column(percent)))
+        })
         .collect();
     if slopes.is_empty() {
         return Err(error(header_line, "no slope column to compare".into()));
@@ -556,11 +569,16 @@ pub fn read_measured_slopes(text: &str, file: &str) -> Result<Vec<MeasuredSlope>
             }
         };
         let mach = cell(mach_column)?.ok_or_else(|| error(line, "mach missing".into()))?;
-        for &(slope, value_column, band_column) in &slopes {
+        for &(slope, value_column, band_column, percent_column) in &slopes {
             let Some(value) = cell(value_column)? else {
                 continue;
             };
-            let band = band_column.map(cell).transpose()?.flatten();
+            let percent = percent_column
+                .map(cell)
+                .transpose()?
+                .flatten()
+                .map(|p| p / 100.0 * value.abs());
+            let band = band_column.map(cell).transpose()?.flatten().or(percent);
             out.push(MeasuredSlope {
                 slope,
                 mach,
@@ -644,7 +662,7 @@ pub fn compare_slopes(
          | quantity | Mach | measured | band | computed | computed - measured | inside band |\n|---|---|---|---|---|---|---|\n"
     );
     let mut charts = Vec::new();
-    for (slope, _, _) in Slope::COLUMNS {
+    for (slope, _, _, _) in Slope::COLUMNS {
         let rows: Vec<&MeasuredSlope> = measured.iter().filter(|m| m.slope == slope).collect();
         if rows.is_empty() {
             continue;
@@ -659,7 +677,7 @@ pub fn compare_slopes(
                 slope.symbol(),
                 m.mach,
                 m.value,
-                m.band.map_or("-".into(), |b| format!("{b}")),
+                m.band.map_or("-".into(), |b| format!("{b:.3}")),
                 computed.map_or("-".into(), |c| format!("{c:.4}")),
                 difference.map_or("-".into(), |d| format!("{d:+.4}")),
                 match difference.zip(m.band).map(|(d, b)| d.abs() <= b) {
