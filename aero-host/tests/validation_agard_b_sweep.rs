@@ -18,42 +18,26 @@
 mod validation_common;
 
 use serde_json::Value;
-use std::process::Command;
-use validation_common::{csv_rows, repo};
+use validation_common::{aero_host, compare, csv_rows, repo};
 
-fn aero_host(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_aero-host"))
-        .current_dir(repo())
-        .args(args)
-        .output()
-        .unwrap()
-}
+const TABLE: &str = "tables/validation/agard-b/agard-b.stab";
 
 #[test]
 fn the_committed_agard_b_sweep_matches_the_measured_pitching_moment_through_compare() {
-    let out = std::env::temp_dir().join(format!("stab-agard-b-compare-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&out);
-    let output = aero_host(&[
-        "compare",
-        "--table",
-        "tables/validation/agard-b/agard-b.stab",
-        "--measured",
-        "tests/data/validation/agard_b_vidanovic2014_vti_t38_coefficients.csv",
-        "--band",
-        "c_l=0.01",
-        "--band",
-        "c_m=0.005",
-        "--band",
-        "c_d=0.003",
-        "--label",
-        "AGARD-B coarse",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
-    assert!(
-        output.status.success(),
-        "{}",
-        String::from_utf8_lossy(&output.stderr)
+    let out = compare(
+        TABLE,
+        "agard_b_vidanovic2014_vti_t38_coefficients.csv",
+        &[
+            "--band",
+            "c_l=0.01",
+            "--band",
+            "c_m=0.005",
+            "--band",
+            "c_d=0.003",
+            "--label",
+            "AGARD-B coarse",
+        ],
+        "agard-b-compare",
     );
     let read = |p: std::path::PathBuf| -> Value {
         serde_json::from_str(&std::fs::read_to_string(p).unwrap()).unwrap()
@@ -104,7 +88,7 @@ fn the_committed_agard_b_sweep_matches_the_measured_pitching_moment_through_comp
 /// under the retry policy), and no valid node fails a sanity check.
 #[test]
 fn the_committed_agard_b_table_has_no_unexplained_node() {
-    let output = aero_host(&["check-table", "tables/validation/agard-b/agard-b.stab"]);
+    let output = aero_host(&["check-table", TABLE]);
     let text = String::from_utf8_lossy(&output.stdout);
     assert!(
         output.status.success(),
@@ -123,25 +107,11 @@ fn the_committed_agard_b_table_has_no_unexplained_node() {
 /// Mach 1.62) is printed; `validation_agard_b.rs` has the slope bands.
 #[test]
 fn the_committed_agard_b_slopes_through_compare() {
-    let out = std::env::temp_dir().join(format!("stab-agard-b-slopes-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&out);
-    let output = aero_host(&[
-        "compare",
-        "--table",
-        "tables/validation/agard-b/agard-b.stab",
-        "--measured",
-        "tests/data/validation/agard_b_naca_tn3300_lift_slope_cp.csv",
-        "--length-m",
-        "0.05",
-        "--label",
-        "AGARD-B coarse",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
-    assert!(
-        output.status.success(),
-        "{}",
-        String::from_utf8_lossy(&output.stderr)
+    let out = compare(
+        TABLE,
+        "agard_b_naca_tn3300_lift_slope_cp.csv",
+        &["--length-m", "0.05", "--label", "AGARD-B coarse"],
+        "agard-b-slopes",
     );
     let fresh = std::fs::read_to_string(out.join("slopes.md")).unwrap();
     assert_eq!(

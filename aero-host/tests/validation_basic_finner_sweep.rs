@@ -19,18 +19,9 @@
 mod validation_common;
 
 use serde_json::Value;
-use std::process::Command;
-use validation_common::{csv_rows, repo};
+use validation_common::{aero_host, compare, csv_rows, repo};
 
 const TABLE: &str = "tables/validation/basic-finner/basic-finner.stab";
-
-fn aero_host(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_aero-host"))
-        .current_dir(repo())
-        .args(args)
-        .output()
-        .unwrap()
-}
 
 #[test]
 fn sideslip_derivatives_of_the_committed_sweep_equal_the_rolled_incidence_ones() {
@@ -70,25 +61,11 @@ fn sideslip_derivatives_of_the_committed_sweep_equal_the_rolled_incidence_ones()
 
 #[test]
 fn the_committed_finner_sweep_against_navord_4516_through_compare() {
-    let out = std::env::temp_dir().join(format!("stab-finner-compare-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&out);
-    let output = aero_host(&[
-        "compare",
-        "--table",
+    let out = compare(
         TABLE,
-        "--measured",
-        "tests/data/validation/basic_finner_navord4516_static.csv",
-        "--length-m",
-        "0.02",
-        "--label",
-        "Basic Finner coarse",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
-    assert!(
-        output.status.success(),
-        "{}",
-        String::from_utf8_lossy(&output.stderr)
+        "basic_finner_navord4516_static.csv",
+        &["--length-m", "0.02", "--label", "Basic Finner coarse"],
+        "finner-compare",
     );
     let fresh = std::fs::read_to_string(out.join("slopes.md")).unwrap();
     assert_eq!(

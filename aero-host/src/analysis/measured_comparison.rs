@@ -116,65 +116,110 @@ pub struct MeasuredPoint {
     pub value: f64,
 }
 
+/// A measured CSV: its header names and its numbered data rows (`#` and
+/// empty lines skipped).
+struct MeasuredCsv<'a> {
+    file: &'a str,
+    header_line: usize,
+    names: Vec<&'a str>,
+    rows: Vec<(usize, Vec<&'a str>)>,
+}
+
+impl<'a> MeasuredCsv<'a> {
+    fn parse(text: &'a str, file: &'a str) -> Result<Self, ComparisonError> {
+        let mut lines = text
+            .lines()
+            .enumerate()
+            .map(|(i, l)| (i + 1, l.trim()))
+            .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
+        let (header_line, header) = lines.next().ok_or_else(|| ComparisonError::Measured {
+            file: file.to_owned(),
+            line: 1,
+            message: "no header row".into(),
+        })?;
+        let split = |l: &'a str| l.split(',').map(str::trim).collect::<Vec<_>>();
+        Ok(Self {
+            file,
+            header_line,
+            names: split(header),
+            rows: lines.map(|(n, l)| (n, split(l))).collect(),
+        })
+    }
+
+    fn error(&self, line: usize, message: String) -> ComparisonError {
+        ComparisonError::Measured {
+            file: self.file.to_owned(),
+            line,
+            message,
+        }
+    }
+
+    fn column(&self, name: &str) -> Option<usize> {
+        self.names.iter().position(|n| *n == name)
+    }
+
+    /// Cell `i` of a row: `None` when empty or absent (a value the source
+    /// does not give), an error naming the line and column when not a
+    /// finite number.
+    fn cell(&self, line: usize, fields: &[&str], i: usize) -> Result<Option<f64>, ComparisonError> {
+        match fields.get(i).copied() {
+            None | Some("") => Ok(None),
+            Some(text) => text
+                .parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite())
+                .map(Some)
+                .ok_or_else(|| {
+                    let name = self.names.get(i).copied().unwrap_or("?");
+                    self.error(line, format!("{name} = {text:?} is not a finite number"))
+                }),
+        }
+    }
+
+    /// Like [`Self::cell`] for a value the row must have.
+    fn required(&self, line: usize, fields: &[&str], i: usize) -> Result<f64, ComparisonError> {
+        self.cell(line, fields, i)?.ok_or_else(|| {
+            let name = self.names.get(i).copied().unwrap_or("?");
+            self.error(line, format!("column {name} missing"))
+        })
+    }
+}
+
 /// Reads the measured points of a CSV (see the module docs).
 pub fn read_measured(text: &str, file: &str) -> Result<Vec<MeasuredPoint>, ComparisonError> {
-    let error = |line: usize, message: String| ComparisonError::Measured {
-        file: file.to_owned(),
-        line,
-        message,
-    };
-    let mut lines = text
-        .lines()
-        .enumerate()
-        .map(|(i, l)| (i + 1, l.trim()))
-        .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
-    let (header_line, header) = lines
-        .next()
-        .ok_or_else(|| error(1, "no header row".into()))?;
-    let names: Vec<&str> = header.split(',').map(str::trim).collect();
-    let column = |name: &str| names.iter().position(|n| *n == name);
-    let (Some(mach_column), Some(alpha_column)) = (column("mach"), column("alpha_deg")) else {
-        return Err(error(
-            header_line,
+    let csv = MeasuredCsv::parse(text, file)?;
+    let (Some(mach_column), Some(alpha_column)) = (csv.column("mach"), csv.column("alpha_deg"))
+    else {
+        return Err(csv.error(
+            csv.header_line,
             "the header needs the columns mach and alpha_deg".into(),
         ));
     };
-    let quantities: Vec<(usize, Quantity)> = names
+    let quantities: Vec<(usize, Quantity)> = csv
+        .names
         .iter()
         .enumerate()
         .filter_map(|(i, n)| Quantity::from_column(n).map(|q| (i, q)))
         .collect();
     if quantities.is_empty() {
-        return Err(error(
-            header_line,
+        return Err(csv.error(
+            csv.header_line,
             "no column c_l, c_d, c_m, c_n or c_a to compare".into(),
         ));
     }
     let mut points = Vec::new();
-    for (line, row) in lines {
-        let fields: Vec<&str> = row.split(',').map(str::trim).collect();
-        let number = |i: usize| -> Result<f64, ComparisonError> {
-            let name = names.get(i).copied().unwrap_or("?");
-            let text = fields
-                .get(i)
-                .ok_or_else(|| error(line, format!("column {name} missing")))?;
-            text.parse::<f64>()
-                .ok()
-                .filter(|v| v.is_finite())
-                .ok_or_else(|| error(line, format!("{name} = {text:?} is not a finite number")))
-        };
-        let (mach, alpha_deg) = (number(mach_column)?, number(alpha_column)?);
+    for (line, fields) in &csv.rows {
+        let mach = csv.required(*line, fields, mach_column)?;
+        let alpha_deg = csv.required(*line, fields, alpha_column)?;
         for &(i, quantity) in &quantities {
-            // An empty cell is a value the source does not give.
-            if fields.get(i).is_some_and(|f| f.is_empty()) {
-                continue;
+            if let Some(value) = csv.cell(*line, fields, i)? {
+                points.push(MeasuredPoint {
+                    quantity,
+                    mach,
+                    alpha_deg,
+                    value,
+                });
             }
-            points.push(MeasuredPoint {
-                quantity,
-                mach,
-                alpha_deg,
-                value: number(i)?,
-            });
         }
     }
     Ok(points)
@@ -520,70 +565,37 @@ pub fn is_slope_file(text: &str) -> bool {
 /// uncertainty column, else the percentage column (a range report's
 /// probable error) times the value.
 pub fn read_measured_slopes(text: &str, file: &str) -> Result<Vec<MeasuredSlope>, ComparisonError> {
-    let error = |line: usize, message: String| ComparisonError::Measured {
-        file: file.to_owned(),
-        line,
-        message,
-    };
-    let mut lines = text
-        .lines()
-        .enumerate()
-        .map(|(i, l)| (i + 1, l.trim()))
-        .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
-    let (header_line, header) = lines
-        .next()
-        .ok_or_else(|| error(1, "no header row".into()))?;
-    let names: Vec<&str> = header.split(',').map(str::trim).collect();
-    let column = |name: &str| names.iter().position(|n| *n == name);
-    let mach_column = column("mach")
-        .ok_or_else(|| error(header_line, "the header needs the column mach".into()))?;
+    let csv = MeasuredCsv::parse(text, file)?;
+    let mach_column = csv
+        .column("mach")
+        .ok_or_else(|| csv.error(csv.header_line, "the header needs the column mach".into()))?;
     let slopes: Vec<(Slope, usize, Option<usize>, Option<usize>)> = Slope::COLUMNS
         .iter()
         .filter_map(|&(slope, value, band, percent)| {
-            column(value).map(|v| (slope, v, column(band), column(percent)))
+            csv.column(value)
+                .map(|v| (slope, v, csv.column(band), csv.column(percent)))
         })
         .collect();
     if slopes.is_empty() {
-        return Err(error(header_line, "no slope column to compare".into()));
+        return Err(csv.error(csv.header_line, "no slope column to compare".into()));
     }
     let mut out = Vec::new();
-    for (line, row) in lines {
-        let fields: Vec<&str> = row.split(',').map(str::trim).collect();
-        let cell = |i: usize| -> Result<Option<f64>, ComparisonError> {
-            match fields.get(i).copied() {
-                None | Some("") => Ok(None),
-                Some(text) => text
-                    .parse::<f64>()
-                    .ok()
-                    .filter(|v| v.is_finite())
-                    .map(Some)
-                    .ok_or_else(|| {
-                        error(
-                            line,
-                            format!(
-                                "{} = {text:?} is not a finite number",
-                                names.get(i).copied().unwrap_or("?")
-                            ),
-                        )
-                    }),
-            }
-        };
-        let mach = cell(mach_column)?.ok_or_else(|| error(line, "mach missing".into()))?;
+    for (line, fields) in &csv.rows {
+        let mach = csv.required(*line, fields, mach_column)?;
         for &(slope, value_column, band_column, percent_column) in &slopes {
-            let Some(value) = cell(value_column)? else {
+            let Some(value) = csv.cell(*line, fields, value_column)? else {
                 continue;
             };
-            let percent = percent_column
-                .map(cell)
-                .transpose()?
-                .flatten()
-                .map(|p| p / 100.0 * value.abs());
-            let band = band_column.map(cell).transpose()?.flatten().or(percent);
+            let optional = |column: Option<usize>| match column {
+                Some(i) => csv.cell(*line, fields, i),
+                None => Ok(None),
+            };
+            let percent = optional(percent_column)?.map(|p| p / 100.0 * value.abs());
             out.push(MeasuredSlope {
                 slope,
                 mach,
                 value,
-                band,
+                band: optional(band_column)?.or(percent),
             });
         }
     }
