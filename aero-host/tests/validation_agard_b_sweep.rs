@@ -1,7 +1,7 @@
 //! The AGARD-B plan run through the sweep (`aero-host sweep --plan
-//! examples/plans/agard-b.toml`, coarse, committed in
-//! `tables/validation/agard-b/`) against measured data, through the
-//! commands a user runs: `compare` and `check-table`.
+//! examples/plans/agard-b.toml`, coarse, Roe with the HLLE fallback,
+//! committed in `tables/validation/agard-b/`) against measured data,
+//! through the commands a user runs: `compare` and `check-table`.
 //!
 //! Reference: `tests/data/validation/agard_b_vidanovic2014_vti_t38_coefficients.csv`
 //! (Vidanovic et al. 2014, VTI T-38 tunnel, Mach 1.602, hand-read by a
@@ -13,7 +13,7 @@
 //! "AGARD-B through the sweep"): C_L 20 to 25 % below the series at
 //! |alpha| >= 4 deg (the series' own slope, about 0.050 /deg, is 14 % above
 //! NACA TN 3300's 0.044 at Mach 1.62, which the coarse mesh misses by 9 %),
-//! and C_D outside its band at 6 of 7 angles.
+//! and C_D outside its band at 5 of 7 angles.
 
 mod validation_common;
 
@@ -82,10 +82,10 @@ fn the_committed_agard_b_sweep_matches_the_measured_pitching_moment_through_comp
     }
 }
 
-/// Every invalid node of the committed AGARD-B table is explained (they are
-/// the Mach 1.62 full-model nodes: three cases whose boundary layer left
-/// more than 1 % of the wall without friction, five that did not converge
-/// under the retry policy), and no valid node fails a sanity check.
+/// The committed AGARD-B table is complete (with plain Roe the Mach 1.62
+/// full-model nodes were invalid: three cases whose boundary layer left more
+/// than 1 % of the wall without friction, five that did not converge under
+/// the retry policy) and no node fails a sanity check.
 #[test]
 fn the_committed_agard_b_table_has_no_unexplained_node() {
     let output = aero_host(&["check-table", TABLE]);
@@ -95,7 +95,7 @@ fn the_committed_agard_b_table_has_no_unexplained_node() {
         "{text}{}",
         String::from_utf8_lossy(&output.stderr)
     );
-    assert!(text.contains("42 of 54 nodes valid"), "{text}");
+    assert!(text.contains("54 of 54 nodes valid"), "{text}");
     assert!(text.contains("0 unexplained"), "{text}");
 }
 
