@@ -1282,12 +1282,12 @@ pub fn run_monte_carlo_command(args: &MonteCarloArgs) -> Result<String, CliError
         }
         None => None,
     };
-    let model = match (&reference, args.node_sigma, args.relative_band) {
-        _ if modes.is_some() => SamplingModel::CleanModes(modes.as_deref().unwrap_or(&[])),
-        (Some(other), _, _) => SamplingModel::BetweenTables(other),
-        (None, true, _) => SamplingModel::NodeSigma,
-        (None, false, Some(band)) => SamplingModel::RelativeBand(band),
-        (None, false, None) => {
+    let model = match (&modes, &reference, args.node_sigma, args.relative_band) {
+        (Some(modes), _, _, _) => SamplingModel::CleanModes(modes),
+        (None, Some(other), _, _) => SamplingModel::BetweenTables(other),
+        (None, None, true, _) => SamplingModel::NodeSigma,
+        (None, None, false, Some(band)) => SamplingModel::RelativeBand(band),
+        (None, None, false, None) => {
             return Err(fail(
                 "montecarlo",
                 "choose a sampling model: --reference FILE, --node-sigma, --geometry-study FILE or --relative-band F"
@@ -1406,13 +1406,8 @@ pub fn run_compare(args: &CompareArgs) -> Result<String, CliError> {
     })?;
     let curves = table_curves(&table).map_err(|e| analysis(&table_name, e.to_string()))?;
     let compared = compare(&curves, &measured, &args.bands, args.mach_tolerance);
-    let stem = |p: &Path| {
-        p.file_stem()
-            .map(|s| s.to_string_lossy().into_owned())
-            .unwrap_or_default()
-    };
-    let label = args.label.clone().unwrap_or_else(|| stem(&args.table));
-    let written = write_comparison(&args.out, &curves, &compared, &label, &stem(&args.measured))
+    let (label, source) = compare_names(args);
+    let written = write_comparison(&args.out, &curves, &compared, &label, &source)
         .map_err(|e| analysis(&args.out.display().to_string(), e.to_string()))?;
     let outside = measured.len() - compared.len();
     let off_band = compared
@@ -1431,6 +1426,18 @@ pub fn run_compare(args: &CompareArgs) -> Result<String, CliError> {
         out.push_str(&format!("wrote {}\n", path.display()));
     }
     Ok(out)
+}
+
+/// The names `compare` puts in titles: the computed data's (`--label`, else
+/// the table's file stem) and the measured file's stem.
+fn compare_names(args: &CompareArgs) -> (String, String) {
+    let stem = |p: &Path| {
+        p.file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_default()
+    };
+    let label = args.label.clone().unwrap_or_else(|| stem(&args.table));
+    (label, stem(&args.measured))
 }
 
 /// `compare` on a slope file: slopes and centre of pressure against Mach.
@@ -1468,13 +1475,8 @@ fn run_compare_slopes(
     };
     let curves = table_curves(table).map_err(|e| analysis(&table_name, e.to_string()))?;
     let slopes = table_slopes(table, &curves, length_m);
-    let stem = |p: &Path| {
-        p.file_stem()
-            .map(|s| s.to_string_lossy().into_owned())
-            .unwrap_or_default()
-    };
-    let label = args.label.clone().unwrap_or_else(|| stem(&args.table));
-    let (markdown, charts) = compare_slopes(&slopes, &measured, &label, &stem(&args.measured));
+    let (label, source) = compare_names(args);
+    let (markdown, charts) = compare_slopes(&slopes, &measured, &label, &source);
     let written = write_slope_comparison(&args.out, &markdown, &charts)
         .map_err(|e| analysis(&args.out.display().to_string(), e.to_string()))?;
     let mut out = markdown;

@@ -51,7 +51,7 @@ mod validation_common;
 use serde_json::Value;
 use std::collections::HashMap;
 use std::process::Command;
-use validation_common::{csv_rows, repo};
+use validation_common::{band_failures, csv_rows, repo};
 
 /// Incidence of the pair, deg (the example case files').
 const ALPHA_DEG: f64 = 2.0;
@@ -177,20 +177,13 @@ fn compare(mach: &str, level: &str) -> Comparison {
 /// `level` ([C_L_alpha, x_cp]); a known gap (false) is printed, not asserted.
 fn check(mach: &str, level: &str, meets: [bool; 2]) -> Vec<String> {
     let c = compare(mach, level);
-    let mut failures = Vec::new();
-    for (name, ok, expected) in [
-        ("C_L_alpha", c.slope_in_band, meets[0]),
-        ("x_cp", c.x_cp_in_band, meets[1]),
-    ] {
-        if expected && !ok {
-            failures.push(format!("{name} outside its band: {}", c.text));
-        } else if !expected && ok {
-            println!("{name} now inside its band (known gap closed: update this test and docs)");
-        } else if !expected {
-            println!("{name}: known gap, not asserted (docs/validation.md, AGARD-B)");
-        }
-    }
-    failures
+    band_failures(
+        &c.text,
+        &[
+            ("C_L_alpha", c.slope_in_band, meets[0]),
+            ("x_cp", c.x_cp_in_band, meets[1]),
+        ],
+    )
 }
 
 /// Mach 2.41, coarse: C_L_alpha and x_cp asserted against TN 3300.

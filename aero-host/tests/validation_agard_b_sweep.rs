@@ -18,7 +18,7 @@
 mod validation_common;
 
 use serde_json::Value;
-use validation_common::{aero_host, compare, csv_rows, repo};
+use validation_common::{aero_host, compare, compare_reproduces, csv_rows, repo};
 
 const TABLE: &str = "tables/validation/agard-b/agard-b.stab";
 
@@ -107,18 +107,14 @@ fn the_committed_agard_b_table_has_no_unexplained_node() {
 /// Mach 1.62) is printed; `validation_agard_b.rs` has the slope bands.
 #[test]
 fn the_committed_agard_b_slopes_through_compare() {
-    let out = compare(
+    let fresh = compare_reproduces(
         TABLE,
         "agard_b_naca_tn3300_lift_slope_cp.csv",
         &["--length-m", "0.05", "--label", "AGARD-B coarse"],
         "agard-b-slopes",
+        "slopes.md",
+        "docs/figures/agard-b-slopes/slopes.md",
     );
-    let fresh = std::fs::read_to_string(out.join("slopes.md")).unwrap();
-    assert_eq!(
-        fresh,
-        std::fs::read_to_string(repo().join("docs/figures/agard-b-slopes/slopes.md")).unwrap()
-    );
-    let _ = std::fs::remove_dir_all(&out);
     let mut x_cp_rows = 0;
     for line in fresh
         .lines()

@@ -19,7 +19,7 @@
 mod validation_common;
 
 use serde_json::Value;
-use validation_common::{aero_host, compare, csv_rows, repo};
+use validation_common::{aero_host, compare_reproduces, csv_rows, repo};
 
 const TABLE: &str = "tables/validation/basic-finner/basic-finner.stab";
 
@@ -61,19 +61,14 @@ fn sideslip_derivatives_of_the_committed_sweep_equal_the_rolled_incidence_ones()
 
 #[test]
 fn the_committed_finner_sweep_against_navord_4516_through_compare() {
-    let out = compare(
+    let fresh = compare_reproduces(
         TABLE,
         "basic_finner_navord4516_static.csv",
         &["--length-m", "0.02", "--label", "Basic Finner coarse"],
         "finner-compare",
+        "slopes.md",
+        "docs/figures/basic-finner-navord4516/slopes.md",
     );
-    let fresh = std::fs::read_to_string(out.join("slopes.md")).unwrap();
-    assert_eq!(
-        fresh,
-        std::fs::read_to_string(repo().join("docs/figures/basic-finner-navord4516/slopes.md"))
-            .unwrap()
-    );
-    let _ = std::fs::remove_dir_all(&out);
     let row = fresh
         .lines()
         .find(|l| l.starts_with("| C_N_alpha") && l.contains("| 1.58 |"))

@@ -61,3 +61,44 @@ pub fn compare(table: &str, measured: &str, extra: &[&str], name: &str) -> PathB
     );
     out
 }
+
+/// Runs [`compare`] and requires its `file` to equal the committed one at
+/// `committed` (relative to the repository root); returns the text.
+#[allow(dead_code)]
+pub fn compare_reproduces(
+    table: &str,
+    measured: &str,
+    extra: &[&str],
+    name: &str,
+    file: &str,
+    committed: &str,
+) -> String {
+    let out = compare(table, measured, extra, name);
+    let fresh = std::fs::read_to_string(out.join(file)).unwrap();
+    let _ = std::fs::remove_dir_all(&out);
+    assert_eq!(
+        fresh,
+        std::fs::read_to_string(repo().join(committed)).unwrap(),
+        "{committed} is not what compare makes of {table}"
+    );
+    fresh
+}
+
+/// The failures of one comparison against its bands: each `(quantity,
+/// inside its band, expected to be)`. A quantity expected inside but outside
+/// fails; a known gap (not expected) is printed, and one that has closed is
+/// reported so the test and the docs get updated.
+#[allow(dead_code)]
+pub fn band_failures(text: &str, verdicts: &[(&str, bool, bool)]) -> Vec<String> {
+    let mut failures = Vec::new();
+    for &(name, inside, expected) in verdicts {
+        if expected && !inside {
+            failures.push(format!("{name} outside its band: {text}"));
+        } else if !expected && inside {
+            println!("{name} now inside its band (known gap closed: update this test and docs)");
+        } else if !expected {
+            println!("{name}: known gap, not asserted (docs/validation.md)");
+        }
+    }
+    failures
+}

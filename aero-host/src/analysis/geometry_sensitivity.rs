@@ -278,12 +278,12 @@ fn base_geometry_text(plan: &Plan) -> Result<String, StudyError> {
         .map_err(|e| StudyError::Plan(format!("vehicle.geometry {}: {e}", path.display())))
 }
 
-/// The geometry TOML with `parameter` moved; returns the text and the
-/// baseline value.
+/// The geometry TOML with `parameter` moved; returns the text, the
+/// baseline value and the validated parameters of the variant.
 pub fn perturbed_geometry(
     base: &str,
     parameter: &StudyParameter,
-) -> Result<(String, f64), StudyError> {
+) -> Result<(String, f64, HorusParams), StudyError> {
     let bad = |reason: String| StudyError::Parameter {
         key: parameter.key.clone(),
         reason,
@@ -313,8 +313,8 @@ pub fn perturbed_geometry(
         if parameter.direction > 0.0 { "+" } else { "-" },
         parameter.sigma
     );
-    HorusParams::from_toml(&text, &parameter.key).map_err(|e| bad(e.to_string()))?;
-    Ok((text, value))
+    let params = HorusParams::from_toml(&text, &parameter.key).map_err(|e| bad(e.to_string()))?;
+    Ok((text, value, params))
 }
 
 /// The cases a variant needs: the clean cases at every angle of attack and
@@ -457,7 +457,7 @@ pub fn run_study(
     };
     let variant_dir = options.out_dir.join("variants");
     let mut results = Vec::new();
-    for (parameter, (text, value)) in variants {
+    for (parameter, (text, value, params)) in variants {
         let path = variant_dir.join(format!("{}.toml", parameter.key));
         write(&path, text.as_bytes())?;
         let mut variant_plan = plan.clone();
@@ -465,11 +465,6 @@ pub fn run_study(
         variant_plan.base_dir = PathBuf::new();
         let (per_mach, seconds) = run_variant(&variant_plan, study, &parameter.key, options)?;
         case_seconds += seconds;
-        let params =
-            HorusParams::from_toml(&text, &parameter.key).map_err(|e| StudyError::Parameter {
-                key: parameter.key.clone(),
-                reason: e.to_string(),
-            })?;
         results.push(VariantResult {
             parameter: Some(parameter.clone()),
             values: Some([value, value + parameter.direction * parameter.sigma]),
@@ -713,8 +708,7 @@ mod tests {
     fn the_builtin_study_parses_and_every_variant_is_a_valid_geometry() {
         let study = Study::parse(BUILTIN_HORUS_STUDY, "builtin").unwrap();
         for p in &study.parameter {
-            let (text, value) = perturbed_geometry(DEFAULT_TOML, p).unwrap();
-            let params = HorusParams::from_toml(&text, &p.key).unwrap();
+            let (text, value, params) = perturbed_geometry(DEFAULT_TOML, p).unwrap();
             let base = HorusParams::from_toml(DEFAULT_TOML, "base").unwrap();
             assert_ne!(params, base, "{} did not change the geometry", p.key);
             let (section, field) = p.key.split_once('.').unwrap();

@@ -63,6 +63,11 @@ impl Quantity {
         Self::Axial,
     ];
 
+    /// Position in [`Self::ALL`] (and in [`TableCurve::points`]).
+    pub fn index(self) -> usize {
+        self as usize
+    }
+
     /// The CSV column name.
     pub fn column(self) -> &'static str {
         match self {
@@ -318,7 +323,7 @@ pub fn compare(
                 .iter()
                 .min_by(|a, b| (a.mach - p.mach).abs().total_cmp(&(b.mach - p.mach).abs()))
                 .filter(|c| (c.mach - p.mach).abs() <= mach_tolerance)?;
-            let slot = Quantity::ALL.iter().position(|q| *q == p.quantity)?;
+            let slot = p.quantity.index();
             Some(ComparedPoint {
                 measured: *p,
                 band: bands.iter().find(|b| b.0 == p.quantity).map(|b| b.1),
@@ -355,7 +360,7 @@ pub fn comparison_charts(
     keys.into_iter()
         .map(|(q, mach_bits, table_bits)| {
             let (mach, table_mach) = (f64::from_bits(mach_bits), f64::from_bits(table_bits));
-            let slot = Quantity::ALL.iter().position(|x| *x == q).unwrap_or(0);
+            let slot = q.index();
             let computed = curves
                 .iter()
                 .find(|c| c.mach == table_mach)
@@ -517,6 +522,11 @@ impl Slope {
         ),
     ];
 
+    /// Position in [`Self::COLUMNS`] (and in [`table_slopes`]' arrays).
+    fn index(self) -> usize {
+        self as usize
+    }
+
     fn symbol(self) -> &'static str {
         match self {
             Self::LiftPerDeg => "C_L_alpha [1/deg]",
@@ -527,10 +537,7 @@ impl Slope {
     }
 
     fn file_stem(self) -> &'static str {
-        Self::COLUMNS
-            .iter()
-            .find(|c| c.0 == self)
-            .map_or("slope", |c| c.1)
+        Self::COLUMNS.get(self.index()).map_or("slope", |c| c.1)
     }
 }
 
@@ -613,19 +620,18 @@ pub fn table_slopes(
     length_m: f64,
 ) -> Vec<(f64, [Option<f64>; 4])> {
     let reference = table.reference();
-    let slot = |q: Quantity| Quantity::ALL.iter().position(|x| *x == q).unwrap_or(0);
     curves
         .iter()
         .map(|curve| {
             let value_at = |q: Quantity, alpha: f64| {
-                curve.points.get(slot(q)).and_then(|points| {
+                curve.points.get(q.index()).and_then(|points| {
                     points
                         .iter()
                         .find(|(a, _)| (a - alpha).abs() < 1e-9)
                         .map(|p| p.1)
                 })
             };
-            let pair = curve.points.get(slot(Quantity::Lift)).and_then(|points| {
+            let pair = curve.points.get(Quantity::Lift.index()).and_then(|points| {
                 points
                     .iter()
                     .map(|p| p.0)
@@ -662,11 +668,10 @@ pub fn compare_slopes(
     label: &str,
     source: &str,
 ) -> (String, Vec<(String, ComparisonChart)>) {
-    let index = |s: Slope| Slope::COLUMNS.iter().position(|c| c.0 == s).unwrap_or(0);
     let computed_curve = |s: Slope| -> Vec<(f64, f64)> {
         slopes
             .iter()
-            .filter_map(|(m, v)| v.get(index(s)).copied().flatten().map(|x| (*m, x)))
+            .filter_map(|(m, v)| v.get(s.index()).copied().flatten().map(|x| (*m, x)))
             .collect()
     };
     let mut md = format!(
@@ -785,6 +790,16 @@ mod tests {
         );
         let e = read_measured_slopes("mach,c_n_alpha_per_rad\n2.0,abc\n", "s.csv").unwrap_err();
         assert!(e.to_string().starts_with("s.csv:2:"), "{e}");
+    }
+
+    #[test]
+    fn indices_follow_the_listing_order() {
+        for (i, q) in Quantity::ALL.into_iter().enumerate() {
+            assert_eq!(q.index(), i);
+        }
+        for (i, c) in Slope::COLUMNS.iter().enumerate() {
+            assert_eq!(c.0.index(), i);
+        }
     }
 
     #[test]
