@@ -36,6 +36,8 @@ fn committed_medium_table_is_reassembled_from_its_cases() {
     // was made with the solver's default plain Roe, which is part of every
     // case's key material.
     plan.solver.remove("flux");
+    // And the limiter freeze on a residual stall (session 16).
+    plan.solver.remove("freeze_limiter_on_stall_iterations");
     let out = std::env::temp_dir().join(format!("stab-medium-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&out);
     let report = run_job(

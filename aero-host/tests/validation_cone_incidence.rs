@@ -23,6 +23,8 @@
 //! Mach 2 / 10 deg, coarse), which a one-sided C_N / alpha would count as
 //! slope (1 to 3 % at alpha = 1 to 2 deg).
 
+mod validation_common;
+
 use serde_json::Value;
 use std::path::PathBuf;
 use std::process::Command;
@@ -166,6 +168,51 @@ fn cone_at_incidence_matches_exact_theory() {
             ));
         }
     }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// Largest relative gap allowed between the project's Stone integration
+/// and Sims's table: the table's own reading uncertainty (+-0.001 per rad
+/// on values near 1.8, 5.6e-4; see the CSV header) doubled.
+const SIMS_TOLERANCE: f64 = 1.2e-3;
+
+/// The exact theory the slopes above are measured against, checked itself:
+/// `exact::cone_at_small_incidence` against Sims's tabulation of Stone's
+/// first-order theory (NASA SP-3007, 1964, Table 2;
+/// `tests/data/validation/cone_sims1964_sp3007_cn_alpha.csv`) at Mach 1.5
+/// to 5 and half-angles 5 to 20 deg, 28 points.
+#[test]
+fn stone_theory_matches_sims_table() {
+    let mut worst = (0.0_f64, String::new());
+    let mut failures = Vec::new();
+    for row in validation_common::csv_rows("cone_sims1964_sp3007_cn_alpha.csv") {
+        let mach: f64 = row["mach"].parse().unwrap();
+        for half_angle_deg in [5.0, 10.0, 15.0, 20.0] {
+            let sims: f64 = row[&format!("half_angle_{half_angle_deg}_deg")]
+                .parse()
+                .unwrap();
+            let ours = aero_host::exact::cone_at_small_incidence(
+                mach,
+                f64::to_radians(half_angle_deg),
+                1.4,
+            )
+            .expect("attached cone shock")
+            .normal_force_slope;
+            let gap = ours / sims - 1.0;
+            let line = format!(
+                "M {mach} / {half_angle_deg} deg: {ours:.5} /rad against Sims {sims:.5} ({:+.3} %)",
+                100.0 * gap
+            );
+            if gap.abs() > worst.0 {
+                worst = (gap.abs(), line.clone());
+            }
+            if gap.abs() > SIMS_TOLERANCE {
+                failures.push(line);
+            }
+        }
+    }
+    eprintln!("largest gap: {}", worst.1);
+    assert!(!worst.1.is_empty(), "no point read from the CSV");
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 

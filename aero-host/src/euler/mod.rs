@@ -94,6 +94,13 @@ pub struct EulerSettings {
     /// keys of runs that do not use it stay as they were.)
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub freeze_limiter_after_iterations: Option<usize>,
+    /// Also freeze the limiter once the second-order residual drop has not
+    /// improved by [`monitor::STALL_PROGRESS_ORDERS`] for this many
+    /// iterations (None: never): a stall is the sign of the limiter limit
+    /// cycle the iteration count above removes only at a fixed, late time.
+    /// (Unset: not serialized, as above.)
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub freeze_limiter_on_stall_iterations: Option<usize>,
     /// Once a node's static temperature exceeds this multiple of the free
     /// stream's stagnation temperature, it and its edge neighbours are
     /// reconstructed at first order for the rest of the run (None: never).
@@ -134,6 +141,7 @@ impl Default for EulerSettings {
             first_order_drop_orders: 2.0,
             freeze_limiter_drop_orders: Some(3.0),
             freeze_limiter_after_iterations: None,
+            freeze_limiter_on_stall_iterations: None,
             first_order_above_stagnation_temperature: None,
             time: TimeIntegration::default(),
             cfl: CflSettings::default(),

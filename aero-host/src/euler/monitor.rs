@@ -140,6 +140,44 @@ impl Monitor {
     }
 }
 
+/// Least improvement of the best residual drop, in orders, that counts as
+/// progress for [`StallWatch`]. The Mach 2 rate cases of the HORUS-2B plan
+/// wander by 0.3 orders around a level they reached 100 iterations after
+/// second order came on (a limiter limit cycle); real progress on the
+/// plan's cases is 0.1 orders in a few tens of iterations.
+pub const STALL_PROGRESS_ORDERS: f64 = 0.1;
+
+/// Tells when the residual drop has stopped making progress: its best value
+/// has not grown by [`STALL_PROGRESS_ORDERS`] for `window` iterations.
+/// Reference: this definition (unit tests below on drop sequences).
+#[derive(Debug, Clone, Copy)]
+pub struct StallWatch {
+    window: usize,
+    best_drop: f64,
+    best_iteration: usize,
+}
+
+impl StallWatch {
+    /// Starts watching at `iteration`; the first recorded drop is the first
+    /// best (the drop reached before, at first order, is not the bar).
+    pub fn new(window: usize, iteration: usize) -> Self {
+        StallWatch {
+            window,
+            best_drop: f64::NEG_INFINITY,
+            best_iteration: iteration,
+        }
+    }
+
+    /// Records the drop of `iteration`; true once the run has stalled.
+    pub fn stalled(&mut self, iteration: usize, drop_orders: f64) -> bool {
+        if drop_orders >= self.best_drop + STALL_PROGRESS_ORDERS {
+            self.best_drop = drop_orders;
+            self.best_iteration = iteration;
+        }
+        iteration.saturating_sub(self.best_iteration) >= self.window
+    }
+}
+
 /// Largest spread (max - min) of the six load coefficients (C_L, C_D,
 /// C_m and the lateral C_S, C_l, C_n) over `reports`. The lateral ones are
 /// in because a sideslip or roll/yaw-rate case can hold C_L, C_D and C_m
@@ -250,5 +288,36 @@ mod tests {
         assert!(coefficient_spread(&drifting) >= 9.8e-5);
         let steady: Vec<IterationReport> = (0..50).map(|i| report(i + 1, 0.02)).collect();
         assert_eq!(coefficient_spread(&steady), 0.0);
+    }
+
+    /// The watch fires `window` iterations after the last progress of
+    /// [`STALL_PROGRESS_ORDERS`], not before; steady progress never fires
+    /// it, and small gains below the bar do not reset it.
+    #[test]
+    fn stall_watch_fires_a_window_after_the_last_real_progress() {
+        let mut watch = StallWatch::new(10, 1);
+        // 0.25 orders per iteration: a new best every iteration.
+        assert!((1..=40).all(|i| !watch.stalled(i, 0.25 * i as f64)));
+        // From iteration 41 the drop creeps by 0.001 per iteration, below
+        // the bar: the best stays at iteration 40 (10 orders).
+        let creeping = |i: usize| 10.0 + 0.001 * (i - 40) as f64;
+        assert!((41..50).all(|i| !watch.stalled(i, creeping(i))));
+        assert!(watch.stalled(50, creeping(50)));
+        // Real progress resets it.
+        assert!(!watch.stalled(51, 10.2));
+        assert!(!watch.stalled(60, 10.2));
+        assert!(watch.stalled(61, 10.2));
+    }
+
+    /// The first recorded drop is the first best, whatever it is: a
+    /// second-order phase that starts below the first-order drop is not
+    /// measured against it.
+    #[test]
+    fn stall_watch_starts_from_its_first_drop() {
+        let mut watch = StallWatch::new(5, 100);
+        assert!(!watch.stalled(101, -0.5));
+        assert!(!watch.stalled(102, -0.35));
+        assert!(!watch.stalled(106, -0.35));
+        assert!(watch.stalled(107, -0.35));
     }
 }

@@ -6,7 +6,7 @@
 
 use super::dual::{cross, sub, DualMesh};
 use super::gas::{Conserved, Freestream, Gas, Primitive};
-use super::monitor::{ConvergenceHistory, IterationReport, Monitor};
+use super::monitor::{ConvergenceHistory, IterationReport, Monitor, StallWatch};
 use super::residual::{Accuracy, Discretisation};
 use super::rotation::FaceMotion;
 use super::time::{
@@ -433,6 +433,8 @@ fn run(
     let mut cfl = settings.cfl.initial;
     let mut second_order = false;
     let mut second_order_since = 0;
+    let mut stall_watch = None;
+    let mut stalled = false;
     let mut limiter_frozen = false;
     let mut drop = 0.0;
     for iteration in 1..=settings.convergence.max_iterations {
@@ -443,6 +445,9 @@ fn run(
         {
             second_order = true;
             second_order_since = iteration;
+            stall_watch = settings
+                .freeze_limiter_on_stall_iterations
+                .map(|window| StallWatch::new(window, iteration));
             history
                 .events
                 .push(format!("iteration {iteration}: second order on"));
@@ -454,12 +459,14 @@ fn run(
             let waited = settings
                 .freeze_limiter_after_iterations
                 .is_some_and(|n| iteration - second_order_since >= n);
-            if dropped || waited {
+            if dropped || waited || stalled {
                 limiter_frozen = true;
                 let why = if dropped {
                     "residual drop"
-                } else {
+                } else if waited {
                     "iteration count"
+                } else {
+                    "residual stall"
                 };
                 history
                     .events
@@ -488,6 +495,11 @@ fn run(
             continue;
         }
         drop = monitor.drop_orders(rms[0]);
+        if second_order {
+            stalled = stall_watch
+                .as_mut()
+                .is_some_and(|watch: &mut StallWatch| watch.stalled(iteration, drop));
+        }
         let report = IterationReport {
             iteration,
             cfl,
