@@ -13,7 +13,8 @@
 //! - normal-force slope: Stone's exact first-order theory
 //!   (`aero_host::exact::cone_at_small_incidence`; Stone 1948, as tabulated
 //!   by Kopal 1947 and Sims, NASA SP-3007, 1964), which tends to the
-//!   slender-body value 2 per rad as theta -> 0.
+//!   slender-body value 2 per rad as theta -> 0; it is itself checked
+//!   against Sims's Table 2 below (`stone_theory_matches_sims_table`).
 //!
 //! Every case is solved at +alpha and -alpha on the same grid (the default
 //! outer cone depends on |alpha| only) and only the odd part of the loads is

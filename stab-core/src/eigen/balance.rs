@@ -65,6 +65,8 @@ const MAX_SWEEPS: u32 = 64;
 const MAX_RADIX_STEPS: u32 = 2200;
 /// A rescaling is kept only if it reduces c + r below this fraction (dgebal).
 const IMPROVEMENT: f64 = 0.95;
+/// Radix steps of one leap in [`scale`].
+const LEAP_STEPS: u32 = 4;
 
 /// Balances `a` in place (`a <- D^-1 P^T a P D`) and returns P, D and the window.
 pub(super) fn balance<T: Scalar, const N: usize>(a: &mut SMatrix<T, N, N>) -> Balancing<T, N> {
@@ -150,41 +152,12 @@ fn scale<T: Scalar, const N: usize>(a: &mut SMatrix<T, N, N>, ilo: usize, ihi: u
     for _ in 0..MAX_SWEEPS {
         let mut changed = false;
         for i in ilo..=ihi {
-            let (mut c, mut r, mut ca, mut ra) = norms_and_largest(a, i, ilo, ihi, sfmin2);
+            let (c, r, ca, ra) = norms_and_largest(a, i, ilo, ihi, sfmin2);
             if c == T::zero() || r == T::zero() {
                 continue;
             }
             let s = c + r;
-            let mut f = T::one();
-            let mut g = r / radix;
-            let mut steps = 0;
-            while c < g
-                && f.larger(c).larger(ca) < sfmax2
-                && r.smaller(g).smaller(ra) > sfmin2
-                && steps < MAX_RADIX_STEPS
-            {
-                f *= radix;
-                c *= radix;
-                ca *= radix;
-                r /= radix;
-                g /= radix;
-                ra /= radix;
-                steps += 1;
-            }
-            g = c / radix;
-            while g >= r
-                && r.larger(ra) < sfmax2
-                && f.smaller(c).smaller(g).smaller(ca) > sfmin2
-                && steps < MAX_RADIX_STEPS
-            {
-                f /= radix;
-                c /= radix;
-                g /= radix;
-                ca /= radix;
-                r *= radix;
-                ra *= radix;
-                steps += 1;
-            }
+            let (f, c, r) = radix_factor::<T, LEAP_STEPS>([c, r, ca, ra], sfmin2, sfmax2);
             if c + r >= T::lit(IMPROVEMENT) * s {
                 continue;
             }
@@ -217,6 +190,92 @@ fn scale<T: Scalar, const N: usize>(a: &mut SMatrix<T, N, N>, ilo: usize, ihi: u
         }
     }
     scale
+}
+
+/// The radix power f of one row's Parlett-Reinsch step, with the column and
+/// row norms it leaves (`c f`, `r / f`), from the norms and largest
+/// magnitudes `[c, r, ca, ra]` of [`norms_and_largest`].
+///
+/// The steps are taken `LEAP` at a time (0: one at a time) while the
+/// single-step loop would take all of them: its condition and guards are
+/// monotone along the steps, so holding before the leap's last step they
+/// hold before each, and power-of-two scaling of normal numbers is exact, so
+/// the result is bit for bit that of single steps (test below).
+#[inline(always)]
+fn radix_factor<T: Scalar, const LEAP: u32>(
+    [mut c, mut r, mut ca, mut ra]: [T; 4],
+    sfmin2: T,
+    sfmax2: T,
+) -> (T, T, T) {
+    let radix = T::lit(2.0);
+    let mut f = T::one();
+    let mut g = r / radix;
+    let mut steps = 0;
+    // 2^LEAP and 2^(LEAP - 1); unused (and not computed) without leaps.
+    let (leap, last) = if LEAP > 0 {
+        (
+            T::lit(f64::from(1u32 << LEAP)),
+            T::lit(f64::from(1u32 << (LEAP - 1))),
+        )
+    } else {
+        (T::one(), T::one())
+    };
+    while LEAP > 0
+        && c * last < g / last
+        && f.larger(c).larger(ca) * last < sfmax2
+        && r.smaller(g).smaller(ra) / last > sfmin2
+        && steps + LEAP <= MAX_RADIX_STEPS
+    {
+        f *= leap;
+        c *= leap;
+        ca *= leap;
+        r /= leap;
+        g /= leap;
+        ra /= leap;
+        steps += LEAP;
+    }
+    while c < g
+        && f.larger(c).larger(ca) < sfmax2
+        && r.smaller(g).smaller(ra) > sfmin2
+        && steps < MAX_RADIX_STEPS
+    {
+        f *= radix;
+        c *= radix;
+        ca *= radix;
+        r /= radix;
+        g /= radix;
+        ra /= radix;
+        steps += 1;
+    }
+    g = c / radix;
+    while LEAP > 0
+        && g / last >= r * last
+        && r.larger(ra) * last < sfmax2
+        && f.smaller(c).smaller(g).smaller(ca) / last > sfmin2
+        && steps + LEAP <= MAX_RADIX_STEPS
+    {
+        f /= leap;
+        c /= leap;
+        g /= leap;
+        ca /= leap;
+        r *= leap;
+        ra *= leap;
+        steps += LEAP;
+    }
+    while g >= r
+        && r.larger(ra) < sfmax2
+        && f.smaller(c).smaller(g).smaller(ca) > sfmin2
+        && steps < MAX_RADIX_STEPS
+    {
+        f /= radix;
+        c /= radix;
+        g /= radix;
+        ca /= radix;
+        r *= radix;
+        ra *= radix;
+        steps += 1;
+    }
+    (f, c, r)
 }
 
 /// Column and row 2-norms of index i over the window, and the largest
@@ -269,4 +328,41 @@ fn norms_and_largest<T: Scalar, const N: usize>(
         .skip(window)
         .fold(row_window_max, |m, x| m.larger(x.abs()));
     (c, r, ca, ra)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Leaps give single steps' bits. Reference: `radix_factor` with
+    /// `LEAP = 0` (one step at a time, the loop as EISPACK and LAPACK run
+    /// it). Norm pairs over 2^-1000 to 2^1000 (f64) and 2^-120 to 2^120
+    /// (f32), with largest magnitudes at and below the norms, cover both
+    /// loops, the guards (extreme ratios stop on sfmin2 / sfmax2, about
+    /// 2^-967 and 2^-102) and rows needing no step.
+    #[test]
+    fn radix_leaps_reproduce_single_steps_bit_for_bit() {
+        fn check<T: Scalar + core::fmt::Debug>(span: i32, stride: usize) {
+            let sfmin1 = safe_min::<T>() / ulp::<T>();
+            let sfmin2 = sfmin1 * T::lit(2.0);
+            let sfmax2 = T::one() / sfmin2;
+            let value = |k: i32, m: f64| T::lit(libm::ldexp(m, k));
+            let mut compared = 0;
+            for kc in (-span..=span).step_by(stride) {
+                for kr in (-span..=span).step_by(stride + 2) {
+                    for (mc, mr) in [(1.0, 1.0), (1.37, 0.71), (0.93, 1.91)] {
+                        let (c, r) = (value(kc, mc), value(kr, mr));
+                        let norms = [c, r, c * T::lit(0.6), r * T::lit(0.3)];
+                        let leaps = radix_factor::<T, LEAP_STEPS>(norms, sfmin2, sfmax2);
+                        let single = radix_factor::<T, 0>(norms, sfmin2, sfmax2);
+                        assert_eq!(leaps, single, "c {c:?}, r {r:?}");
+                        compared += 1;
+                    }
+                }
+            }
+            assert!(compared > 1000);
+        }
+        check::<f64>(1000, 23);
+        check::<f32>(120, 3);
+    }
 }
