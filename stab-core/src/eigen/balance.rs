@@ -208,72 +208,49 @@ fn radix_factor<T: Scalar, const LEAP: u32>(
     sfmax2: T,
 ) -> (T, T, T) {
     let radix = T::lit(2.0);
+    // (2^n, 2^(n - 1), n) for the leaps of n = LEAP steps, then single steps;
+    // each loop tests its condition and guards at the state before its last
+    // step.
+    let leap = (
+        T::lit(f64::from(1u32 << LEAP)),
+        T::lit(f64::from(1u32 << LEAP.saturating_sub(1))),
+        LEAP,
+    );
+    let sizes = [leap, (radix, T::one(), 1)];
+    let sizes = sizes.iter().skip(usize::from(LEAP == 0));
     let mut f = T::one();
-    let mut g = r / radix;
     let mut steps = 0;
-    // 2^LEAP and 2^(LEAP - 1); unused (and not computed) without leaps.
-    let (leap, last) = if LEAP > 0 {
-        (
-            T::lit(f64::from(1u32 << LEAP)),
-            T::lit(f64::from(1u32 << (LEAP - 1))),
-        )
-    } else {
-        (T::one(), T::one())
-    };
-    while LEAP > 0
-        && c * last < g / last
-        && f.larger(c).larger(ca) * last < sfmax2
-        && r.smaller(g).smaller(ra) / last > sfmin2
-        && steps + LEAP <= MAX_RADIX_STEPS
-    {
-        f *= leap;
-        c *= leap;
-        ca *= leap;
-        r /= leap;
-        g /= leap;
-        ra /= leap;
-        steps += LEAP;
-    }
-    while c < g
-        && f.larger(c).larger(ca) < sfmax2
-        && r.smaller(g).smaller(ra) > sfmin2
-        && steps < MAX_RADIX_STEPS
-    {
-        f *= radix;
-        c *= radix;
-        ca *= radix;
-        r /= radix;
-        g /= radix;
-        ra /= radix;
-        steps += 1;
+    let mut g = r / radix;
+    for &(factor, last, n) in sizes.clone() {
+        while c * last < g / last
+            && f.larger(c).larger(ca) * last < sfmax2
+            && r.smaller(g).smaller(ra) / last > sfmin2
+            && steps + n <= MAX_RADIX_STEPS
+        {
+            f *= factor;
+            c *= factor;
+            ca *= factor;
+            r /= factor;
+            g /= factor;
+            ra /= factor;
+            steps += n;
+        }
     }
     g = c / radix;
-    while LEAP > 0
-        && g / last >= r * last
-        && r.larger(ra) * last < sfmax2
-        && f.smaller(c).smaller(g).smaller(ca) / last > sfmin2
-        && steps + LEAP <= MAX_RADIX_STEPS
-    {
-        f /= leap;
-        c /= leap;
-        g /= leap;
-        ca /= leap;
-        r *= leap;
-        ra *= leap;
-        steps += LEAP;
-    }
-    while g >= r
-        && r.larger(ra) < sfmax2
-        && f.smaller(c).smaller(g).smaller(ca) > sfmin2
-        && steps < MAX_RADIX_STEPS
-    {
-        f /= radix;
-        c /= radix;
-        g /= radix;
-        ca /= radix;
-        r *= radix;
-        ra *= radix;
-        steps += 1;
+    for &(factor, last, n) in sizes {
+        while g / last >= r * last
+            && r.larger(ra) * last < sfmax2
+            && f.smaller(c).smaller(g).smaller(ca) / last > sfmin2
+            && steps + n <= MAX_RADIX_STEPS
+        {
+            f /= factor;
+            c /= factor;
+            g /= factor;
+            ca /= factor;
+            r *= factor;
+            ra *= factor;
+            steps += n;
+        }
     }
     (f, c, r)
 }
