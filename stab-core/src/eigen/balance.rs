@@ -65,7 +65,7 @@ const MAX_SWEEPS: u32 = 64;
 const MAX_RADIX_STEPS: u32 = 2200;
 /// A rescaling is kept only if it reduces c + r below this fraction (dgebal).
 const IMPROVEMENT: f64 = 0.95;
-/// Radix steps of one leap in [`scale`].
+/// Radix steps of one leap in [`radix_factor`].
 const LEAP_STEPS: u32 = 4;
 
 /// Balances `a` in place (`a <- D^-1 P^T a P D`) and returns P, D and the window.
