@@ -11,6 +11,7 @@ pub fn repo() -> PathBuf {
 }
 
 /// Rows of a validation CSV (`#` lines skipped) as header -> text maps.
+#[allow(dead_code)]
 pub fn csv_rows(name: &str) -> Vec<HashMap<String, String>> {
     let path = repo().join("tests/data/validation").join(name);
     let text = std::fs::read_to_string(&path).unwrap();
