@@ -21,22 +21,13 @@
 
 mod validation_common;
 
-use serde_json::Value;
-use validation_common::{aero_host, compare, compare_reproduces, repo};
+use validation_common::{assert_check_table, compare_json_reproduces, compare_reproduces};
 
 const TABLE: &str = "tables/validation/agard-b-subsonic/agard-b-subsonic.stab";
 
 #[test]
 fn the_committed_subsonic_agard_b_table_has_no_unexplained_node() {
-    let output = aero_host(&["check-table", TABLE]);
-    let text = String::from_utf8_lossy(&output.stdout);
-    assert!(
-        output.status.success(),
-        "{text}{}",
-        String::from_utf8_lossy(&output.stderr)
-    );
-    assert!(text.contains("54 of 54 nodes valid"), "{text}");
-    assert!(text.contains("0 unexplained"), "{text}");
+    assert_check_table(TABLE, "54 of 54 nodes valid", &["0 unexplained"]);
 }
 
 #[test]
@@ -75,7 +66,7 @@ fn the_subsonic_lift_slope_against_aedc_tr_70_100() {
 
 #[test]
 fn the_subsonic_curves_against_the_vti_series_at_mach_0_6() {
-    let out = compare(
+    let fresh = compare_json_reproduces(
         TABLE,
         "agard_b_vidanovic2014_vti_t38_coefficients.csv",
         &[
@@ -89,16 +80,8 @@ fn the_subsonic_curves_against_the_vti_series_at_mach_0_6() {
             "AGARD-B coarse",
         ],
         "agard-b-subsonic-compare",
-    );
-    let read = |p: std::path::PathBuf| -> Value {
-        serde_json::from_str(&std::fs::read_to_string(p).unwrap()).unwrap()
-    };
-    let fresh = read(out.join("comparison.json"));
-    let _ = std::fs::remove_dir_all(&out);
-    assert_eq!(
-        fresh,
-        read(repo().join("docs/figures/agard-b-m0.6/comparison.json")),
-        "the committed comparison is not what compare makes of the committed table"
+        "docs/figures/agard-b-m0.6/comparison.json",
+        &["c_l-M0.596.png", "c_m-M0.596.png", "c_d-M0.596.png"],
     );
     let mut lift_inside = 0;
     for p in fresh.as_array().unwrap() {

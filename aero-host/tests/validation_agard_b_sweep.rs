@@ -18,13 +18,15 @@
 mod validation_common;
 
 use serde_json::Value;
-use validation_common::{aero_host, compare, compare_reproduces, csv_rows, repo};
+use validation_common::{
+    assert_check_table, compare_json_reproduces, compare_reproduces, csv_rows,
+};
 
 const TABLE: &str = "tables/validation/agard-b/agard-b.stab";
 
 #[test]
 fn the_committed_agard_b_sweep_matches_the_measured_pitching_moment_through_compare() {
-    let out = compare(
+    let fresh = compare_json_reproduces(
         TABLE,
         "agard_b_vidanovic2014_vti_t38_coefficients.csv",
         &[
@@ -38,20 +40,9 @@ fn the_committed_agard_b_sweep_matches_the_measured_pitching_moment_through_comp
             "AGARD-B coarse",
         ],
         "agard-b-compare",
+        "docs/figures/agard-b-m1.6/comparison.json",
+        &["c_l-M1.602.png", "c_m-M1.602.png", "c_d-M1.602.png"],
     );
-    let read = |p: std::path::PathBuf| -> Value {
-        serde_json::from_str(&std::fs::read_to_string(p).unwrap()).unwrap()
-    };
-    let fresh = read(out.join("comparison.json"));
-    assert_eq!(
-        fresh,
-        read(repo().join("docs/figures/agard-b-m1.6/comparison.json")),
-        "the committed comparison is not what compare makes of the committed table"
-    );
-    for plot in ["c_l-M1.602.png", "c_m-M1.602.png", "c_d-M1.602.png"] {
-        assert!(out.join(plot).is_file(), "{plot} missing");
-    }
-    let _ = std::fs::remove_dir_all(&out);
     let points = fresh.as_array().unwrap();
     let compared: Vec<&Value> = points.iter().filter(|p| !p["computed"].is_null()).collect();
     // Every measured value at Mach 1.602 inside the table's alpha range
@@ -88,15 +79,7 @@ fn the_committed_agard_b_sweep_matches_the_measured_pitching_moment_through_comp
 /// the retry policy) and no node fails a sanity check.
 #[test]
 fn the_committed_agard_b_table_has_no_unexplained_node() {
-    let output = aero_host(&["check-table", TABLE]);
-    let text = String::from_utf8_lossy(&output.stdout);
-    assert!(
-        output.status.success(),
-        "{text}{}",
-        String::from_utf8_lossy(&output.stderr)
-    );
-    assert!(text.contains("54 of 54 nodes valid"), "{text}");
-    assert!(text.contains("0 unexplained"), "{text}");
+    assert_check_table(TABLE, "54 of 54 nodes valid", &["0 unexplained"]);
 }
 
 /// The slopes of the committed sweep against NACA TN 3300 through

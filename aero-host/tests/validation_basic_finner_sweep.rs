@@ -19,7 +19,7 @@
 mod validation_common;
 
 use serde_json::Value;
-use validation_common::{aero_host, compare_reproduces, csv_rows, repo};
+use validation_common::{assert_check_table, compare_reproduces, csv_rows, repo};
 
 const TABLE: &str = "tables/validation/basic-finner/basic-finner.stab";
 
@@ -91,12 +91,5 @@ fn the_committed_finner_sweep_against_navord_4516_through_compare() {
 
 #[test]
 fn the_committed_finner_table_is_complete_and_passes_its_checks() {
-    let output = aero_host(&["check-table", TABLE]);
-    let text = String::from_utf8_lossy(&output.stdout);
-    assert!(
-        output.status.success(),
-        "{text}{}",
-        String::from_utf8_lossy(&output.stderr)
-    );
-    assert!(text.contains("27 of 27 nodes valid"), "{text}");
+    assert_check_table(TABLE, "27 of 27 nodes valid", &[]);
 }

@@ -103,3 +103,49 @@ pub fn band_failures(text: &str, verdicts: &[(&str, bool, bool)]) -> Vec<String>
     }
     failures
 }
+
+/// Runs `check-table` on `table` and requires it to succeed with `summary`
+/// (e.g. "54 of 54 nodes valid") and every phrase of `also` in its report.
+#[allow(dead_code)]
+pub fn assert_check_table(table: &str, summary: &str, also: &[&str]) {
+    let output = aero_host(&["check-table", table]);
+    let text = String::from_utf8_lossy(&output.stdout);
+    assert!(
+        output.status.success(),
+        "{text}{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    for phrase in std::iter::once(&summary).chain(also) {
+        assert!(text.contains(phrase), "{phrase:?} not in:\n{text}");
+    }
+}
+
+/// Runs [`compare`] and requires its `comparison.json` to equal the
+/// committed one at `committed` (relative to the repository root) and each
+/// of `plots` to be written; returns the JSON, with the command's output
+/// directory removed.
+#[allow(dead_code)]
+pub fn compare_json_reproduces(
+    table: &str,
+    measured: &str,
+    extra: &[&str],
+    name: &str,
+    committed: &str,
+    plots: &[&str],
+) -> serde_json::Value {
+    let out = compare(table, measured, extra, name);
+    for plot in plots {
+        assert!(out.join(plot).is_file(), "{plot} missing");
+    }
+    let read = |p: PathBuf| -> serde_json::Value {
+        serde_json::from_str(&std::fs::read_to_string(p).unwrap()).unwrap()
+    };
+    let fresh = read(out.join("comparison.json"));
+    let _ = std::fs::remove_dir_all(&out);
+    assert_eq!(
+        fresh,
+        read(repo().join(committed)),
+        "the committed {committed} is not what compare makes of {table}"
+    );
+    fresh
+}
