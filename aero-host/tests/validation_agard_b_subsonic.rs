@@ -21,13 +21,15 @@
 
 mod validation_common;
 
-use validation_common::{assert_check_table, compare_json_reproduces, compare_reproduces};
+use validation_common::{
+    assert_check_table, compare_json_reproduces, compare_reproduces, VTI_T38_COMPARE_OPTIONS,
+};
 
 const TABLE: &str = "tables/validation/agard-b-subsonic/agard-b-subsonic.stab";
 
 #[test]
 fn the_committed_subsonic_agard_b_table_has_no_unexplained_node() {
-    assert_check_table(TABLE, "54 of 54 nodes valid", &["0 unexplained"]);
+    assert_check_table(TABLE, &["54 of 54 nodes valid", "0 unexplained"]);
 }
 
 #[test]
@@ -69,16 +71,7 @@ fn the_subsonic_curves_against_the_vti_series_at_mach_0_6() {
     let fresh = compare_json_reproduces(
         TABLE,
         "agard_b_vidanovic2014_vti_t38_coefficients.csv",
-        &[
-            "--band",
-            "c_l=0.01",
-            "--band",
-            "c_m=0.005",
-            "--band",
-            "c_d=0.003",
-            "--label",
-            "AGARD-B coarse",
-        ],
+        &VTI_T38_COMPARE_OPTIONS,
         "agard-b-subsonic-compare",
         "docs/figures/agard-b-m0.6/comparison.json",
         &["c_l-M0.596.png", "c_m-M0.596.png", "c_d-M0.596.png"],

@@ -20,6 +20,7 @@ mod validation_common;
 use serde_json::Value;
 use validation_common::{
     assert_check_table, compare_json_reproduces, compare_reproduces, csv_rows,
+    VTI_T38_COMPARE_OPTIONS,
 };
 
 const TABLE: &str = "tables/validation/agard-b/agard-b.stab";
@@ -29,16 +30,7 @@ fn the_committed_agard_b_sweep_matches_the_measured_pitching_moment_through_comp
     let fresh = compare_json_reproduces(
         TABLE,
         "agard_b_vidanovic2014_vti_t38_coefficients.csv",
-        &[
-            "--band",
-            "c_l=0.01",
-            "--band",
-            "c_m=0.005",
-            "--band",
-            "c_d=0.003",
-            "--label",
-            "AGARD-B coarse",
-        ],
+        &VTI_T38_COMPARE_OPTIONS,
         "agard-b-compare",
         "docs/figures/agard-b-m1.6/comparison.json",
         &["c_l-M1.602.png", "c_m-M1.602.png", "c_d-M1.602.png"],
@@ -79,7 +71,7 @@ fn the_committed_agard_b_sweep_matches_the_measured_pitching_moment_through_comp
 /// the retry policy) and no node fails a sanity check.
 #[test]
 fn the_committed_agard_b_table_has_no_unexplained_node() {
-    assert_check_table(TABLE, "54 of 54 nodes valid", &["0 unexplained"]);
+    assert_check_table(TABLE, &["54 of 54 nodes valid", "0 unexplained"]);
 }
 
 /// The slopes of the committed sweep against NACA TN 3300 through

@@ -91,5 +91,5 @@ fn the_committed_finner_sweep_against_navord_4516_through_compare() {
 
 #[test]
 fn the_committed_finner_table_is_complete_and_passes_its_checks() {
-    assert_check_table(TABLE, "27 of 27 nodes valid", &[]);
+    assert_check_table(TABLE, &["27 of 27 nodes valid"]);
 }

@@ -104,10 +104,10 @@ pub fn band_failures(text: &str, verdicts: &[(&str, bool, bool)]) -> Vec<String>
     failures
 }
 
-/// Runs `check-table` on `table` and requires it to succeed with `summary`
-/// (e.g. "54 of 54 nodes valid") and every phrase of `also` in its report.
+/// Runs `check-table` on `table` and requires it to succeed with every one
+/// of `phrases` (e.g. "54 of 54 nodes valid") in its report.
 #[allow(dead_code)]
-pub fn assert_check_table(table: &str, summary: &str, also: &[&str]) {
+pub fn assert_check_table(table: &str, phrases: &[&str]) {
     let output = aero_host(&["check-table", table]);
     let text = String::from_utf8_lossy(&output.stdout);
     assert!(
@@ -115,10 +115,25 @@ pub fn assert_check_table(table: &str, summary: &str, also: &[&str]) {
         "{text}{}",
         String::from_utf8_lossy(&output.stderr)
     );
-    for phrase in std::iter::once(&summary).chain(also) {
+    for phrase in phrases {
         assert!(text.contains(phrase), "{phrase:?} not in:\n{text}");
     }
 }
+
+/// `compare` options for the VTI T-38 AGARD-B series
+/// (`agard_b_vidanovic2014_vti_t38_coefficients.csv`): its stated reading
+/// error as bands (+-0.01 in C_L, +-0.005 in C_m, +-0.003 in C_D).
+#[allow(dead_code)]
+pub const VTI_T38_COMPARE_OPTIONS: [&str; 8] = [
+    "--band",
+    "c_l=0.01",
+    "--band",
+    "c_m=0.005",
+    "--band",
+    "c_d=0.003",
+    "--label",
+    "AGARD-B coarse",
+];
 
 /// Runs [`compare`] and requires its `comparison.json` to equal the
 /// committed one at `committed` (relative to the repository root) and each

@@ -495,11 +495,10 @@ fn run(
             continue;
         }
         drop = monitor.drop_orders(rms[0]);
-        if second_order {
-            stalled = stall_watch
-                .as_mut()
-                .is_some_and(|watch: &mut StallWatch| watch.stalled(iteration, drop));
-        }
+        // Watched from the switch to second order on (None before).
+        stalled = stall_watch
+            .as_mut()
+            .is_some_and(|watch| watch.stalled(iteration, drop));
         let report = IterationReport {
             iteration,
             cfl,
