@@ -90,20 +90,30 @@ fn make_jsbsim_venv() -> PathBuf {
     python
 }
 
-fn export_aircraft(table_name: &str, out: &Path) -> PathBuf {
+/// The committed coarse table and its provenance (the exports read the plan
+/// and the per-case statistics from it).
+fn coarse_table() -> (PathBuf, PathBuf) {
+    let tables = repo_root().join("tables");
+    (
+        tables.join("horus-2b-thesis.stab"),
+        tables.join("horus-2b-thesis.provenance.json"),
+    )
+}
+
+fn export_aircraft(table: &Path, provenance: &Path, out: &Path) {
     let _ = std::fs::remove_dir_all(out);
-    let table = repo_root().join("tables").join(table_name);
     let com = CENTER_OF_MASS.map(|v| v.to_string()).join(",");
     run(
         Command::new(env!("CARGO_BIN_EXE_aero-host"))
             .arg("export")
-            .arg(&table)
+            .arg(table)
+            .arg("--provenance")
+            .arg(provenance)
             .arg("--out")
             .arg(out)
             .arg(format!("--center-of-mass={com}")),
         "aero-host export",
     );
-    table
 }
 
 /// JSBSim initial conditions: three in the table (Mach 1.2, 1.5, 2.0, all
@@ -212,14 +222,13 @@ fn compare_state(table: &Table<'_>, index: usize, s: &Value) -> f64 {
     worst
 }
 
-/// Exports `table_name` (a committed table) into a work directory of its
-/// own, runs the JSBSim script on `states` and returns the table path and
-/// JSBSim's report.
-fn jsbsim_report(table_name: &str, states: Value) -> (PathBuf, Value) {
+/// Exports `table` (with its `provenance`) into a work directory named by
+/// `label`, runs the JSBSim script on `states` and returns JSBSim's report.
+fn jsbsim_report(label: &str, table: &Path, provenance: &Path, states: Value) -> Value {
     let python = jsbsim_python();
-    let work = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("jsbsim-client-{table_name}"));
+    let work = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("jsbsim-client-{label}"));
     let exports = work.join("exports");
-    let table_path = export_aircraft(table_name, &exports);
+    export_aircraft(table, provenance, &exports);
     let job = json!({
         "aircraft_path": exports.join("jsbsim/aircraft"),
         "model": "horus-2b-thesis",
@@ -237,12 +246,13 @@ fn jsbsim_report(table_name: &str, states: Value) -> (PathBuf, Value) {
     let start = stdout.find("{\"jsbsim_version\"").expect("JSON on stdout");
     let report: Value = serde_json::from_str(&stdout[start..]).expect("JSBSim report JSON");
     assert_eq!(report["jsbsim_version"], JSBSIM_VERSION);
-    (table_path, report)
+    report
 }
 
 #[test]
 fn jsbsim_flies_the_exported_aircraft_with_stab_core_coefficients() {
-    let (table_path, report) = jsbsim_report("horus-2b-thesis.stab", states());
+    let (table_path, provenance) = coarse_table();
+    let report = jsbsim_report("coarse", &table_path, &provenance, states());
     let bytes = std::fs::read(&table_path).unwrap();
     let table = Table::parse(&bytes).unwrap();
     let reported = report["states"].as_array().expect("states");
@@ -267,15 +277,24 @@ fn jsbsim_flies_the_exported_aircraft_with_stab_core_coefficients() {
     assert!(number(flight, "steps") > 0.0, "{flight}");
 }
 
-/// The medium table has invalid nodes (not computed), which JSBSim holds
-/// as 0. A state whose cell touches one (Mach 1.2, alpha 8 deg, beta 1 deg:
-/// the clean node Mach 1.2, alpha 5 deg, beta 2 deg is invalid) must raise
+/// A table with an invalid node (a case that did not converge), which
+/// JSBSim holds as 0: the committed coarse table with its clean node Mach
+/// 1.2, alpha 5 deg, beta 2 deg marked invalid. A state whose cell touches it
+/// (Mach 1.2, alpha 8 deg, beta 1 deg) must raise
 /// `aero/stab/invalid-node-weight` where stab-core refuses the lookup; a
 /// state whose cells are all valid must match stab-core as above.
 #[test]
 fn jsbsim_flags_lookups_that_touch_invalid_nodes() {
-    let (table_path, report) = jsbsim_report(
-        "horus-2b-thesis-medium.stab",
+    let work = Path::new(env!("CARGO_TARGET_TMPDIR")).join("jsbsim-invalid-node");
+    let _ = std::fs::remove_dir_all(&work);
+    std::fs::create_dir_all(&work).unwrap();
+    let table_path = work.join("invalid-node.stab");
+    write_table_variant(&table_path, None, Some((1.2, 5.0, 2.0)));
+    let (_, provenance) = coarse_table();
+    let report = jsbsim_report(
+        "invalid-node",
+        &table_path,
+        &provenance,
         json!([
             {"mach": 1.97, "alpha_deg": 8.0, "beta_deg": 1.0, "altitude_m": 20000.0,
              "deflections_deg": {"fcs/left-elevon-pos-deg": 2.0, "fcs/right-elevon-pos-deg": 3.0}},
@@ -363,16 +382,40 @@ fn test_rate_node(i: usize, j: usize) -> RateDerivativeSet<f32> {
     RateDerivativeSet::from_array(base.map(|v| v * scale + 0.01 * j as f32))
 }
 
-/// The committed coarse table with a rate grid over `rate_mach` x
-/// `rate_alpha_deg` added (format version 2), written to `path`.
-fn write_table_with_rates(path: &Path, rate_mach: &[f64], rate_alpha_deg: &[f64]) {
-    let bytes = std::fs::read(repo_root().join("tables/horus-2b-thesis.stab")).unwrap();
+/// The committed coarse table, written to `path`, with a rate grid of test
+/// derivatives over `rates` = (Mach, alpha in deg) in place of its own
+/// (format version 2; `None`: no rate grid), and with the clean node at
+/// `invalid_clean_node` = (Mach, alpha deg, beta deg) marked invalid.
+fn write_table_variant(
+    path: &Path,
+    rates: Option<(&[f64], &[f64])>,
+    invalid_clean_node: Option<(f64, f64, f64)>,
+) {
+    let bytes = std::fs::read(coarse_table().0).unwrap();
     let table = Table::parse(&bytes).unwrap();
     let axes = table.axes();
-    let clean = OwnedGrid::read(&table, GridId::Clean, axes.clean);
+    let mut clean = OwnedGrid::read(&table, GridId::Clean, axes.clean);
+    if let Some((mach, alpha_deg, beta_deg)) = invalid_clean_node {
+        let index = |axis: usize, value: f64| {
+            clean.axes[axis]
+                .iter()
+                .position(|v| (v - value).abs() < 1e-9)
+                .unwrap_or_else(|| panic!("{value} is not a node of clean axis {axis}"))
+        };
+        let [i, j, k] = [
+            index(0, mach),
+            index(1, alpha_deg.to_radians()),
+            index(2, beta_deg.to_radians()),
+        ];
+        let flat = (i * clean.axes[1].len() + j) * clean.axes[2].len() + k;
+        clean.valid[flat] = false;
+    }
     let surfaces = ControlSurface::ALL
         .map(|s| axes.surfaces[s.index()].map(|a| OwnedGrid::read(&table, GridId::Surface(s), a)));
-    let alpha: Vec<f64> = rate_alpha_deg.iter().map(|a| a.to_radians()).collect();
+    let (rate_mach, alpha): (&[f64], Vec<f64>) = match rates {
+        Some((mach, alpha_deg)) => (mach, alpha_deg.iter().map(|a| a.to_radians()).collect()),
+        None => (&[], Vec::new()),
+    };
     let mut values = Vec::new();
     for i in 0..rate_mach.len() {
         for j in 0..alpha.len() {
@@ -385,7 +428,7 @@ fn write_table_with_rates(path: &Path, rate_mach: &[f64], rate_alpha_deg: &[f64]
         provenance: table.provenance(),
         clean: clean.spec(),
         surfaces: [0, 1, 2, 3].map(|s| surfaces[s].as_ref().map(OwnedGrid::spec)),
-        rates: Some(RateGridSpec {
+        rates: rates.map(|_| RateGridSpec {
             mach: rate_mach,
             alpha: &alpha,
             values: &values,
@@ -476,20 +519,9 @@ fn check_damping(name: &str, rate_mach: &[f64], rate_alpha_deg: &[f64]) -> f64 {
     let _ = std::fs::remove_dir_all(&work);
     std::fs::create_dir_all(&work).unwrap();
     let table_path = work.join(format!("{name}.stab"));
-    write_table_with_rates(&table_path, rate_mach, rate_alpha_deg);
+    write_table_variant(&table_path, Some((rate_mach, rate_alpha_deg)), None);
     let exports = work.join("exports");
-    let com = CENTER_OF_MASS.map(|v| v.to_string()).join(",");
-    run(
-        Command::new(env!("CARGO_BIN_EXE_aero-host"))
-            .arg("export")
-            .arg(&table_path)
-            .arg("--provenance")
-            .arg(repo_root().join("tables/horus-2b-thesis.provenance.json"))
-            .arg("--out")
-            .arg(&exports)
-            .arg(format!("--center-of-mass={com}")),
-        "aero-host export (table with rate grid)",
-    );
+    export_aircraft(&table_path, &coarse_table().1, &exports);
     // Rates of a few deg/s, as in a TAEM manoeuvre; one state past the rate
     // grid's Mach range, where both sides clamp.
     let states = json!([

@@ -12,8 +12,10 @@ import stab_toolkit as st
 
 REPO = Path(__file__).resolve().parents[2]
 HORUS_TABLE = REPO / "tables" / "horus-2b-thesis.stab"
-MEDIUM_TABLE = REPO / "tables" / "horus-2b-thesis-medium.stab"
 SYNTHETIC_TABLE = REPO / "tables" / "synthetic-linear.stab"
+# The linear fixture with clean node [1, 1, 1] (Mach 1.2, alpha 5 deg, beta 0)
+# marked invalid (tests/tests/firmware_qemu.rs writes and checks it).
+INVALID_NODE_TABLE = REPO / "tables" / "synthetic-linear-invalid-node.stab"
 
 
 def _aero_host() -> Path:

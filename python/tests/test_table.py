@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import stab_toolkit as st
-from conftest import HORUS_TABLE, MEDIUM_TABLE, SYNTHETIC_TABLE, point_toml
+from conftest import HORUS_TABLE, INVALID_NODE_TABLE, SYNTHETIC_TABLE, point_toml
 
 
 def corrupted(data: bytes, how: str) -> bytes:
@@ -102,29 +102,31 @@ def test_evaluation_flags_and_clamping(horus):
 
 
 def test_invalid_node_raises_with_grid_and_indices(cli, tmp_path):
-    # The medium table marks clean node [2, 0, 0] invalid (its provenance
-    # lists the unconverged case); node_values reports that, evaluation
-    # there fails under every domain policy, and so does the command line.
-    medium = st.Table.load(MEDIUM_TABLE)
-    assert medium.node_values("clean", (2, 0, 0)) is None
-    assert medium.node_values("clean", (0, 0, 0)) is not None
-    axes = medium.axes["clean"]
-    mach, alpha = float(axes["mach"][2]), float(axes["alpha"][0])
+    # The fixture marks clean node [1, 1, 1] invalid, as a sweep marks a case
+    # that did not converge; node_values reports that, evaluation there fails
+    # under every domain policy, and so do the analysis and the command line.
+    table = st.Table.load(INVALID_NODE_TABLE)
+    assert table.node_values("clean", (1, 1, 1)) is None
+    assert table.node_values("clean", (0, 0, 0)) is not None
+    axes = table.axes["clean"]
+    mach, alpha = float(axes["mach"][1]), float(axes["alpha"][1])
     for domain in ("error", "clamp", "extrapolate"):
         with pytest.raises(st.InvalidNodeError) as error:
-            medium.evaluate(mach, alpha, domain=domain)
+            table.evaluate(mach, alpha, domain=domain)
         assert error.value.grid == "clean"
-        assert error.value.indices[:2] == (2, 0)
+        assert error.value.indices[:2] == (1, 1)
         assert isinstance(error.value, st.TableError)
+    # A look-up whose cells stay clear of the node is served.
+    assert table.evaluate(float(axes["mach"][3]), alpha).value is not None
 
     point_file = tmp_path / "invalid.toml"
     point_file.write_text(
         point_toml(mach=mach, altitude=20_000.0, alpha_deg=math.degrees(alpha))
     )
     with pytest.raises(st.InvalidNodeError) as error:
-        st.analyze_point(st.Point.from_toml(point_file), medium)
+        st.analyze_point(st.Point.from_toml(point_file), table)
     assert str(error.value) == cli.error(
-        "modes", "--input", str(point_file), "--table", str(MEDIUM_TABLE)
+        "modes", "--input", str(point_file), "--table", str(INVALID_NODE_TABLE)
     )
 
 

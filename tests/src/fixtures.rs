@@ -82,7 +82,19 @@ fn grid<'a>(
 
 /// Encodes the linear aerodynamics into a stab-core table.
 pub fn linear_table(aero: &LinearAero, moment_reference: [f64; 3]) -> Vec<u8> {
-    encode_linear(aero, moment_reference, None)
+    encode_linear(aero, moment_reference, None, None)
+}
+
+/// The same table with one clean node (indices Mach, alpha, beta) marked
+/// invalid in the validity mask, as a sweep marks a case that did not
+/// converge: its stored values stay the linear ones, and every look-up whose
+/// cell touches it must be refused.
+pub fn linear_table_with_invalid_clean_node(
+    aero: &LinearAero,
+    moment_reference: [f64; 3],
+    invalid_node: [usize; 3],
+) -> Vec<u8> {
+    encode_linear(aero, moment_reference, None, Some(invalid_node))
 }
 
 /// The same table with a rate (damping) grid of constant derivatives
@@ -92,13 +104,14 @@ pub fn linear_table_with_rates(
     moment_reference: [f64; 3],
     rates: RateDerivativeSet<f32>,
 ) -> Vec<u8> {
-    encode_linear(aero, moment_reference, Some(rates))
+    encode_linear(aero, moment_reference, Some(rates), None)
 }
 
 fn encode_linear(
     aero: &LinearAero,
     moment_reference: [f64; 3],
     rates: Option<RateDerivativeSet<f32>>,
+    invalid_clean_node: Option<[usize; 3]>,
 ) -> Vec<u8> {
     let rate_alpha = radians(&[0.0, 20.0]);
     let rate_values = vec![rates.unwrap_or_default(); MACH.len() * rate_alpha.len()];
@@ -127,7 +140,10 @@ fn encode_linear(
             v
         })
         .collect();
-    let valid_clean = vec![true; clean.len()];
+    let mut valid_clean = vec![true; clean.len()];
+    if let Some([i, j, k]) = invalid_clean_node {
+        valid_clean[(i * alpha.len() + j) * beta.len() + k] = false;
+    }
     let valid_surface = vec![true; surface_values[0].len()];
     let spec = TableSpec {
         reference: ReferenceQuantities {

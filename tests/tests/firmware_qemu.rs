@@ -15,15 +15,42 @@
 //! Without `qemu-system-arm` the QEMU tests fail, unless
 //! `STAB_ALLOW_MISSING_QEMU=1` is set.
 
-use integration_tests::fixtures::{linear_table, LinearAero};
+use integration_tests::fixtures::{linear_table, linear_table_with_invalid_clean_node, LinearAero};
 use std::path::{Path, PathBuf};
 
 /// Path of the table the firmware embeds (`include_bytes!` in firmware-sim/src/main.rs).
 const FIRMWARE_TABLE: &str = "tables/horus-2b-thesis.stab";
-/// The synthetic linear fixture (the firmware's table before it flew HORUS-2B;
-/// kept as a known-answer table for the host tests).
-const SYNTHETIC_TABLE: &str = "tables/synthetic-linear.stab";
-const SYNTHETIC_TABLE_PROVENANCE: &str = "tables/synthetic-linear.provenance.json";
+/// The synthetic fixtures committed in `tables/` (the linear table was the
+/// firmware's table before it flew HORUS-2B; both are known-answer tables for
+/// the host and Python tests).
+struct SyntheticFixture {
+    table: &'static str,
+    provenance: &'static str,
+    generator: &'static str,
+    note: &'static str,
+    bytes: fn() -> Vec<u8>,
+}
+
+const SYNTHETIC_FIXTURES: [SyntheticFixture; 2] = [
+    SyntheticFixture {
+        table: "synthetic-linear.stab",
+        provenance: "synthetic-linear.provenance.json",
+        generator: "integration_tests::fixtures::linear_table(&LinearAero::horus_like(), [14.0, 0.0, 0.0])",
+        note: "Coefficients linear in Mach, alpha, beta and each deflection with HORUS-like magnitudes; \
+               multilinear interpolation reproduces them exactly. It exists so firmware-sim has a table \
+               to embed until the HORUS-2B sweep writes the real one into tables/.",
+        bytes: synthetic_table,
+    },
+    SyntheticFixture {
+        table: "synthetic-linear-invalid-node.stab",
+        provenance: "synthetic-linear-invalid-node.provenance.json",
+        generator: "integration_tests::fixtures::linear_table_with_invalid_clean_node(&LinearAero::horus_like(), [14.0, 0.0, 0.0], [1, 1, 1])",
+        note: "The linear fixture with clean node [1, 1, 1] (Mach 1.2, alpha 5 deg, beta 0) marked invalid, \
+               as a sweep marks a case that did not converge. It exists so the clients' tests (Python, JSBSim) \
+               can show that a look-up touching an invalid node is refused, whatever the committed HORUS-2B tables hold.",
+        bytes: synthetic_table_with_invalid_node,
+    },
+];
 
 fn workspace_root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -41,16 +68,22 @@ fn synthetic_table() -> Vec<u8> {
     )
 }
 
-fn provenance_json() -> String {
+fn synthetic_table_with_invalid_node() -> Vec<u8> {
+    linear_table_with_invalid_clean_node(
+        &LinearAero::horus_like(),
+        taem_trajectory::HORUS_2B_CENTER_OF_MASS,
+        [1, 1, 1],
+    )
+}
+
+fn provenance_json(fixture: &SyntheticFixture) -> String {
     let value = serde_json::json!({
-        "table": "synthetic-linear.stab",
+        "table": fixture.table,
         "kind": "SYNTHETIC LINEAR FIXTURE FOR FIRMWARE TESTING - NOT VEHICLE DATA",
-        "generator": "integration_tests::fixtures::linear_table(&LinearAero::horus_like(), [14.0, 0.0, 0.0])",
+        "generator": fixture.generator,
         "regenerate": "STAB_WRITE_TABLES=1 cargo test --release -p integration-tests --test firmware_qemu synthetic_table",
-        "note": "Coefficients linear in Mach, alpha, beta and each deflection with HORUS-like magnitudes; \
-                 multilinear interpolation reproduces them exactly. It exists so firmware-sim has a table \
-                 to embed until the HORUS-2B sweep writes the real one into tables/.",
-        "bytes": synthetic_table().len(),
+        "note": fixture.note,
+        "bytes": (fixture.bytes)().len(),
         "quality_explanations": {
             "drag_positive": "synthetic linear fixture, not vehicle data: C_D is linear in alpha and Mach and negative at alpha 0 at Mach 2 and 2.5 by construction"
         },
@@ -70,37 +103,40 @@ fn write_atomically(path: &Path, bytes: &[u8]) {
         .unwrap_or_else(|e| panic!("renaming to {}: {e}", path.display()));
 }
 
-/// The committed table is exactly what the fixture produces, so the firmware
-/// and the host reference below read the same bytes. With
-/// `STAB_WRITE_TABLES=1` the files are (re)written instead.
+/// The committed synthetic tables are exactly what the fixtures produce, so
+/// the firmware, the host reference below and the clients' tests read the
+/// same bytes. With `STAB_WRITE_TABLES=1` the files are (re)written instead.
 #[test]
 fn synthetic_table_matches_fixture() {
-    let root = workspace_root();
-    let table_path = root.join(SYNTHETIC_TABLE);
-    let provenance_path = root.join(SYNTHETIC_TABLE_PROVENANCE);
-    if std::env::var("STAB_WRITE_TABLES").as_deref() == Ok("1") {
-        write_atomically(&table_path, &synthetic_table());
-        write_atomically(&provenance_path, provenance_json().as_bytes());
-    }
-    let on_disk = std::fs::read(&table_path).unwrap_or_else(|e| {
-        panic!(
-            "{}: {e}; regenerate with STAB_WRITE_TABLES=1",
+    let tables = workspace_root().join("tables");
+    for fixture in &SYNTHETIC_FIXTURES {
+        let table_path = tables.join(fixture.table);
+        let provenance_path = tables.join(fixture.provenance);
+        let expected = (fixture.bytes)();
+        if std::env::var("STAB_WRITE_TABLES").as_deref() == Ok("1") {
+            write_atomically(&table_path, &expected);
+            write_atomically(&provenance_path, provenance_json(fixture).as_bytes());
+        }
+        let on_disk = std::fs::read(&table_path).unwrap_or_else(|e| {
+            panic!(
+                "{}: {e}; regenerate with STAB_WRITE_TABLES=1",
+                table_path.display()
+            )
+        });
+        assert!(
+            on_disk == expected,
+            "{} differs from the fixture; regenerate with STAB_WRITE_TABLES=1",
             table_path.display()
-        )
-    });
-    assert!(
-        on_disk == synthetic_table(),
-        "{} differs from the fixture; regenerate with STAB_WRITE_TABLES=1",
-        table_path.display()
-    );
-    let provenance = std::fs::read_to_string(&provenance_path)
-        .unwrap_or_else(|e| panic!("{}: {e}", provenance_path.display()));
-    assert_eq!(
-        provenance,
-        provenance_json(),
-        "{}",
-        provenance_path.display()
-    );
+        );
+        let provenance = std::fs::read_to_string(&provenance_path)
+            .unwrap_or_else(|e| panic!("{}: {e}", provenance_path.display()));
+        assert_eq!(
+            provenance,
+            provenance_json(fixture),
+            "{}",
+            provenance_path.display()
+        );
+    }
 }
 
 /// The trajectory the firmware walks is a TAEM descent from Mach 2.5 to 0.8
