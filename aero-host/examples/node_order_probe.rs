@@ -18,32 +18,18 @@ use aero_host::euler::residual::{Accuracy, Discretisation};
 use aero_host::euler::FluxScheme;
 use aero_host::mesh::gmsh::read_volume_msh;
 use aero_host::mesh::types::VolumeMesh;
+use aero_host::montecarlo::SampleRng;
 use anyhow::{Context, Result};
 use std::collections::VecDeque;
 use std::path::Path;
 use std::time::Instant;
 
-/// Node adjacency through the tetrahedra, sorted and without repeats.
-fn adjacency(mesh: &VolumeMesh) -> Vec<Vec<u32>> {
-    let mut adjacent: Vec<Vec<u32>> = vec![Vec::new(); mesh.nodes.len()];
-    for tet in &mesh.tetrahedra {
-        for &a in tet {
-            adjacent[a as usize].extend(tet.iter().copied().filter(|&b| b != a));
-        }
-    }
-    for list in &mut adjacent {
-        list.sort_unstable();
-        list.dedup();
-    }
-    adjacent
-}
-
 /// New index of every node in reverse Cuthill-McKee order: breadth-first
 /// from a node of least degree, neighbours by increasing degree, reversed.
-fn reverse_cuthill_mckee(mesh: &VolumeMesh) -> Vec<u32> {
-    let adjacent = adjacency(mesh);
-    let n = adjacent.len();
-    let degree = |v: u32| adjacent[v as usize].len();
+/// The adjacency is the dual mesh's (its edges).
+fn reverse_cuthill_mckee(dual: &DualMesh) -> Vec<u32> {
+    let n = dual.node_count();
+    let degree = |v: u32| dual.neighbours_of(v as usize).len();
     let mut order = Vec::with_capacity(n);
     let mut seen = vec![false; n];
     let mut queue = VecDeque::new();
@@ -55,9 +41,10 @@ fn reverse_cuthill_mckee(mesh: &VolumeMesh) -> Vec<u32> {
         queue.push_back(root);
         while let Some(v) = queue.pop_front() {
             order.push(v);
-            let mut next: Vec<u32> = adjacent[v as usize]
+            let mut next: Vec<u32> = dual
+                .neighbours_of(v as usize)
                 .iter()
-                .copied()
+                .map(|nb| nb.node)
                 .filter(|&w| !seen[w as usize])
                 .collect();
             next.sort_by_key(|&w| degree(w));
@@ -74,12 +61,9 @@ fn reverse_cuthill_mckee(mesh: &VolumeMesh) -> Vec<u32> {
 /// New index of every node in a fixed pseudo-random order (a worst case).
 fn shuffled(n: usize) -> Vec<u32> {
     let mut order: Vec<u32> = (0..n as u32).collect();
-    let mut state: u64 = 0x2545_f491_4f6c_dd1d;
+    let mut rng = SampleRng::for_sample(1, 0);
     for i in (1..n).rev() {
-        state = state
-            .wrapping_mul(6_364_136_223_846_793_005)
-            .wrapping_add(1_442_695_040_888_963_407);
-        order.swap(i, (state >> 33) as usize % (i + 1));
+        order.swap(i, (rng.next_u64() % (i as u64 + 1)) as usize);
     }
     new_indices(&order)
 }
@@ -125,12 +109,11 @@ fn test_state(dual: &DualMesh) -> Vec<Primitive> {
         .collect()
 }
 
-fn time_residual(label: &str, mesh: &VolumeMesh, repetitions: usize) -> Result<()> {
-    let dual = DualMesh::new(mesh).context("dual mesh")?;
-    let prim = test_state(&dual);
+fn time_residual(label: &str, dual: &DualMesh, repetitions: usize) -> Result<()> {
+    let prim = test_state(dual);
     let free = [1.0, 1.2, 0.05, 0.1, 1.0 / 1.4];
     let mut discretisation = Discretisation::new(
-        &dual,
+        dual,
         Gas { gamma: 1.4 },
         FluxScheme::RoeHlle { entropy_fix: 0.1 },
         Limiter::Venkatakrishnan { k: 0.05 },
@@ -173,10 +156,20 @@ fn main() -> Result<()> {
     };
     let bytes = std::fs::read(&path).with_context(|| format!("reading {path}"))?;
     let mesh = read_volume_msh(&bytes, Path::new(&path))?;
-    time_residual("gmsh order", &mesh, repetitions)?;
-    let rcm = reverse_cuthill_mckee(&mesh);
-    time_residual("reverse CM", &renumbered(&mesh, &rcm), repetitions)?;
+    let dual_of = |mesh: &VolumeMesh| DualMesh::new(mesh).context("dual mesh");
+    let gmsh_dual = dual_of(&mesh)?;
+    time_residual("gmsh order", &gmsh_dual, repetitions)?;
+    let rcm = reverse_cuthill_mckee(&gmsh_dual);
+    time_residual(
+        "reverse CM",
+        &dual_of(&renumbered(&mesh, &rcm))?,
+        repetitions,
+    )?;
     let random = shuffled(mesh.nodes.len());
-    time_residual("shuffled", &renumbered(&mesh, &random), repetitions)?;
+    time_residual(
+        "shuffled",
+        &dual_of(&renumbered(&mesh, &random))?,
+        repetitions,
+    )?;
     Ok(())
 }

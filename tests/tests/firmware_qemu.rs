@@ -76,14 +76,15 @@ fn synthetic_table_with_invalid_node() -> Vec<u8> {
     )
 }
 
-fn provenance_json(fixture: &SyntheticFixture) -> String {
+/// The provenance of `fixture`, whose encoded table is `table_bytes` long.
+fn provenance_json(fixture: &SyntheticFixture, table_bytes: usize) -> String {
     let value = serde_json::json!({
         "table": fixture.table,
         "kind": "SYNTHETIC LINEAR FIXTURE FOR FIRMWARE TESTING - NOT VEHICLE DATA",
         "generator": fixture.generator,
         "regenerate": "STAB_WRITE_TABLES=1 cargo test --release -p integration-tests --test firmware_qemu synthetic_table",
         "note": fixture.note,
-        "bytes": (fixture.bytes)().len(),
+        "bytes": table_bytes,
         "quality_explanations": {
             "drag_positive": "synthetic linear fixture, not vehicle data: C_D is linear in alpha and Mach and negative at alpha 0 at Mach 2 and 2.5 by construction"
         },
@@ -113,9 +114,10 @@ fn synthetic_table_matches_fixture() {
         let table_path = tables.join(fixture.table);
         let provenance_path = tables.join(fixture.provenance);
         let expected = (fixture.bytes)();
+        let expected_provenance = provenance_json(fixture, expected.len());
         if std::env::var("STAB_WRITE_TABLES").as_deref() == Ok("1") {
             write_atomically(&table_path, &expected);
-            write_atomically(&provenance_path, provenance_json(fixture).as_bytes());
+            write_atomically(&provenance_path, expected_provenance.as_bytes());
         }
         let on_disk = std::fs::read(&table_path).unwrap_or_else(|e| {
             panic!(
@@ -132,7 +134,7 @@ fn synthetic_table_matches_fixture() {
             .unwrap_or_else(|e| panic!("{}: {e}", provenance_path.display()));
         assert_eq!(
             provenance,
-            provenance_json(fixture),
+            expected_provenance,
             "{}",
             provenance_path.display()
         );
