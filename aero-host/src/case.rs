@@ -449,6 +449,18 @@ pub struct CaseFile {
     pub output: CaseOutput,
 }
 
+/// How `solve` runs a case file.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct SolveOptions {
+    /// Skip the boundary layer (pressure loads only).
+    pub inviscid_only: bool,
+    /// Apply the sweep's retry policy (`chain::attempt_settings`): a run
+    /// that ends without meeting a criterion is repeated with the stronger
+    /// settings of attempts 2 and 3, as every sweep case is. Without it the
+    /// case's settings run once, as written.
+    pub retry: bool,
+}
+
 /// What `solve` produced.
 #[derive(Debug, Clone)]
 pub struct SolveSummary {
@@ -730,7 +742,7 @@ pub fn prepare_case(text: &str, name: &str, base: &Path) -> Result<PreparedCase,
 /// Reads, solves and writes one case; errors name the file and field.
 pub fn solve_case_file(
     path: &Path,
-    inviscid_only: bool,
+    options: SolveOptions,
     progress: &mut dyn FnMut(&str),
 ) -> Result<SolveSummary, String> {
     let name = path.display().to_string();
@@ -765,14 +777,19 @@ pub fn solve_case_file(
         }
     };
     let euler_started = Instant::now();
-    let (solution, not_converged) =
-        match euler::solve(&mesh, &freestream, &settings, &mut on_iteration) {
-            Ok(solution) => (solution, None),
-            Err(e) => {
-                let (solution, reason) = e.into_unconverged().map_err(|e| format!("euler: {e}"))?;
-                (solution, Some(reason))
-            }
-        };
+    let EulerRun {
+        solution,
+        run,
+        attempts,
+        failure,
+    } = run_euler(
+        &mesh,
+        &freestream,
+        &settings,
+        options.retry,
+        &out,
+        &mut on_iteration,
+    )?;
     let euler_seconds = euler_started.elapsed().as_secs_f64();
     let io = |e: &dyn std::fmt::Display| e.to_string();
     write_history_and_volume(&mesh, &solution, &out)?;
@@ -793,11 +810,8 @@ pub fn solve_case_file(
         "symmetry": body.symmetry_label(),
         "mesh": { "nodes": mesh.nodes.len(), "tetrahedra": mesh.tetrahedra.len() },
         "iterations": solution.history.reports.len(),
-        "convergence": RunVerdict::of(
-            &solution.history,
-            &settings.convergence,
-            not_converged.is_none().then_some(solution.converged_by),
-        ),
+        "convergence": run,
+        "attempts": attempts,
         "physical_bounds": bounds,
         "solver_events": solution.history.events,
         "pressure": pressure_doc,
@@ -806,7 +820,7 @@ pub fn solve_case_file(
     if let Some(rotation) = &settings.rotation {
         forces["rotation"] = rotation_summary(rotation, &freestream, &reference);
     }
-    if !inviscid_only {
+    if !options.inviscid_only {
         progress("boundary layer");
         let layer_started = Instant::now();
         let flow = solution.surface_flow();
@@ -857,7 +871,7 @@ pub fn solve_case_file(
     }
     let text = serde_json::to_vec_pretty(&forces).map_err(|e| e.to_string())?;
     write_atomic(&out.join("forces.json"), &text).map_err(|e| e.to_string())?;
-    if let Some(failure) = not_converged {
+    if let Some(failure) = failure {
         return Err(format!(
             "{failure}; all outputs (forces.json with the convergence verdict, surface.csv, VTU, history.csv) are in {}",
             out.display()
@@ -866,6 +880,61 @@ pub fn solve_case_file(
     Ok(SolveSummary {
         forces,
         directory: out,
+    })
+}
+
+/// The Euler solution of a `solve`, how its accepted (or last) run ended,
+/// the attempts it took, and why it failed if no run met a criterion.
+struct EulerRun {
+    solution: euler::FlowSolution,
+    run: RunVerdict,
+    attempts: usize,
+    failure: Option<String>,
+}
+
+/// One run with the case's settings, or the sweep's retry policy (rejected
+/// attempts' histories kept in `out`).
+fn run_euler(
+    mesh: &crate::mesh::VolumeMesh,
+    freestream: &Freestream,
+    settings: &euler::EulerSettings,
+    retry: bool,
+    out: &Path,
+    on_iteration: &mut dyn FnMut(&euler::IterationReport),
+) -> Result<EulerRun, String> {
+    if retry {
+        let retried =
+            crate::chain::solve_with_retry_policy(settings, mesh, freestream, out, on_iteration)?;
+        let failure = (!retried.run.converged).then(|| {
+            format!(
+                "euler: not converged in {} attempts of the retry policy (the last: {} iterations, residual drop {:.2} orders, coefficient spread {:.1e}; each rejected attempt is named in forces.json's solver_events)",
+                retried.attempts,
+                retried.run.iterations,
+                retried.run.residual_drop_orders,
+                retried.run.coefficient_spread
+            )
+        });
+        return Ok(EulerRun {
+            solution: retried.solution,
+            run: retried.run,
+            attempts: retried.attempts,
+            failure,
+        });
+    }
+    let (solution, failure) = match euler::solve(mesh, freestream, settings, on_iteration) {
+        Ok(solution) => (solution, None),
+        Err(e) => {
+            let (solution, reason) = e.into_unconverged().map_err(|e| format!("euler: {e}"))?;
+            (solution, Some(reason))
+        }
+    };
+    let criterion = failure.is_none().then_some(solution.converged_by);
+    let run = RunVerdict::of(&solution.history, &settings.convergence, criterion);
+    Ok(EulerRun {
+        solution,
+        run,
+        attempts: 1,
+        failure,
     })
 }
 

@@ -141,63 +141,6 @@ impl ChainRunner {
         })
     }
 
-    /// Euler solve under the retry policy ([`attempt_settings`]): the plan's
-    /// settings first, then up to [`ATTEMPTS`] - 1 stronger ones for a run
-    /// that ends at its iteration limit without meeting a criterion. The
-    /// history of each rejected attempt is kept in `work_dir` as
-    /// `history-attempt-N.csv`, so a case can be diagnosed. When the last
-    /// attempt also fails to converge, its solution is returned with a
-    /// not-converged verdict: the case is stored (a resumed sweep does not
-    /// redo it) but never enters a table as a valid node.
-    fn solve_euler(
-        &self,
-        case_settings: &EulerSettings,
-        mesh: &crate::mesh::VolumeMesh,
-        freestream: &Freestream,
-        work_dir: &Path,
-        on_iteration: &mut dyn FnMut(&euler::IterationReport),
-    ) -> Result<(euler::FlowSolution, ConvergenceVerdict), String> {
-        let mut rejected: Vec<String> = Vec::new();
-        for attempt in 1..=ATTEMPTS {
-            let settings = attempt_settings(case_settings, attempt);
-            let (mut solution, reason) =
-                match euler::solve(mesh, freestream, &settings, on_iteration) {
-                    Ok(solution) => {
-                        let reason = solution.converged_by;
-                        (solution, Some(reason))
-                    }
-                    Err(e) => {
-                        let (solution, stop) = unconverged_stop(e, attempt)?;
-                        let spread =
-                            euler::RunVerdict::of(&solution.history, &settings.convergence, None)
-                                .coefficient_spread;
-                        rejected.push(rejected_attempt(
-                            &solution.history,
-                            work_dir,
-                            attempt,
-                            &stop,
-                            spread,
-                        ));
-                        if attempt < ATTEMPTS {
-                            continue;
-                        }
-                        (solution, None)
-                    }
-                };
-            for (k, note) in rejected.iter().enumerate() {
-                solution.history.events.insert(k, format!("retry: {note}"));
-            }
-            let run = euler::RunVerdict::of(&solution.history, &settings.convergence, reason);
-            let verdict = ConvergenceVerdict::from_run(
-                &run,
-                attempt,
-                solution.history.held_first_order_nodes,
-            );
-            return Ok((solution, verdict));
-        }
-        Err("euler: retry policy ran no attempt".to_string())
-    }
-
     /// The plan's Euler settings with a rate case's body rotation about
     /// the moment reference point.
     fn case_settings(&self, case: &CaseSpec, freestream: &Freestream) -> EulerSettings {
@@ -255,6 +198,90 @@ fn rescale(flow: &SurfaceFlow, pressure: f64, temperature: f64) -> SurfaceFlow {
     out.freestream.density = f.density * density_ratio;
     out.freestream.velocity = f.velocity.map(|c| c * speed_ratio);
     out
+}
+
+/// An Euler solution under the retry policy, with the verdict of its
+/// accepted (or last) run and the attempts it took.
+#[derive(Debug)]
+pub struct RetriedSolution {
+    /// The accepted attempt's solution, or the last one's if none met a
+    /// criterion; its history's events begin with one `retry:` note per
+    /// rejected attempt.
+    pub solution: euler::FlowSolution,
+    /// How that run ended, under its attempt's settings.
+    pub run: euler::RunVerdict,
+    /// Attempts run (1: the given settings sufficed).
+    pub attempts: usize,
+}
+
+impl RetriedSolution {
+    /// The case verdict a sweep stores.
+    pub fn verdict(&self) -> ConvergenceVerdict {
+        ConvergenceVerdict::from_run(
+            &self.run,
+            self.attempts,
+            self.solution.history.held_first_order_nodes,
+        )
+    }
+}
+
+/// Euler solve under the retry policy ([`attempt_settings`]): `settings`
+/// first, then up to [`ATTEMPTS`] - 1 stronger ones for a run that ends at
+/// its iteration limit (or runs away) without meeting a criterion. The
+/// history of each rejected attempt is kept in `work_dir` as
+/// `history-attempt-N.csv`, so a case can be diagnosed. When the last
+/// attempt also fails to converge, its solution is returned with a
+/// not-converged verdict: a sweep stores the case (a resumed sweep does not
+/// redo it) but never lets it into a table as a valid node. Shared by the
+/// sweep's cases and `aero-host solve --retry`.
+pub fn solve_with_retry_policy(
+    settings: &EulerSettings,
+    mesh: &crate::mesh::VolumeMesh,
+    freestream: &Freestream,
+    work_dir: &Path,
+    on_iteration: &mut dyn FnMut(&euler::IterationReport),
+) -> Result<RetriedSolution, String> {
+    let mut rejected: Vec<String> = Vec::new();
+    for attempt in 1..=ATTEMPTS {
+        let attempt_settings = attempt_settings(settings, attempt);
+        let (mut solution, reason) =
+            match euler::solve(mesh, freestream, &attempt_settings, on_iteration) {
+                Ok(solution) => {
+                    let reason = solution.converged_by;
+                    (solution, Some(reason))
+                }
+                Err(e) => {
+                    let (solution, stop) = unconverged_stop(e, attempt)?;
+                    let spread = euler::RunVerdict::of(
+                        &solution.history,
+                        &attempt_settings.convergence,
+                        None,
+                    )
+                    .coefficient_spread;
+                    rejected.push(rejected_attempt(
+                        &solution.history,
+                        work_dir,
+                        attempt,
+                        &stop,
+                        spread,
+                    ));
+                    if attempt < ATTEMPTS {
+                        continue;
+                    }
+                    (solution, None)
+                }
+            };
+        for (k, note) in rejected.iter().enumerate() {
+            solution.history.events.insert(k, format!("retry: {note}"));
+        }
+        let run = euler::RunVerdict::of(&solution.history, &attempt_settings.convergence, reason);
+        return Ok(RetriedSolution {
+            solution,
+            run,
+            attempts: attempt,
+        });
+    }
+    Err("euler: retry policy ran no attempt".to_string())
 }
 
 /// The kept state of an attempt that ended without meeting a criterion,
@@ -434,8 +461,10 @@ impl CaseRunner for ChainRunner {
             }
         };
         let settings = self.case_settings(case, &freestream);
-        let (solution, verdict) =
-            self.solve_euler(&settings, &mesh, &freestream, work_dir, &mut on_iteration)?;
+        let retried =
+            solve_with_retry_policy(&settings, &mesh, &freestream, work_dir, &mut on_iteration)?;
+        let verdict = retried.verdict();
+        let solution = retried.solution;
         let _ = euler::output::write_history_csv(&solution.history, &work_dir.join("history.csv"));
         let pressure = record(&solution.forces.total.coefficients, case.symmetry);
         let parts = solution

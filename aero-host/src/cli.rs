@@ -341,6 +341,12 @@ pub struct SolveArgs {
     /// Skip the boundary layer.
     #[arg(long)]
     pub inviscid_only: bool,
+    /// Apply the sweep's retry policy: a run that ends without converging is
+    /// repeated with twice the iterations, half the largest CFL number and
+    /// hot nodes held at first order, then also with the limiter frozen
+    /// (docs/euler.md); without it the case's settings run once.
+    #[arg(long)]
+    pub retry: bool,
     /// No progress lines.
     #[arg(long)]
     pub quiet: bool,
@@ -963,10 +969,16 @@ pub fn run_solve_command(args: &SolveArgs) -> Result<String, CliError> {
         bar.set_message(m.to_string());
         bar.tick();
     };
-    let summary = crate::case::solve_case_file(&args.case, args.inviscid_only, &mut progress)
-        .map_err(|message| CliError::Analysis {
-            path: args.case.display().to_string(),
-            message,
+    let options = crate::case::SolveOptions {
+        inviscid_only: args.inviscid_only,
+        retry: args.retry,
+    };
+    let summary =
+        crate::case::solve_case_file(&args.case, options, &mut progress).map_err(|message| {
+            CliError::Analysis {
+                path: args.case.display().to_string(),
+                message,
+            }
         })?;
     bar.finish_and_clear();
     Ok(format!(

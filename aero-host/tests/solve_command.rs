@@ -6,8 +6,13 @@
 
 mod euler_common;
 
-use aero_host::case::solve_case_file;
+use aero_host::case::{solve_case_file, SolveOptions};
 use std::path::PathBuf;
+
+const INVISCID: SolveOptions = SolveOptions {
+    inviscid_only: true,
+    retry: false,
+};
 
 fn case_file(dir: &std::path::Path, extra: &str) -> PathBuf {
     let text = format!(
@@ -40,7 +45,8 @@ fn horus_case_writes_consistent_forces() {
     }
     let dir = std::env::temp_dir().join(format!("stab-solve-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    let summary = solve_case_file(&case_file(&dir, ""), false, &mut |_| {}).unwrap();
+    let summary =
+        solve_case_file(&case_file(&dir, ""), SolveOptions::default(), &mut |_| {}).unwrap();
     for f in [
         "forces.json",
         "surface.csv",
@@ -84,10 +90,10 @@ fn horus_case_writes_consistent_forces() {
         "friction {friction_drag} of {total_drag}"
     );
 
-    let inviscid = solve_case_file(&case_file(&dir, ""), true, &mut |_| {}).unwrap();
+    let inviscid = solve_case_file(&case_file(&dir, ""), INVISCID, &mut |_| {}).unwrap();
     assert!(inviscid.forces.get("friction").is_none());
     let bad = case_file(&dir, "[boundary_layer]\nwall_temprature = 1\n");
-    let err = solve_case_file(&bad, false, &mut |_| {}).unwrap_err();
+    let err = solve_case_file(&bad, SolveOptions::default(), &mut |_| {}).unwrap_err();
     assert!(
         err.contains("wall_temprature") || err.contains("boundary_layer"),
         "{err}"
@@ -102,7 +108,7 @@ fn horus_case_writes_consistent_forces() {
         text.replace("max_iterations = 1000", "max_iterations = 5"),
     )
     .unwrap();
-    let err = solve_case_file(&path, true, &mut |_| {}).unwrap_err();
+    let err = solve_case_file(&path, INVISCID, &mut |_| {}).unwrap_err();
     assert!(err.contains("not converged after 5 iterations"), "{err}");
     assert!(err.contains("history.csv"), "{err}");
     let history = std::fs::read_to_string(dir.join("out").join("history.csv")).unwrap();

@@ -30,10 +30,17 @@ struct Run {
 
 /// Writes `case` (its `[output]` is added) into `dir` and runs the binary.
 fn solve(dir: &Path, case: &str) -> Run {
+    solve_with(dir, case, &[])
+}
+
+/// As [`solve`], with more command-line options.
+fn solve_with(dir: &Path, case: &str, options: &[&str]) -> Run {
     let path = dir.join("case.toml");
     std::fs::write(&path, format!("{case}\n[output]\ndirectory = \"out\"\n")).unwrap();
     let output = Command::new(env!("CARGO_BIN_EXE_aero-host"))
-        .args(["solve", "--inviscid-only", "--quiet", "--case"])
+        .args(["solve", "--inviscid-only", "--quiet"])
+        .args(options)
+        .arg("--case")
         .arg(&path)
         .output()
         .expect("aero-host starts");
@@ -267,6 +274,79 @@ fn unconverged_solve_writes_outputs_and_fails() {
         );
     }
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// `solve --retry` runs the sweep's retry policy (`chain::attempt_settings`:
+/// attempt 2 doubles the iteration limit, attempt 3 keeps it and freezes the
+/// limiter). Reference: that documented policy. A case limited to 5
+/// iterations fails all three attempts (5, 10 and 10 iterations); each
+/// rejected attempt (the last one too) is named in the events and its
+/// history kept, and the verdict is the last attempt's.
+#[test]
+fn retry_runs_the_sweep_policy_and_reports_every_attempt() {
+    let dir = scratch("retry");
+    let run = solve_with(
+        &dir,
+        &format!(
+            "[geometry]\ngeometry = \"builtin:cone-sector\"\nhalf_angle_deg = 10.0\n{}[solver.convergence]\nmax_iterations = 5\n",
+            freestream(2.0)
+        ),
+        &["--retry"],
+    );
+    assert!(!run.success);
+    assert!(
+        run.stderr
+            .contains("not converged in 3 attempts of the retry policy"),
+        "{}",
+        run.stderr
+    );
+    assert_eq!(run.forces["attempts"], 3);
+    assert_eq!(run.forces["convergence"]["converged"], Value::Bool(false));
+    assert_eq!(run.forces["convergence"]["iterations"], 10);
+    let events: Vec<&str> = run.forces["solver_events"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter_map(Value::as_str)
+        .filter(|e| e.starts_with("retry: "))
+        .collect();
+    assert_eq!(events.len(), 3, "{events:?}");
+    for (k, (event, iterations)) in events.iter().zip([5, 10, 10]).enumerate() {
+        let attempt = k + 1;
+        assert!(
+            event.contains(&format!(
+                "not converged after {iterations} iterations (attempt {attempt}"
+            )),
+            "{event}"
+        );
+        let history =
+            std::fs::read_to_string(run.out.join(format!("history-attempt-{attempt}.csv")))
+                .unwrap();
+        assert_eq!(history.lines().count(), iterations + 1, "header and rows");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// A case that converges at its first attempt gives the same loads with and
+/// without `--retry` (the policy only acts on a rejected attempt; the solver
+/// is deterministic, so equal to the last bit).
+#[test]
+fn retry_leaves_a_converged_case_unchanged() {
+    let case = format!(
+        "[geometry]\ngeometry = \"builtin:cone-sector\"\nhalf_angle_deg = 10.0\n{}",
+        freestream(2.0)
+    );
+    let plain_dir = scratch("retry-plain");
+    let retried_dir = scratch("retry-converged");
+    let plain = solve(&plain_dir, &case);
+    let retried = solve_with(&retried_dir, &case, &["--retry"]);
+    assert!(plain.success && retried.success, "{}", retried.stderr);
+    assert_eq!(plain.forces["attempts"], 1);
+    assert_eq!(retried.forces["attempts"], 1);
+    assert_eq!(retried.forces["convergence"], plain.forces["convergence"]);
+    assert_eq!(retried.forces["pressure"], plain.forces["pressure"]);
+    let _ = std::fs::remove_dir_all(&plain_dir);
+    let _ = std::fs::remove_dir_all(&retried_dir);
 }
 
 /// Sector inputs that cannot hold are case-file errors naming the field.
