@@ -6,10 +6,13 @@
 //! a table whose every stored node equals the committed table's bit for bit,
 //! and the plan's case time must equal the committed provenance's
 //! `case_time_s` (a sum of the same stored wall times; tolerance 1e-9 s).
+//! The plan is the built-in one as it stands (rate cases, flux and limiter
+//! settings included) and only entries of today's chain are reused, so the
+//! committed table is what the current code would assemble.
 //! A change in the chain's key material, the derivative assembly or the
 //! table writer that the committed table does not reflect fails here.
 
-use aero_host::exports::{grid_nodes, grids};
+use aero_host::exports::{grid_nodes, grids, rate_nodes};
 use aero_host::mesh::job::MeshLevel;
 use aero_host::pipeline::{run_job, JobOptions};
 use aero_host::plan::{Plan, BUILTIN_HORUS_PLAN};
@@ -28,16 +31,6 @@ fn read(path: &Path) -> Vec<u8> {
 fn committed_medium_table_is_reassembled_from_its_cases() {
     let mut plan = Plan::builtin_horus().unwrap();
     plan.mesh.level = MeshLevel::Medium;
-    // The committed medium run predates the plan's rate (damping) cases:
-    // its table has no rate grid, so the plan is taken without them (with
-    // them, the sweep would compute 18 medium-mesh rotating cases here).
-    plan.rates = None;
-    // It also predates the plan's Roe + HLLE fallback flux (session 15): it
-    // was made with the solver's default plain Roe, which is part of every
-    // case's key material.
-    plan.solver.remove("flux");
-    // And the limiter freeze on a residual stall (session 16).
-    plan.solver.remove("freeze_limiter_on_stall_iterations");
     let out = std::env::temp_dir().join(format!("stab-medium-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&out);
     let report = run_job(
@@ -47,7 +40,7 @@ fn committed_medium_table_is_reassembled_from_its_cases() {
             out_dir: out.clone(),
             jobs: 1,
             seed_caches: vec![tables_dir().join("horus-2b-thesis-medium-cases")],
-            reuse_older_code: true,
+            reuse_older_code: false,
             show_progress: false,
             executor: Default::default(),
         },
@@ -81,6 +74,19 @@ fn committed_medium_table_is_reassembled_from_its_cases() {
         }
     }
     assert!(compared > 0, "the committed table holds valid nodes");
+
+    let (committed_rate_axes, committed_rates) = rate_nodes(&committed)
+        .unwrap()
+        .expect("the committed medium table has a rate grid");
+    let (fresh_rate_axes, fresh_rates) = rate_nodes(&fresh)
+        .unwrap()
+        .expect("the reassembled table has a rate grid");
+    assert_eq!(fresh_rate_axes, committed_rate_axes, "rate-grid axes");
+    assert_eq!(fresh_rates, committed_rates, "rate-grid nodes");
+    assert!(
+        committed_rates.iter().any(|node| node.values.is_some()),
+        "the committed rate grid holds valid nodes"
+    );
 
     let provenance: serde_json::Value = serde_json::from_slice(&read(
         &tables_dir().join("horus-2b-thesis-medium.provenance.json"),
