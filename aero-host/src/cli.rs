@@ -330,6 +330,12 @@ pub struct MonteCarloArgs {
     /// |table - reference| / sqrt(12) to this file.
     #[arg(long, requires = "reference")]
     pub write_sigma: Option<PathBuf>,
+    /// Which terms the linear model of each sample carries. The default is
+    /// the thesis's own model, as in its Monte Carlo (7.4); `damped` adds the
+    /// table's rate derivatives (kept at their nominal values in every
+    /// sample), as `analyze` and `modes` do by default.
+    #[arg(long, value_enum, default_value_t = FidelityArg::Thesis)]
+    pub fidelity: FidelityArg,
 }
 
 /// `aero-host solve`.
@@ -1353,6 +1359,7 @@ pub fn run_monte_carlo_command(args: &MonteCarloArgs) -> Result<String, CliError
         seed: args.seed,
         bins: args.bins.max(1),
         policy: settings.policy,
+        fidelity: args.fidelity.into(),
     };
     let results = run(&bytes, model, &settings.vehicle, &conditions, &run_settings)
         .map_err(|e| fail(&table_name, e.to_string()))?;

@@ -21,7 +21,10 @@
 //!   moved by its sigma) to every node together, so the derivatives keep
 //!   the correlation between nodes that independent node noise loses.
 //!
-//! Each sample runs [`analyse_point`]; the modes are aggregated per
+//! Each sample runs [`analyse_point_with`] at the settings' model fidelity
+//! ([`MonteCarloSettings::fidelity`]: the thesis's own model by default, as
+//! in thesis 7.4; the damped model adds the table's rate derivatives, which
+//! every sample keeps at their nominal values); the modes are aggregated per
 //! [`ModeLabel`]: share of samples in which the mode is unstable, mean/std
 //! and histograms of the signed half-amplitude time (positive: half time,
 //! negative: minus the doubling time), damping ratio and natural frequency.
@@ -35,11 +38,11 @@
 
 use rayon::prelude::*;
 use serde_json::{json, Value};
-use stab_core::analysis::{analyse_point, AnalysisError};
+use stab_core::analysis::{analyse_point_with, AnalysisError};
 use stab_core::coefficients::{evaluate_derivatives, MomentReference};
 use stab_core::earth::Planet;
 use stab_core::eigen::EigenOptions;
-use stab_core::model::{AeroDerivatives, ReferenceState, Vehicle};
+use stab_core::model::{AeroDerivatives, ModelFidelity, ReferenceState, Vehicle};
 use stab_core::modes::{HandlingRating, ModeLabel};
 use stab_core::table::{
     encode, encoded_len, CoefficientSet, DomainPolicy, GridId, Provenance, Query,
@@ -468,6 +471,8 @@ pub struct MonteCarloSettings {
     pub bins: usize,
     /// Domain policy of the table look-ups.
     pub policy: DomainPolicy,
+    /// Terms of the linear model each sample is analysed with.
+    pub fidelity: ModelFidelity,
 }
 
 /// One mode of one sample.
@@ -702,13 +707,15 @@ fn mode_samples(
     vehicle: &Vehicle<f64>,
     reference: &ReferenceState<f64>,
     aero: &AeroDerivatives<f64>,
+    fidelity: ModelFidelity,
 ) -> Result<Vec<ModeSample>, AnalysisError> {
-    let analysis = analyse_point(
+    let analysis = analyse_point_with(
         vehicle,
         reference,
         aero,
         &Planet::earth(),
         &EigenOptions::default(),
+        fidelity,
     )?;
     Ok(analysis.modes.iter().map(ModeSample::of).collect())
 }
@@ -805,13 +812,16 @@ pub fn run(
         .enumerate()
         .map(|(condition_index, condition)| {
             let nominal_aero = derivatives_at(table, condition, settings.policy, "table")?;
-            let nominal =
-                mode_samples(vehicle, &condition.reference, &nominal_aero).map_err(|error| {
-                    MonteCarloError::Nominal {
-                        condition: condition.name.clone(),
-                        error,
-                    }
-                })?;
+            let nominal = mode_samples(
+                vehicle,
+                &condition.reference,
+                &nominal_aero,
+                settings.fidelity,
+            )
+            .map_err(|error| MonteCarloError::Nominal {
+                condition: condition.name.clone(),
+                error,
+            })?;
             let bounds = match model {
                 SamplingModel::BetweenTables(other) => Some((
                     nominal_aero,
@@ -845,7 +855,7 @@ pub fn run(
                         }
                         (None, None) => return None,
                     };
-                    mode_samples(vehicle, &condition.reference, &aero).ok()
+                    mode_samples(vehicle, &condition.reference, &aero, settings.fidelity).ok()
                 })
                 .collect();
             let failed_samples = outcomes.iter().filter(|o| o.is_none()).count();

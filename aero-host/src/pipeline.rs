@@ -17,6 +17,7 @@ use crate::trajectory::{
 use serde_json::json;
 use sha2::{Digest, Sha256};
 use stab_core::coefficients::MomentReference;
+use stab_core::model::ModelFidelity;
 use stab_core::model::{MassProperties, ReferenceGeometry, Vehicle};
 use stab_core::table::{GridId, Table};
 use std::path::{Path, PathBuf};
@@ -755,6 +756,9 @@ fn plan_monte_carlo(
         seed: mc.seed,
         bins: mc.bins,
         policy: settings.policy,
+        // The report's Monte Carlo is thesis 7.4's, on the thesis model; the
+        // report's damped modes are in its damping-effect table.
+        fidelity: ModelFidelity::Thesis,
     };
     let results = run(bytes, model, &settings.vehicle, &conditions, &run_settings)
         .map_err(|e| format!("monte carlo: {e}"))?;

@@ -10,7 +10,7 @@ use aero_host::montecarlo::{
     sigma_between_tables, MonteCarloSettings, OwnedTable, SampleRng, SamplingModel,
 };
 use reports_fixture::{condition, table, Options};
-use stab_core::model::{AeroDerivatives, Vehicle};
+use stab_core::model::{AeroDerivatives, ModelFidelity, Vehicle};
 use stab_core::table::{DomainPolicy, GridId, Table};
 
 /// Exact textual form of a sample: Debug prints the shortest decimal that
@@ -26,6 +26,7 @@ fn settings(samples: usize) -> MonteCarloSettings {
         seed: 42,
         bins: 20,
         policy: DomainPolicy::Error,
+        fidelity: ModelFidelity::Thesis,
     }
 }
 
@@ -469,6 +470,7 @@ fn monte_carlo_args(
         bins: 10,
         out: out.to_path_buf(),
         write_sigma: None,
+        fidelity: aero_host::cli::FidelityArg::Thesis,
     }
 }
 

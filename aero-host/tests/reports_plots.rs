@@ -11,7 +11,7 @@ use aero_host::plots::{
     BarChart, HistogramChart, LineChart, Plot, DEFAULT_SIZE,
 };
 use reports_fixture::{condition, table, Options};
-use stab_core::model::Vehicle;
+use stab_core::model::{ModelFidelity, Vehicle};
 use stab_core::table::{DomainPolicy, Table};
 use std::path::{Path, PathBuf};
 
@@ -65,6 +65,7 @@ fn samples_along_mach() -> Vec<(f64, Vec<ModeSample>)> {
             seed: 1,
             bins: 10,
             policy: DomainPolicy::Error,
+            fidelity: ModelFidelity::Thesis,
         },
     )
     .unwrap();
@@ -150,6 +151,7 @@ fn every_plot_kind_writes_valid_png_and_svg() {
             seed: 9,
             bins: 12,
             policy: DomainPolicy::Error,
+            fidelity: ModelFidelity::Thesis,
         },
     )
     .unwrap();
