@@ -100,14 +100,20 @@ enum CaseBody {
     HalfConeSector(HalfConeSector),
 }
 
-/// Structured sector grids (radial x polar x azimuthal nodes) per level:
-/// coarse is the grid of the CI cone tests (docs/euler.md), fine the
-/// grid of the fine cone run, medium between them.
+/// Structured sector grids (radial x polar x azimuthal nodes of the
+/// quarter; the half sector has twice the azimuthal spacings) per level.
+/// The cross-flow of a cone at incidence needs the polar and azimuthal
+/// resolution, not the radial one (a conical field does not vary along a
+/// ray): at Mach 2 / 5 deg the normal-force slope was 4.8 % above Stone's
+/// theory on 21 x 17 x 11, 5.8 % with twice the radial nodes, 2.9 % with
+/// twice the azimuthal ones and 1.6 % on 21 x 33 x 31 (docs/validation.md,
+/// "Sharp cones at incidence"). Medium and fine refine all three
+/// directions by about 1.5 and 2.
 fn cone_sector_nodes(level: MeshLevel) -> (usize, usize, usize) {
     match level {
-        MeshLevel::Coarse => (21, 17, 11),
-        MeshLevel::Medium => (31, 21, 12),
-        MeshLevel::Fine => (41, 26, 14),
+        MeshLevel::Coarse => (21, 33, 31),
+        MeshLevel::Medium => (31, 49, 46),
+        MeshLevel::Fine => (41, 65, 61),
     }
 }
 

@@ -110,39 +110,32 @@ fn odd_loads(mach: f64, half_angle_deg: f64, alpha_deg: f64) -> ConeLoads {
 /// alpha 1, 2, 4 deg) that term is below 0.1 % of the slope at 1 deg.
 const ALPHA_DEG: f64 = 1.0;
 
-/// Mach number, half-angle (deg), and whether the coarse grid meets the
-/// issue's 2 % in C_N_alpha (the others are the measured gaps listed in
-/// docs/validation.md; their centre of pressure is still checked).
-/// Measured odd-part C_N_alpha against Stone's theory at this commit:
-/// M 1.5 / 10 deg +2.74 %, M 2 / 5 deg +4.78 %, M 2 / 10 deg +1.44 %,
-/// M 2 / 15 deg +0.20 %, M 3 / 10 deg +0.23 %, M 3 / 20 deg -1.96 %,
-/// M 5 / 15 deg -0.30 %. Where the shock layer is thin (M 3 / 20 deg,
-/// M 5 / 15 deg) the coarse result depends on where the captured shock
-/// falls between grid nodes: moving the outer cone by 1 to 3 deg gives
-/// -1.96 / +0.35 / -1.93 % and -0.30 / -2.8 / -0.7 / -3.0 % respectively,
-/// so those two pass at the default outer cone with little margin.
-const CASES: [(f64, f64, bool); 7] = [
-    (1.5, 10.0, false),
-    (2.0, 5.0, false),
-    (2.0, 10.0, true),
-    (2.0, 15.0, true),
-    (3.0, 10.0, true),
-    (3.0, 20.0, true),
-    (5.0, 15.0, true),
+/// Mach number and half-angle (deg). Measured odd-part C_N_alpha against
+/// Stone's theory on the default (coarse) sector, 21 x 33 x 31 nodes per
+/// quarter: M 1.5 / 10 deg +0.66 %, M 2 / 5 deg +1.60 %, M 2 / 10 deg
+/// +0.34 %, M 2 / 15 deg -0.02 %, M 3 / 10 deg +0.13 %, M 3 / 20 deg
+/// -0.20 %, M 5 / 15 deg -0.55 %. (On the earlier 21 x 17 x 11 grid the
+/// weak-shock cases missed 2 %: +2.74 % at M 1.5 / 10 deg and +4.78 % at
+/// M 2 / 5 deg; docs/validation.md.)
+const CASES: [(f64, f64); 7] = [
+    (1.5, 10.0),
+    (2.0, 5.0),
+    (2.0, 10.0),
+    (2.0, 15.0),
+    (3.0, 10.0),
+    (3.0, 20.0),
+    (5.0, 15.0),
 ];
 
 /// Against exact theory at Mach 1.5 to 5, default (coarse) level, Roe,
 /// alpha = +-1 deg:
 /// - x_cp within the 0.5 % of the cone length of 2/3 L / cos^2
 ///   (measured within 0.0015 everywhere);
-/// - C_N_alpha within the 2 % of Stone's first-order theory where
-///   the coarse grid meets it (see `CASES`); the gaps at Mach 1.5 / 10 deg
-///   and Mach 2 / 5 deg shrink on finer grids (docs/validation.md) but are
-///   not asserted here.
+/// - C_N_alpha within the 2 % of Stone's first-order theory.
 #[test]
 fn cone_at_incidence_matches_exact_theory() {
     let mut failures = Vec::new();
-    for (mach, half_angle_deg, slope_within_two_percent) in CASES {
+    for (mach, half_angle_deg) in CASES {
         let loads = odd_loads(mach, half_angle_deg, ALPHA_DEG);
         let x_cp = -loads.c_m / loads.c_n;
         let exact_x_cp = exact_centre_of_pressure(half_angle_deg);
@@ -162,7 +155,7 @@ fn cone_at_incidence_matches_exact_theory() {
                 "M {mach} / {half_angle_deg} deg: x_cp/L {x_cp:.4} against {exact_x_cp:.4}"
             ));
         }
-        if slope_within_two_percent && slope_error.abs() >= 0.02 {
+        if slope_error.abs() >= 0.02 {
             failures.push(format!(
                 "M {mach} / {half_angle_deg} deg: C_N_alpha {slope:.4} /rad is {:+.2} % from Stone's first-order theory {theory:.4}",
                 100.0 * slope_error
@@ -222,18 +215,14 @@ fn stone_theory_matches_sims_table() {
 /// theory (an estimate made here; see the CSV header).
 const TR1328_XCP_SCATTER_D: f64 = 0.17;
 
-/// The one measured cone whose C_N_alpha the coarse grid misses by more
-/// than the 5 % (fineness, Mach): fineness 7 at Mach 4.24, +5.7 %
-/// against a measured 1.83 that lies 0.06 below the report's own theory and
-/// below the same cone's 1.97 at Mach 3 and 1.91 at Mach 5.05.
-const TR1328_SLOPE_OUTSIDE_FIVE_PERCENT: [(u32, f64); 1] = [(7, 4.24)];
-
 /// Sharp cones alone against the wind-tunnel data of NACA Report 1328
 /// (Syvertson and Dennis 1957, Table I;
 /// `tests/data/validation/cone_naca_tr1328_measured.csv`): fineness 3, 5 and
 /// 7 at Mach 3 to 6.28, default (coarse) level, alpha +-1 deg, odd parts.
-/// No scatter is published: C_N_alpha must be within the 5 % (but
-/// see `TR1328_SLOPE_OUTSIDE_FIVE_PERCENT`); x_cp within the scatter band
+/// No scatter is published: C_N_alpha must be within the 5 %
+/// (measured -2.0 to +4.2 %; the worst, fineness 7 at Mach 4.24, +4.2 %
+/// against a measured 1.83 that lies below the same cone's 1.97 at Mach 3
+/// and 1.91 at Mach 5.05); x_cp within the scatter band
 /// estimated from the data (`TR1328_XCP_SCATTER_D`), since the issue's
 /// 0.05 d is below the measured values' own 0.084 d RMS about smooth theory.
 /// The count within 0.05 d is printed (docs/validation.md records it).
@@ -261,8 +250,7 @@ fn cones_match_naca_report_1328_measurements() {
             100.0 * slope_error
         );
         eprintln!("{line}");
-        let known_outside = TR1328_SLOPE_OUTSIDE_FIVE_PERCENT.contains(&(fineness, mach));
-        if slope_error.abs() >= 0.05 && !known_outside {
+        if slope_error.abs() >= 0.05 {
             failures.push(format!("slope: {line}"));
         }
         if x_cp_error.abs() >= TR1328_XCP_SCATTER_D {
