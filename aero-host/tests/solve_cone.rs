@@ -239,18 +239,21 @@ fn cone_sector_case_matches_taylor_maccoll() {
     }
 }
 
+/// The 10 deg cone sector at Mach 2 limited to 5 iterations: a run that
+/// cannot converge.
+fn five_iteration_sector_case() -> String {
+    format!(
+        "[geometry]\ngeometry = \"builtin:cone-sector\"\nhalf_angle_deg = 10.0\n{}[solver.convergence]\nmax_iterations = 5\n",
+        freestream(2.0)
+    )
+}
+
 /// An unconverged solve writes every output with the verdict and exits
 /// non-zero. Reference: the contract in the `aero_host::case` module doc.
 #[test]
 fn unconverged_solve_writes_outputs_and_fails() {
     let dir = scratch("unconverged");
-    let run = solve(
-        &dir,
-        &format!(
-            "[geometry]\ngeometry = \"builtin:cone-sector\"\nhalf_angle_deg = 10.0\n{}[solver.convergence]\nmax_iterations = 5\n",
-            freestream(2.0)
-        ),
-    );
+    let run = solve(&dir, &five_iteration_sector_case());
     assert!(!run.success);
     assert!(
         run.stderr.contains("not converged after 5 iterations"),
@@ -285,14 +288,7 @@ fn unconverged_solve_writes_outputs_and_fails() {
 #[test]
 fn retry_runs_the_sweep_policy_and_reports_every_attempt() {
     let dir = scratch("retry");
-    let run = solve_with(
-        &dir,
-        &format!(
-            "[geometry]\ngeometry = \"builtin:cone-sector\"\nhalf_angle_deg = 10.0\n{}[solver.convergence]\nmax_iterations = 5\n",
-            freestream(2.0)
-        ),
-        &["--retry"],
-    );
+    let run = solve_with(&dir, &five_iteration_sector_case(), &["--retry"]);
     assert!(!run.success);
     assert!(
         run.stderr

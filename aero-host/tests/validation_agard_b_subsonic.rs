@@ -22,7 +22,7 @@
 mod validation_common;
 
 use validation_common::{
-    assert_check_table, compare_json_reproduces, compare_reproduces, VTI_T38_COMPARE_OPTIONS,
+    agard_b_lift_slope_gaps, assert_check_table, compare_json_reproduces, VTI_T38_COMPARE_OPTIONS,
 };
 
 const TABLE: &str = "tables/validation/agard-b-subsonic/agard-b-subsonic.stab";
@@ -34,36 +34,19 @@ fn the_committed_subsonic_agard_b_table_has_no_unexplained_node() {
 
 #[test]
 fn the_subsonic_lift_slope_against_aedc_tr_70_100() {
-    let fresh = compare_reproduces(
+    let rows = agard_b_lift_slope_gaps(
         TABLE,
-        "agard_b_aedc_tr70100_lift_slope.csv",
-        &["--length-m", "0.05", "--label", "AGARD-B coarse"],
         "agard-b-subsonic-slopes",
-        "slopes.md",
         "docs/figures/agard-b-subsonic-slopes/slopes.md",
     );
-    let mut compared = 0;
-    for line in fresh.lines().filter(|l| l.starts_with("| C_L_alpha")) {
-        let cells: Vec<&str> = line.split('|').map(str::trim).collect();
-        let (Ok(mach), Ok(measured), Ok(computed)) = (
-            cells[2].parse::<f64>(),
-            cells[3].parse::<f64>(),
-            cells[5].parse::<f64>(),
-        ) else {
-            continue;
-        };
-        compared += 1;
-        let gap = computed / measured - 1.0;
-        println!(
-            "Mach {mach}: C_L_alpha {computed} against {measured} ({:+.1} %)",
-            100.0 * gap
-        );
+    for &(mach, measured, computed) in &rows {
         if mach == 0.6 {
-            assert!(gap.abs() < 0.05, "{line}");
+            let gap = computed / measured - 1.0;
+            assert!(gap.abs() < 0.05, "Mach 0.6: {:+.1} %", 100.0 * gap);
         }
     }
     // Mach 0.6, 0.7 (between the nodes), 0.8 and 0.9.
-    assert_eq!(compared, 4, "{fresh}");
+    assert_eq!(rows.len(), 4, "{rows:?}");
 }
 
 #[test]

@@ -23,7 +23,7 @@
 mod validation_common;
 
 use serde_json::Value;
-use validation_common::{assert_check_table, compare_reproduces, csv_rows, repo};
+use validation_common::{agard_b_lift_slope_gaps, assert_check_table, csv_rows, repo};
 
 const TABLE: &str = "tables/validation/agard-b-transonic/agard-b-transonic.stab";
 
@@ -34,34 +34,17 @@ fn the_committed_transonic_agard_b_table_has_no_unexplained_node() {
 
 #[test]
 fn the_transonic_lift_slope_against_aedc_tr_70_100() {
-    let fresh = compare_reproduces(
+    let rows = agard_b_lift_slope_gaps(
         TABLE,
-        "agard_b_aedc_tr70100_lift_slope.csv",
-        &["--length-m", "0.05", "--label", "AGARD-B coarse"],
         "agard-b-transonic-slopes",
-        "slopes.md",
         "docs/figures/agard-b-transonic-slopes/slopes.md",
     );
-    let mut compared = 0;
-    for line in fresh.lines().filter(|l| l.starts_with("| C_L_alpha")) {
-        let cells: Vec<&str> = line.split('|').map(str::trim).collect();
-        let (Ok(mach), Ok(measured), Ok(computed)) = (
-            cells[2].parse::<f64>(),
-            cells[3].parse::<f64>(),
-            cells[5].parse::<f64>(),
-        ) else {
-            continue;
-        };
-        compared += 1;
+    for &(mach, measured, computed) in &rows {
         let gap = computed / measured - 1.0;
-        println!(
-            "Mach {mach}: C_L_alpha {computed} against {measured} ({:+.1} %)",
-            100.0 * gap
-        );
         assert!(gap.abs() < 0.15, "Mach {mach}: {:+.1} %", 100.0 * gap);
     }
     // Mach 0.95 and 1.0: the table's range holds no other AEDC row.
-    assert_eq!(compared, 2, "{fresh}");
+    assert_eq!(rows.len(), 2, "{rows:?}");
 }
 
 /// Zero-incidence forebody drag (total minus the base part's pressure

@@ -164,3 +164,36 @@ pub fn compare_json_reproduces(
     );
     fresh
 }
+
+/// The AEDC-TR-70-100 lift-slope comparison of an AGARD-B table: runs
+/// [`compare_reproduces`] against the committed `slopes.md` at
+/// `committed`, prints each compared row's gap, and returns (Mach,
+/// measured, computed) of the rows the table's Mach range covers.
+#[allow(dead_code)]
+pub fn agard_b_lift_slope_gaps(table: &str, name: &str, committed: &str) -> Vec<(f64, f64, f64)> {
+    let fresh = compare_reproduces(
+        table,
+        "agard_b_aedc_tr70100_lift_slope.csv",
+        &["--length-m", "0.05", "--label", "AGARD-B coarse"],
+        name,
+        "slopes.md",
+        committed,
+    );
+    let mut rows = Vec::new();
+    for line in fresh.lines().filter(|l| l.starts_with("| C_L_alpha")) {
+        let cells: Vec<&str> = line.split('|').map(str::trim).collect();
+        let (Ok(mach), Ok(measured), Ok(computed)) = (
+            cells[2].parse::<f64>(),
+            cells[3].parse::<f64>(),
+            cells[5].parse::<f64>(),
+        ) else {
+            continue;
+        };
+        println!(
+            "Mach {mach}: C_L_alpha {computed} against {measured} ({:+.1} %)",
+            100.0 * (computed / measured - 1.0)
+        );
+        rows.push((mach, measured, computed));
+    }
+    rows
+}
