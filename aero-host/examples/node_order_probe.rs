@@ -6,7 +6,8 @@
 //!
 //! The three orders hold the same mesh, so the residual sums agree to
 //! round-off (printed); only the memory traffic of the edge loop differs.
-//! A measurement, not a solver option: the solver still takes gmsh's order.
+//! The solver takes the reverse Cuthill-McKee order with `[solver]
+//! node_order = "reverse_cuthill_mckee"` (`aero_host::mesh::ordering`).
 //!
 //! `cargo run --release -p aero-host --example node_order_probe -- DIR/mesh.msh [repetitions]`
 //! (`RAYON_NUM_THREADS` sets the threads).
@@ -17,46 +18,12 @@ use aero_host::euler::gradient::Limiter;
 use aero_host::euler::residual::{Accuracy, Discretisation};
 use aero_host::euler::FluxScheme;
 use aero_host::mesh::gmsh::read_volume_msh;
+use aero_host::mesh::ordering::{new_indices, reverse_cuthill_mckee};
 use aero_host::mesh::types::VolumeMesh;
 use aero_host::montecarlo::SampleRng;
 use anyhow::{Context, Result};
-use std::collections::VecDeque;
 use std::path::Path;
 use std::time::Instant;
-
-/// New index of every node in reverse Cuthill-McKee order: breadth-first
-/// from a node of least degree, neighbours by increasing degree, reversed.
-/// The adjacency is the dual mesh's (its edges).
-fn reverse_cuthill_mckee(dual: &DualMesh) -> Vec<u32> {
-    let n = dual.node_count();
-    let degree = |v: u32| dual.neighbours_of(v as usize).len();
-    let mut order = Vec::with_capacity(n);
-    let mut seen = vec![false; n];
-    let mut queue = VecDeque::new();
-    let start = (0..n as u32).min_by_key(|&v| degree(v));
-    for root in start.into_iter().chain(0..n as u32) {
-        if std::mem::replace(&mut seen[root as usize], true) {
-            continue;
-        }
-        queue.push_back(root);
-        while let Some(v) = queue.pop_front() {
-            order.push(v);
-            let mut next: Vec<u32> = dual
-                .neighbours_of(v as usize)
-                .iter()
-                .map(|nb| nb.node)
-                .filter(|&w| !seen[w as usize])
-                .collect();
-            next.sort_by_key(|&w| degree(w));
-            for w in next {
-                seen[w as usize] = true;
-                queue.push_back(w);
-            }
-        }
-    }
-    order.reverse();
-    new_indices(&order)
-}
 
 /// New index of every node in a fixed pseudo-random order (a worst case).
 fn shuffled(n: usize) -> Vec<u32> {
@@ -66,30 +33,6 @@ fn shuffled(n: usize) -> Vec<u32> {
         order.swap(i, (rng.next_u64() % (i as u64 + 1)) as usize);
     }
     new_indices(&order)
-}
-
-/// Inverts "position -> old node" into "old node -> new index".
-fn new_indices(order: &[u32]) -> Vec<u32> {
-    let mut new_index = vec![0u32; order.len()];
-    for (new, &old) in order.iter().enumerate() {
-        new_index[old as usize] = new as u32;
-    }
-    new_index
-}
-
-fn renumbered(mesh: &VolumeMesh, new_index: &[u32]) -> VolumeMesh {
-    let mut out = mesh.clone();
-    for (old, &new) in new_index.iter().enumerate() {
-        out.nodes[new as usize] = mesh.nodes[old];
-    }
-    let map = |v: u32| new_index[v as usize];
-    for tet in &mut out.tetrahedra {
-        *tet = tet.map(map);
-    }
-    for face in &mut out.boundary_faces {
-        face.nodes = face.nodes.map(map);
-    }
-    out
 }
 
 /// A smooth, non-uniform supersonic state, so that the limiter and the
@@ -159,16 +102,15 @@ fn main() -> Result<()> {
     let dual_of = |mesh: &VolumeMesh| DualMesh::new(mesh).context("dual mesh");
     let gmsh_dual = dual_of(&mesh)?;
     time_residual("gmsh order", &gmsh_dual, repetitions)?;
-    let rcm = reverse_cuthill_mckee(&gmsh_dual);
     time_residual(
         "reverse CM",
-        &dual_of(&renumbered(&mesh, &rcm))?,
+        &dual_of(&mesh.renumbered(&reverse_cuthill_mckee(&mesh)))?,
         repetitions,
     )?;
     let random = shuffled(mesh.nodes.len());
     time_residual(
         "shuffled",
-        &dual_of(&renumbered(&mesh, &random))?,
+        &dual_of(&mesh.renumbered(&random))?,
         repetitions,
     )?;
     Ok(())

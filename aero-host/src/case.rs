@@ -768,11 +768,13 @@ pub fn solve_case_file(
 
     progress("meshing");
     let mesh_started = Instant::now();
-    let mesh = body.mesh(
-        &deflections,
-        case.geometry.level,
-        far_field_domain(&freestream),
-    )?;
+    let mesh = body
+        .mesh(
+            &deflections,
+            case.geometry.level,
+            far_field_domain(&freestream),
+        )?
+        .in_node_order(settings.node_order);
     let mesh_seconds = mesh_started.elapsed().as_secs_f64();
     let mut on_iteration = |r: &euler::IterationReport| {
         if r.iteration.is_multiple_of(25) {

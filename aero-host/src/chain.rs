@@ -437,7 +437,8 @@ impl CaseRunner for ChainRunner {
         };
         progress(0.0, "meshing");
         let mesh = generate_volume_mesh_in(spec, &Self::deflections(case), self.level, domain)
-            .map_err(|e| format!("mesh: {e}"))?;
+            .map_err(|e| format!("mesh: {e}"))?
+            .in_node_order(self.euler.node_order);
         let nominal = *case.altitudes.first().ok_or("case without altitude")?;
         let atmosphere = us76(nominal).map_err(|e| format!("altitude: {e}"))?;
         let freestream = Freestream {

@@ -345,6 +345,50 @@ fn retry_leaves_a_converged_case_unchanged() {
     let _ = std::fs::remove_dir_all(&retried_dir);
 }
 
+/// `[solver] node_order = "reverse_cuthill_mckee"` renumbers the mesh
+/// before the solve: the same mesh under other node names, so the same
+/// run to round-off (reference: the mesh-order run of the same case;
+/// tolerance 1e-9 relative on the loads, which sum the same terms in
+/// another order), and the same wall node count in `surface.csv`.
+#[test]
+fn reverse_cuthill_mckee_order_gives_the_same_solution() {
+    let case = format!(
+        "[geometry]\ngeometry = \"builtin:cone-sector\"\nhalf_angle_deg = 10.0\n{}",
+        freestream(2.0)
+    );
+    let mesh_dir = scratch("order-mesh");
+    let rcm_dir = scratch("order-rcm");
+    let mesh_order = solve(&mesh_dir, &case);
+    let rcm = solve(
+        &rcm_dir,
+        &format!("{case}[solver]\nnode_order = \"reverse_cuthill_mckee\"\n"),
+    );
+    assert!(mesh_order.success && rcm.success, "{}", rcm.stderr);
+    let iterations = |run: &Run| run.forces["convergence"]["iterations"].as_u64().unwrap();
+    assert_eq!(iterations(&rcm), iterations(&mesh_order));
+    for coefficient in ["c_d", "c_l", "c_x", "c_z", "c_m"] {
+        let value = |run: &Run| {
+            run.forces["pressure"]["total"][coefficient]
+                .as_f64()
+                .unwrap()
+        };
+        let (a, b) = (value(&mesh_order), value(&rcm));
+        assert!(
+            (a - b).abs() <= 1e-9 * a.abs().max(1e-3),
+            "{coefficient}: {a} in mesh order, {b} in reverse Cuthill-McKee order"
+        );
+    }
+    let wall_nodes = |run: &Run| {
+        std::fs::read_to_string(run.out.join("surface.csv"))
+            .unwrap()
+            .lines()
+            .count()
+    };
+    assert_eq!(wall_nodes(&rcm), wall_nodes(&mesh_order));
+    let _ = std::fs::remove_dir_all(&mesh_dir);
+    let _ = std::fs::remove_dir_all(&rcm_dir);
+}
+
 /// Sector inputs that cannot hold are case-file errors naming the field.
 #[test]
 fn cone_sector_rejects_incidence_and_missing_angle() {

@@ -39,6 +39,7 @@ pub use solver::{solve, solve_observed, validate_inputs, validate_settings, Iter
 pub use time::TimeIntegration;
 
 use crate::forces::{ForceBreakdown, ForceReference};
+use crate::mesh::NodeOrder;
 use crate::surface::SurfaceFlow;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
@@ -124,6 +125,14 @@ pub struct EulerSettings {
     pub reference: ForceReference,
     /// Number of rayon threads (None: the global pool).
     pub threads: Option<usize>,
+    /// Node numbering the mesh is given before the solve
+    /// ([`crate::mesh::VolumeMesh::in_node_order`], applied by the callers
+    /// that mesh: the sweep's chain and `solve`). Reverse Cuthill-McKee
+    /// makes the edge loops faster and moves results at round-off only.
+    /// (The mesher's order: not serialized, so cache keys stay as they
+    /// were.)
+    #[serde(default, skip_serializing_if = "NodeOrder::is_mesh")]
+    pub node_order: NodeOrder,
     /// Steady body rotation for rate derivatives (None: the static body).
     /// (Unset: not serialized, so sweep cache keys of static cases stay
     /// as they were; set, the rates are part of every key.)
@@ -154,6 +163,7 @@ impl Default for EulerSettings {
                 moment_point: [0.0; 3],
             },
             threads: None,
+            node_order: NodeOrder::Mesh,
             rotation: None,
         }
     }
