@@ -41,8 +41,8 @@
 //! shock angle plus 6 deg), closed by a spherical supersonic outflow; the
 //! planes y = 0 and z = 0 are symmetry planes, so only zero incidence is
 //! accepted, and `full`/`deflect` are rejected. `level` picks the grid
-//! (radial x polar x azimuthal nodes): coarse 21 x 17 x 11, medium
-//! 31 x 21 x 12, fine 41 x 26 x 14. The default reference is the full
+//! (radial x polar x azimuthal nodes): coarse 21 x 33 x 31, medium
+//! 31 x 49 x 46, fine 41 x 65 x 61. The default reference is the full
 //! cone's base area and length about the tip; loads are the quarter's.
 //!
 //! `geometry = "builtin:half-cone-sector"`: the same grid over the y >= 0
