@@ -18,22 +18,11 @@ use aero_host::euler::gradient::Limiter;
 use aero_host::euler::residual::{Accuracy, Discretisation};
 use aero_host::euler::FluxScheme;
 use aero_host::mesh::gmsh::read_volume_msh;
-use aero_host::mesh::ordering::{new_indices, reverse_cuthill_mckee};
+use aero_host::mesh::ordering::{reverse_cuthill_mckee, shuffled};
 use aero_host::mesh::types::VolumeMesh;
-use aero_host::montecarlo::SampleRng;
 use anyhow::{Context, Result};
 use std::path::Path;
 use std::time::Instant;
-
-/// New index of every node in a fixed pseudo-random order (a worst case).
-fn shuffled(n: usize) -> Vec<u32> {
-    let mut order: Vec<u32> = (0..n as u32).collect();
-    let mut rng = SampleRng::for_sample(1, 0);
-    for i in (1..n).rev() {
-        order.swap(i, (rng.next_u64() % (i as u64 + 1)) as usize);
-    }
-    new_indices(&order)
-}
 
 /// A smooth, non-uniform supersonic state, so that the limiter and the
 /// flux do real work (a uniform field would make every difference zero).
@@ -52,7 +41,8 @@ fn test_state(dual: &DualMesh) -> Vec<Primitive> {
         .collect()
 }
 
-fn time_residual(label: &str, dual: &DualMesh, repetitions: usize) -> Result<()> {
+fn time_residual(label: &str, mesh: &VolumeMesh, repetitions: usize) -> Result<()> {
+    let dual = &DualMesh::new(mesh).context("dual mesh")?;
     let prim = test_state(dual);
     let free = [1.0, 1.2, 0.05, 0.1, 1.0 / 1.4];
     let mut discretisation = Discretisation::new(
@@ -72,12 +62,7 @@ fn time_residual(label: &str, dual: &DualMesh, repetitions: usize) -> Result<()>
         discretisation.evaluate(&prim, Accuracy::SecondOrder, &mut residual, &mut spectral);
     }
     let seconds = start.elapsed().as_secs_f64() / repetitions as f64;
-    let spread = dual
-        .edges
-        .iter()
-        .map(|[a, b]| f64::from(b.abs_diff(*a)))
-        .sum::<f64>()
-        / dual.edges.len() as f64;
+    let spread = mesh.mean_edge_span();
     let mass_sum: f64 = residual.iter().map(|r| r[0].abs()).sum();
     println!(
         "{label:>14}: {n} nodes, {} edges, mean |a - b| {spread:.0}, residual {:.2} ms ({:.3} us per node), sum |R_rho| {mass_sum:.12e}",
@@ -99,18 +84,15 @@ fn main() -> Result<()> {
     };
     let bytes = std::fs::read(&path).with_context(|| format!("reading {path}"))?;
     let mesh = read_volume_msh(&bytes, Path::new(&path))?;
-    let dual_of = |mesh: &VolumeMesh| DualMesh::new(mesh).context("dual mesh");
-    let gmsh_dual = dual_of(&mesh)?;
-    time_residual("gmsh order", &gmsh_dual, repetitions)?;
+    time_residual("gmsh order", &mesh, repetitions)?;
     time_residual(
         "reverse CM",
-        &dual_of(&mesh.renumbered(&reverse_cuthill_mckee(&mesh)))?,
+        &mesh.renumbered(&reverse_cuthill_mckee(&mesh)),
         repetitions,
     )?;
-    let random = shuffled(mesh.nodes.len());
     time_residual(
         "shuffled",
-        &dual_of(&mesh.renumbered(&random))?,
+        &mesh.renumbered(&shuffled(mesh.nodes.len())),
         repetitions,
     )?;
     Ok(())

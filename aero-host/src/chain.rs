@@ -243,21 +243,18 @@ pub fn solve_with_retry_policy(
 ) -> Result<RetriedSolution, String> {
     let mut rejected: Vec<String> = Vec::new();
     for attempt in 1..=ATTEMPTS {
-        let attempt_settings = attempt_settings(settings, attempt);
+        let this_attempt = attempt_settings(settings, attempt);
         let (mut solution, reason) =
-            match euler::solve(mesh, freestream, &attempt_settings, on_iteration) {
+            match euler::solve(mesh, freestream, &this_attempt, on_iteration) {
                 Ok(solution) => {
                     let reason = solution.converged_by;
                     (solution, Some(reason))
                 }
                 Err(e) => {
                     let (solution, stop) = unconverged_stop(e, attempt)?;
-                    let spread = euler::RunVerdict::of(
-                        &solution.history,
-                        &attempt_settings.convergence,
-                        None,
-                    )
-                    .coefficient_spread;
+                    let spread =
+                        euler::RunVerdict::of(&solution.history, &this_attempt.convergence, None)
+                            .coefficient_spread;
                     rejected.push(rejected_attempt(
                         &solution.history,
                         work_dir,
@@ -274,7 +271,7 @@ pub fn solve_with_retry_policy(
         for (k, note) in rejected.iter().enumerate() {
             solution.history.events.insert(k, format!("retry: {note}"));
         }
-        let run = euler::RunVerdict::of(&solution.history, &attempt_settings.convergence, reason);
+        let run = euler::RunVerdict::of(&solution.history, &this_attempt.convergence, reason);
         return Ok(RetriedSolution {
             solution,
             run,

@@ -12,13 +12,11 @@
 //! model), and the default's are the thesis model's, whose short-period
 //! half time at Mach 2.5 the report's `damping-effect.md` lists as 11.28 s.
 
-use serde_json::Value;
-use std::path::{Path, PathBuf};
-use std::process::Command;
+mod validation_common;
 
-fn repo() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
-}
+use serde_json::Value;
+use std::path::PathBuf;
+use validation_common::{aero_host, repo};
 
 fn read_json(path: PathBuf) -> Value {
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
@@ -30,20 +28,17 @@ fn read_json(path: PathBuf) -> Value {
 fn mesh_monte_carlo(name: &str, extra: &[&str]) -> Value {
     let out = std::env::temp_dir().join(format!("stab-mesh-mc-{name}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&out);
-    let output = Command::new(env!("CARGO_BIN_EXE_aero-host"))
-        .current_dir(repo())
-        .args([
-            "montecarlo",
-            "--table",
-            "tables/horus-2b-thesis-medium.stab",
-            "--reference",
-            "tables/horus-2b-thesis.stab",
-        ])
-        .args(extra)
-        .arg("--out")
-        .arg(&out)
-        .output()
-        .expect("aero-host starts");
+    let out_text = out.display().to_string();
+    let mut args = vec![
+        "montecarlo",
+        "--table",
+        "tables/horus-2b-thesis-medium.stab",
+        "--reference",
+        "tables/horus-2b-thesis.stab",
+    ];
+    args.extend_from_slice(extra);
+    args.extend_from_slice(&["--out", &out_text]);
+    let output = aero_host(&args);
     assert!(
         output.status.success(),
         "{}",

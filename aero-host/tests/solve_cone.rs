@@ -198,22 +198,15 @@ fn cone_body_coarse_converges_near_taylor_maccoll() {
 
 /// The structured quarter sector from a case file: converged, no node out
 /// of the physical bounds, aft Cp within the 1 % of Taylor-Maccoll.
-/// Measured (session S10, this test's output): M 2 / 10 deg +0.27 %,
-/// M 1.8 / 8 deg +0.69 %, M 3.3 / 17 deg -0.51 %; the M 2 / 10 deg
-/// surface.csv is byte-identical with and without the subsonic outflow
-/// condition, so the older +0.12 / +0.39 / -0.57 % predate this branch
-/// (docs/euler.md lists the same grid's library results).
+/// Measured on the default sector grid of session 18 (21 x 33 x 31, this
+/// test's output): M 2 / 10 deg +0.10 %, M 1.8 / 8 deg +0.24 %, M 3.3 /
+/// 17 deg -0.26 %; on the earlier 21 x 17 x 11 grid, whose library results
+/// docs/euler.md lists, +0.27 / +0.69 / -0.51 %.
 #[test]
 fn cone_sector_case_matches_taylor_maccoll() {
     for (mach, half_angle_deg) in [(2.0, 10.0), (1.8, 8.0), (3.3, 17.0)] {
         let dir = scratch(&format!("sector-{mach}-{half_angle_deg}"));
-        let run = solve(
-            &dir,
-            &format!(
-                "[geometry]\ngeometry = \"builtin:cone-sector\"\nhalf_angle_deg = {half_angle_deg}\n{}",
-                freestream(mach)
-            ),
-        );
+        let run = solve(&dir, &sector_case(mach, half_angle_deg));
         assert!(
             run.success,
             "M {mach} / {half_angle_deg} deg: {}",
@@ -239,12 +232,21 @@ fn cone_sector_case_matches_taylor_maccoll() {
     }
 }
 
+/// The quarter cone sector case at `mach` and `half_angle_deg` (its
+/// `[output]` is added by [`solve`]).
+fn sector_case(mach: f64, half_angle_deg: f64) -> String {
+    format!(
+        "[geometry]\ngeometry = \"builtin:cone-sector\"\nhalf_angle_deg = {half_angle_deg}\n{}",
+        freestream(mach)
+    )
+}
+
 /// The 10 deg cone sector at Mach 2 limited to 5 iterations: a run that
 /// cannot converge.
 fn five_iteration_sector_case() -> String {
     format!(
-        "[geometry]\ngeometry = \"builtin:cone-sector\"\nhalf_angle_deg = 10.0\n{}[solver.convergence]\nmax_iterations = 5\n",
-        freestream(2.0)
+        "{}[solver.convergence]\nmax_iterations = 5\n",
+        sector_case(2.0, 10.0)
     )
 }
 
@@ -328,10 +330,7 @@ fn retry_runs_the_sweep_policy_and_reports_every_attempt() {
 /// is deterministic, so equal to the last bit).
 #[test]
 fn retry_leaves_a_converged_case_unchanged() {
-    let case = format!(
-        "[geometry]\ngeometry = \"builtin:cone-sector\"\nhalf_angle_deg = 10.0\n{}",
-        freestream(2.0)
-    );
+    let case = sector_case(2.0, 10.0);
     let plain_dir = scratch("retry-plain");
     let retried_dir = scratch("retry-converged");
     let plain = solve(&plain_dir, &case);
@@ -352,10 +351,7 @@ fn retry_leaves_a_converged_case_unchanged() {
 /// another order), and the same wall node count in `surface.csv`.
 #[test]
 fn reverse_cuthill_mckee_order_gives_the_same_solution() {
-    let case = format!(
-        "[geometry]\ngeometry = \"builtin:cone-sector\"\nhalf_angle_deg = 10.0\n{}",
-        freestream(2.0)
-    );
+    let case = sector_case(2.0, 10.0);
     let mesh_dir = scratch("order-mesh");
     let rcm_dir = scratch("order-rcm");
     let mesh_order = solve(&mesh_dir, &case);

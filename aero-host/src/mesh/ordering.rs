@@ -127,22 +127,34 @@ impl VolumeMesh {
         }
     }
 
-    /// Mean index distance between the two ends of an edge (counted once
-    /// per tetrahedron it belongs to): a measure of how far apart in memory
-    /// neighbouring nodes are.
+    /// Mean index distance between the two ends of an edge (each edge
+    /// once): a measure of how far apart in memory neighbouring nodes are.
     pub fn mean_edge_span(&self) -> f64 {
+        let (offsets, neighbours) = edge_graph(self);
         let mut sum = 0.0;
         let mut count = 0usize;
-        for tet in &self.tetrahedra {
-            for a in 0..4 {
-                for b in a + 1..4 {
-                    sum += f64::from(tet[a].abs_diff(tet[b]));
+        for v in 0..self.nodes.len() {
+            for &w in &neighbours[offsets[v]..offsets[v + 1]] {
+                if w as usize > v {
+                    sum += (w as usize - v) as f64;
                     count += 1;
                 }
             }
         }
         sum / count.max(1) as f64
     }
+}
+
+/// New index of every node in a fixed pseudo-random order of `n` nodes
+/// (seeded, so repeatable): the worst case that orderings are measured
+/// against.
+pub fn shuffled(n: usize) -> Vec<u32> {
+    let mut order: Vec<u32> = (0..n as u32).collect();
+    let mut rng = crate::montecarlo::SampleRng::for_sample(1, 0);
+    for i in (1..n).rev() {
+        order.swap(i, (rng.next_u64() % (i as u64 + 1)) as usize);
+    }
+    new_indices(&order)
 }
 
 #[cfg(test)]
@@ -163,25 +175,16 @@ mod tests {
         .unwrap()
     }
 
-    /// A shuffled copy of `mesh` (a fixed pseudo-random permutation).
-    fn shuffled(mesh: &VolumeMesh) -> VolumeMesh {
-        let n = mesh.nodes.len();
-        let mut order: Vec<u32> = (0..n as u32).collect();
-        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
-        for i in (1..n).rev() {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            order.swap(i, (state % (i as u64 + 1)) as usize);
-        }
-        mesh.renumbered(&new_indices(&order))
+    /// A shuffled copy of `mesh`.
+    fn shuffled_mesh(mesh: &VolumeMesh) -> VolumeMesh {
+        mesh.renumbered(&shuffled(mesh.nodes.len()))
     }
 
     // Reference: the definition of a permutation, and of renumbering (the
     // same node coordinates and cells, under new names).
     #[test]
     fn reverse_cuthill_mckee_is_a_permutation_that_keeps_the_mesh() {
-        let mesh = shuffled(&sector());
+        let mesh = shuffled_mesh(&sector());
         let new_index = reverse_cuthill_mckee(&mesh);
         let mut sorted = new_index.clone();
         sorted.sort_unstable();
@@ -214,7 +217,7 @@ mod tests {
     #[test]
     fn reverse_cuthill_mckee_brings_neighbours_together() {
         let grid = sector();
-        let mesh = shuffled(&grid);
+        let mesh = shuffled_mesh(&grid);
         let ordered = mesh.clone().in_node_order(NodeOrder::ReverseCuthillMcKee);
         let (shuffled_span, ordered_span) = (mesh.mean_edge_span(), ordered.mean_edge_span());
         assert!(
